@@ -1,0 +1,46 @@
+// `lahaut`: the command line. With no subcommand it opens the sandbox (or, without a
+// display, renders the default scene headless and says where the picture went).
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "commands/commands.hpp"
+#include "physics/scene_error.hpp"
+
+namespace {
+
+int run_cli(std::vector<std::string> args) {
+  CLI::App app{"Lahaut: the flying house from Up, on Bullet and on a hand-written solver"};
+  app.require_subcommand(0, 1);
+  int exit_code = lahaut::cli::kOk;
+  lahaut::cli::add_step_command(app, exit_code);
+#ifdef LAHAUT_WITH_GUI
+  lahaut::cli::add_gui_commands(app, exit_code);
+#endif
+  try {
+    std::vector<std::string> reversed(args.rbegin(), args.rend() - 1);  // CLI11 wants them reversed, without argv[0]
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "lahaut: " << e.what() << " (see lahaut --help)\n";
+    return lahaut::cli::kBadInput;
+  } catch (const lahaut::SceneError& e) {
+    std::cerr << "lahaut: " << e.what() << "\n";
+    return lahaut::cli::kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "lahaut: " << e.what() << "\n";
+    return lahaut::cli::kFailure;
+  }
+  if (app.get_subcommands().empty()) {
+#ifdef LAHAUT_WITH_GUI
+    return run_cli({args[0], "run"});
+#else
+    std::cout << app.help();
+#endif
+  }
+  return exit_code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return run_cli(std::vector<std::string>(argv, argv + argc)); }

@@ -1,0 +1,51 @@
+#include "sim/run_summary.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace lahaut {
+
+void RunSummary::observe(const StepStats& s) {
+  max_stretch_ = std::max(max_stretch_, s.max_string_stretch);
+  max_penetration_ = std::max(max_penetration_, s.max_penetration);
+  max_penetration_ratio_ = std::max(max_penetration_ratio_, s.max_penetration_ratio);
+}
+
+std::string hex64(uint64_t v) {
+  char buf[19];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+nlohmann::json RunSummary::to_json(const Simulation& sim) const {
+  const StepStats st = sim.stats();
+  const WorldSnapshot& snap = sim.snapshot();
+  const auto vec = [](const glm::vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
+  nlohmann::json j;
+  j["scene"] = sim.spec().name;
+  j["backend"] = sim.backend_name();
+  j["seed"] = sim.spec().seed;
+  j["steps"] = sim.steps();
+  j["dt"] = sim.spec().dt;
+  j["sim_seconds"] = sim.time();
+  j["wall_ms_per_step"] = median(sim.step_ms());
+  j["wall_ms_p95"] = percentile(sim.step_ms(), 0.95);
+  j["house_altitude"] = snap.house_position.y;
+  j["house_position"] = vec(snap.house_position);
+  j["house_velocity"] = vec(snap.house_velocity);
+  j["balloons_attached"] = st.balloons_attached;
+  j["balloons_free"] = st.balloons_free;
+  j["max_string_stretch"] = max_stretch_;
+  j["max_penetration"] = max_penetration_;
+  j["max_penetration_ratio"] = max_penetration_ratio_;
+  j["final_string_stretch"] = st.max_string_stretch;
+  j["final_penetration"] = st.max_penetration;
+  j["strings_awake"] = st.strings_awake;
+  j["kinetic_energy"] = st.kinetic_energy;
+  j["diverged"] = st.diverged;
+  j["divergence"] = st.divergence;
+  j["state_hash"] = hex64(sim.backend().state_hash());
+  return j;
+}
+
+}  // namespace lahaut

@@ -1,0 +1,59 @@
+// The one interface both solvers implement: build from a SceneSpec, step with controls,
+// fill a snapshot, report statistics and a state hash.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "scene_spec.hpp"
+#include "snapshot.hpp"
+
+namespace lahaut {
+
+// Inputs for one step. add/release are counts of balloons to add at the chimney or to
+// release (the most recently attached first) during this step.
+struct Controls {
+  Vec3 thrust{0.0, 0.0, 0.0};  // already capped by the caller (see forces::cap_thrust)
+  int add_balloons = 0;
+  int release_balloons = 0;
+};
+
+struct StepStats {
+  double step_ms = 0.0;             // wall time of the last step
+  double max_string_stretch = 0.0;  // max over attached strings of |knot - anchor| / length - 1, >= 0
+  double max_penetration = 0.0;     // deepest balloon-balloon overlap after the step (scene units)
+  double max_penetration_ratio = 0.0;  // the same divided by the radius of the smaller sphere involved
+  int balloons_attached = 0;
+  int balloons_free = 0;            // released and not yet removed
+  int strings_awake = 0;            // strings simulated at full resolution this step
+  int contacts = 0;                 // balloon-balloon sphere pairs in contact
+  double kinetic_energy = 0.0;      // house + balloons + string particles + curtains
+  bool diverged = false;
+  std::string divergence;           // which part diverged and why, when diverged
+};
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual std::string_view name() const = 0;
+  // Rebuild the world from scratch.
+  virtual void build(const SceneSpec& spec) = 0;
+  // Take the parameters that can change live (lift, air, drag, stiffness, damping, wind,
+  // thrust caps) from spec without rebuilding; counts and sizes are ignored.
+  virtual void update_params(const SceneSpec& spec) = 0;
+  // Advance by dt (the scene's substeps happen inside).
+  virtual void step(double dt, const Controls& controls) = 0;
+  virtual void snapshot(WorldSnapshot& out) const = 0;
+  virtual StepStats stats() const = 0;
+  virtual uint64_t state_hash() const = 0;
+  virtual double time() const = 0;
+};
+
+// "custom" or "bullet"; throws std::invalid_argument for any other name.
+std::unique_ptr<Backend> make_backend(std::string_view name);
+std::vector<std::string> backend_names();
+
+}  // namespace lahaut

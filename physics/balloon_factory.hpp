@@ -1,0 +1,40 @@
+// BalloonFactory: the per-balloon random variation (size, string length, colour, anchor) and
+// the initial canopy layout, drawn from the scene's seed. Both backends take their balloons
+// from here, so they start from the same state and spawn the same balloons.
+#pragma once
+
+#include <vector>
+
+#include "rng.hpp"
+#include "scene_spec.hpp"
+
+namespace lahaut {
+
+struct BalloonInit {
+  Vec3 position;       // big sphere centre, world
+  Vec3 velocity;
+  Vec3 anchor;         // attachment point of the string, house frame
+  double radius;       // big sphere
+  double small_radius;
+  double offset;       // small sphere centre below the big one
+  double string_length;
+  Vec3 color;
+  // Largest distance from the anchor to the big sphere centre: string + offset + small radius.
+  double reach() const { return string_length + offset + small_radius; }
+};
+
+class BalloonFactory {
+ public:
+  explicit BalloonFactory(const SceneSpec& spec);
+  // The scene's `balloons.count` balloons, laid out in shells above their anchors.
+  std::vector<BalloonInit> initial();
+  // One balloon for "add": spawn_height above the chimney, thrown up and out.
+  BalloonInit spawn(const Vec3& house_position);
+
+ private:
+  BalloonInit draw_balloon();
+  const SceneSpec& spec_;
+  Rng rng_;
+};
+
+}  // namespace lahaut

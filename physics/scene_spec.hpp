@@ -1,0 +1,112 @@
+// SceneSpec: the plain data that describes a scene. Both backends build from it;
+// named builders (physics/scenes) and TOML files (scene_toml) produce it.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace lahaut {
+
+using Vec3 = glm::dvec3;
+
+struct GroundSpec {
+  double height = 0.0;    // y of the ground plane
+  double friction = 0.8;  // Coulomb friction of the house on the ground
+  double size = 80.0;     // side of the (square) ground slab, for drawing and Bullet's box
+};
+
+// The house is a box that translates (no rotation, like the original). Its position is
+// the centre of its base; everything attached to it is given in its frame.
+struct HouseSpec {
+  double mass = 10.0;
+  Vec3 size{4.4, 2.4, 3.0};       // box collider: width (x), wall height (y), depth (z)
+  Vec3 position{0.0, 0.0, 0.0};   // centre of the base, world
+  Vec3 chimney{-0.4, 2.9, 0.8};   // where the strings gather, house frame
+  double drag = 1.0;              // linear drag: F = -drag * (v - wind)
+  bool fixed = false;             // a fixed house does not move (test scenes)
+};
+
+struct BalloonSpec {
+  int count = 5;                        // balloons attached at the start
+  int capacity = 0;                     // most balloons alive at once (0: count + 64)
+  double radius = 0.28;                 // radius of the big sphere before scaling
+  double scale_min = 1.0;               // per-balloon scale s ~ U(scale_min, scale_max)
+  double scale_max = 1.2;
+  double small_ratio = 1.0 / 1.2;       // small sphere radius = big radius * small_ratio
+  double sphere_offset = 0.22;          // small sphere centre below the big one (scaled by s)
+  double mass = 1.0;
+  double buoyancy = 5.0;                // upward force on a balloon at ground density
+  double lift = 1.0;                    // net lift a tethered balloon gives the house at ground density
+  double drag = 0.9;                    // linear drag: F = -drag * (v - wind)
+  double restitution = 0.0;             // balloon-balloon normal restitution in [0, 1]
+  double spawn_height = 0.5;            // "add" spawns this far above the chimney
+  double spawn_speed = 0.8;             // ... with v0 = (s cos t, s, s sin t)
+  double free_lifetime = 5.0;           // released balloons leave the simulation after this
+  std::vector<Vec3> palette{{0.89, 0.12, 0.14}, {0.98, 0.55, 0.07}, {0.99, 0.86, 0.13},
+                            {0.35, 0.75, 0.20}, {0.15, 0.45, 0.85}, {0.62, 0.25, 0.72}};
+};
+
+struct StringSpec {
+  double length = 4.0;        // tether length from the attachment point to the knot
+  double length_jitter = 0.5; // each string adds U(0, jitter)
+  int particles = 10;         // particles per string, both ends included
+  double stiffness = 300.0;   // spring constant between neighbours (zero rest length)
+  double damping = 8.0;       // linear damping per unit mass: F = -damping * m * v
+  double particle_mass = 1.0;
+  double anchor_spread = 0.0; // attachment points spread uniformly in a disc of this radius
+  double sleep_speed = 0.005; // a string whose particles all move slower than this...
+  double sleep_age = 2.0;     // ... and that is older than this collapses to its two ends
+};
+
+// Density falls exponentially with altitude above the ground: rho(y) = rho0 * exp(-y / H).
+struct AirSpec {
+  double density = 1.0;        // rho0, density at the ground (lift and buoyancy scale with rho/rho0)
+  double scale_height = 10.0;  // H; 0 means uniform air
+  Vec3 wind{0.0, 0.0, 0.0};    // air velocity, world
+};
+
+struct CurtainSpec {
+  int count = 2;
+  int rows = 12;                // particles down
+  int cols = 12;                // particles across
+  double width = 2.0;
+  double height = 2.0;
+  double particle_mass = 0.1;
+  double stiffness = 300.0;        // structural springs
+  double shear_stiffness = 300.0;  // diagonal springs
+  double bend_stiffness = 300.0;   // springs to neighbours two away
+  double damping = 0.3;            // mu: F = -mu * v
+  double wind_scale = 1.0;         // scales S (w . n) n, w = air wind - house velocity
+  double gravity = 9.81;           // curtains use their own gravity (the original's)
+  double max_substep = 0.005;      // semi-implicit Euler step bound
+  std::vector<Vec3> rods{{-1.1, 2.3, 1.4}, {1.1, 2.3, 1.4}};  // rod centres, house frame; rods run along x
+};
+
+struct ThrustSpec {
+  double per_event = 0.4;  // force added per key event
+  double max = 1.2;        // cap per axis (the original: 3 events)
+};
+
+struct SceneSpec {
+  std::string name = "custom";
+  std::string description;
+  std::string units = "scene units (the original's)";
+  Vec3 gravity{0.0, -0.4, 0.0};
+  double dt = 1.0 / 60.0;
+  int substeps = 1;
+  uint64_t seed = 1;
+  GroundSpec ground;
+  HouseSpec house;
+  BalloonSpec balloons;
+  StringSpec strings;
+  AirSpec air;
+  CurtainSpec curtains;
+  ThrustSpec thrust;
+
+  int balloon_capacity() const { return balloons.capacity > 0 ? balloons.capacity : balloons.count + 64; }
+};
+
+}  // namespace lahaut

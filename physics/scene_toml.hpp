@@ -1,0 +1,29 @@
+// Loading scenes: by name from the registry, or from a TOML file that may `extends` a named
+// scene or another file and override any field. Every error is a SceneError naming the file,
+// the key and the reason.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "scene_error.hpp"
+#include "scene_spec.hpp"
+
+namespace lahaut {
+
+// A registered scene name ("seed", "balloon", ...) or a path to a .toml file.
+SceneSpec resolve_scene(std::string_view name_or_path);
+SceneSpec load_scene_file(const std::filesystem::path& file);
+// `source` names the text in error messages; `base_dir` resolves a relative `extends`.
+SceneSpec load_scene_string(std::string_view toml_text, const std::string& source,
+                            const std::filesystem::path& base_dir);
+// Checks every value for sense (finite, positive where it must be, counts that fit in memory).
+// `where` prefixes the message (a file name or "scene NAME").
+void validate_scene(const SceneSpec& spec, const std::string& where);
+// Rough memory a scene needs once built, in bytes (for the "too large" check).
+double estimate_scene_bytes(const SceneSpec& spec);
+// The whole spec as TOML, loadable again with load_scene_string.
+std::string scene_to_toml(const SceneSpec& spec);
+
+}  // namespace lahaut

@@ -1,0 +1,23 @@
+#include "scene_registry.hpp"
+
+#include "scenes.hpp"
+
+namespace lahaut {
+
+const std::vector<SceneEntry>& scene_registry() {
+  static const std::vector<SceneEntry> table = {
+      {"up", "the default: the house on its lawn under 400 balloons, ready to lift off", &up_scene},
+      {"seed", "the original project's scene: its numbers and units, 5 balloons, 2 curtains", &seed_scene},
+      {"balloon", "one balloon tethered to a fixed house", &balloon_scene},
+      {"curtain", "one curtain on a fixed rod in a steady wind", &curtain_scene},
+  };
+  return table;
+}
+
+const SceneEntry* find_scene(std::string_view name) {
+  for (const auto& e : scene_registry())
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+}  // namespace lahaut

@@ -1,0 +1,32 @@
+// `up`: the default scene. The house on its lawn under a canopy of a few hundred balloons in
+// the film's colours, strings gathered at the chimney, ready to lift off. The lift per balloon
+// is set so that the 400 balloons settle the house near 10 ln(2.5) = 9.2 units up.
+#include "scenes.hpp"
+
+namespace lahaut {
+
+SceneSpec up_scene() {
+  SceneSpec s = seed_scene();
+  s.name = "up";
+  s.description = "The house on its lawn under a canopy of 400 balloons, ready to lift off";
+  s.house.chimney = {-0.4, 3.35, 0.8};  // top of the brick chimney of the generated house mesh
+  s.balloons.count = 400;
+  s.balloons.capacity = 2000;
+  s.balloons.lift = 0.025;  // 400 * 0.025 = 10 = 2.5 x the house's weight of 4
+  s.balloons.palette = {
+      {0.86, 0.08, 0.10}, {0.97, 0.42, 0.05}, {0.99, 0.80, 0.06}, {0.55, 0.80, 0.10},
+      {0.05, 0.50, 0.20}, {0.25, 0.62, 0.95}, {0.08, 0.25, 0.80}, {0.45, 0.15, 0.70},
+      {0.95, 0.35, 0.65}, {0.99, 0.70, 0.75}, {0.70, 0.90, 0.99}, {0.99, 0.95, 0.60},
+  };
+  s.strings.length = 5.0;
+  s.strings.length_jitter = 2.0;
+  s.strings.anchor_spread = 0.15;
+  s.curtains.count = 2;
+  s.curtains.rows = s.curtains.cols = 10;
+  s.curtains.width = 0.8;
+  s.curtains.height = 1.0;
+  s.curtains.rods = {{-1.1, 1.95, 1.42}, {1.1, 1.95, 1.42}};  // inside the two front windows
+  return s;
+}
+
+}  // namespace lahaut

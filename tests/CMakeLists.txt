@@ -1,0 +1,23 @@
+# One test executable per *_test.cpp file, so a part can be built and run alone;
+# every test is registered with ctest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(lahaut_tests folder)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  foreach(src ${test_sources})
+    get_filename_component(stem ${src} NAME_WE)
+    add_executable(${stem} ${src})
+    target_link_libraries(${stem} PRIVATE ${ARGN} GTest::gtest_main)
+    target_include_directories(${stem} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${stem} PRIVATE LAHAUT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                              LAHAUT_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    gtest_discover_tests(${stem} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
+  endforeach()
+endfunction()
+
+lahaut_tests(physics lahaut_physics)
+lahaut_tests(anim lahaut_anim lahaut_physics)
+if(LAHAUT_APP)
+  add_subdirectory(app)
+endif()

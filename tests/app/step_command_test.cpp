@@ -1,0 +1,96 @@
+// `lahaut step` as a user runs it: JSON keys, the seed equilibrium on both backends, CSV rows,
+// and bad input answered with one line and exit code 2.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "app/cli_runner.hpp"
+
+namespace {
+
+nlohmann::json step_json(const std::string& args) {
+  const CliResult r = run_lahaut("step " + args + " --json");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+int count_lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+TEST(StepCommand, HelpListsEverySubcommand) {
+  const CliResult r = run_lahaut("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("step"), std::string::npos);
+}
+
+TEST(StepCommand, JsonHasTheDocumentedKeys) {
+  const auto j = step_json("--scene seed --seconds 1");
+  for (const char* key : {"scene", "backend", "steps", "dt", "sim_seconds", "wall_ms_per_step", "house_altitude",
+                          "balloons_attached", "balloons_free", "max_string_stretch", "max_penetration", "diverged",
+                          "state_hash"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["steps"], 60);
+  EXPECT_EQ(j["state_hash"].get<std::string>().size(), 16u);
+}
+
+// The original's equilibrium: the house settles where n e^(-y/10) = 4, y = 10 ln(n/4).
+class SeedEquilibrium : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SeedEquilibrium, TenBalloonsSettleAtTenLnTwoAndAHalf) {
+  const auto j = step_json("--scene seed --backend " + GetParam() + " --balloons 10 --seconds 60");
+  EXPECT_NEAR(j["house_altitude"].get<double>(), 10.0 * std::log(10.0 / 4.0), 0.1 * 9.16);
+  EXPECT_EQ(j["balloons_attached"], 10);
+  EXPECT_FALSE(j["diverged"].get<bool>());
+}
+
+TEST_P(SeedEquilibrium, SameRunSameHash) {
+  const auto a = step_json("--scene seed --backend " + GetParam() + " --seconds 3");
+  const auto b = step_json("--scene seed --backend " + GetParam() + " --seconds 3");
+  EXPECT_EQ(a["state_hash"], b["state_hash"]);
+  const auto c = step_json("--scene seed --backend " + GetParam() + " --seconds 3 --seed 7");
+  EXPECT_NE(a["state_hash"], c["state_hash"]);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, SeedEquilibrium, ::testing::Values("custom", "bullet"));
+
+TEST(StepCommand, CsvHasOneRowPerStep) {
+  const std::string csv = (std::filesystem::temp_directory_path() / "lahaut_step_test.csv").string();
+  const CliResult r = run_lahaut("step --scene seed --seconds 0.5 --csv " + csv);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = slurp(csv);
+  EXPECT_EQ(count_lines(text), 1 + 30);
+  EXPECT_EQ(text.rfind("time,house_x,house_y", 0), 0u);
+  std::filesystem::remove(csv);
+}
+
+struct BadInput {
+  std::string args;
+  std::string expect_in_message;
+};
+
+class StepBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(StepBadInput, OneLineAndExitCodeTwo) {
+  const CliResult r = run_lahaut("step " + GetParam().args);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(GetParam().expect_in_message), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, StepBadInput,
+    ::testing::Values(BadInput{"--scene nowhere", "unknown scene 'nowhere'"},
+                      BadInput{"--scene /nonexistent/x.toml", "/nonexistent/x.toml"},
+                      BadInput{"--backend havok", "havok"},
+                      BadInput{"--balloons -3", "balloons"},
+                      BadInput{"--seconds -1", "seconds"},
+                      BadInput{"--dt 0", "dt"},
+                      BadInput{"--scene " LAHAUT_TEST_DATA "/scenes/negative_mass.toml", "house.mass"},
+                      BadInput{"--balloons 99999999", "needs about"}));
+
+}  // namespace
