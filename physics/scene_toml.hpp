@@ -23,7 +23,13 @@ SceneSpec load_scene_string(std::string_view toml_text, const std::string& sourc
 void validate_scene(const SceneSpec& spec, const std::string& where);
 // Rough memory a scene needs once built, in bytes (for the "too large" check).
 double estimate_scene_bytes(const SceneSpec& spec);
-// The whole spec as TOML, loadable again with load_scene_string.
+// The memory a scene may need before validate_scene refuses it: the machine's physical memory,
+// capped at 16 GiB.
+double scene_memory_limit_bytes();
+// The whole spec as TOML, every key given, loadable again with load_scene_string.
 std::string scene_to_toml(const SceneSpec& spec);
+// Field by field over every key of the format (NaN equals NaN). On a difference, names the first
+// key that differs ("balloons.count") in *first_difference.
+bool scene_equal(const SceneSpec& a, const SceneSpec& b, std::string* first_difference = nullptr);
 
 }  // namespace lahaut

@@ -8,7 +8,12 @@ function(lahaut_tests folder)
   foreach(src ${test_sources})
     get_filename_component(stem ${src} NAME_WE)
     add_executable(${stem} ${src})
-    target_link_libraries(${stem} PRIVATE ${ARGN} GTest::gtest_main)
+    set(libs ${ARGN})
+    # The custom solver's tests need only lahaut_custom, so they build without Bullet.
+    if(folder STREQUAL "physics" AND stem MATCHES "^custom_")
+      set(libs lahaut_custom)
+    endif()
+    target_link_libraries(${stem} PRIVATE ${libs} GTest::gtest_main)
     target_include_directories(${stem} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${stem} PRIVATE LAHAUT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                               LAHAUT_BINARY_DIR="${CMAKE_BINARY_DIR}")

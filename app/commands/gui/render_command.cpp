@@ -1,0 +1,202 @@
+// `lahaut render`: steps a scene for --seconds at its fixed dt and draws it offscreen (hidden
+// GLFW window, 4x MSAA FBO): the last frame to a .png, a frame sequence at --fps to DIR/ or an
+// .mp4 (ffmpeg). --frames N draws N more frames after the stepping; --json adds the timings.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "commands/commands.hpp"
+#include "commands/gui/frame_sink.hpp"
+#include "commands/gui/gui_commands.hpp"
+#include "commands/scene_options.hpp"
+#include "render/camera.hpp"
+#include "render/gl_context.hpp"
+#include "render/offscreen_target.hpp"
+#include "render/render_error.hpp"
+#include "render/scene_renderer.hpp"
+#include "sim/run_summary.hpp"
+#include "sim/simulation.hpp"
+
+namespace lahaut::cli {
+
+namespace {
+
+constexpr int kMaxSide = 8192;
+
+struct RenderOptions {
+  SceneOptions scene;
+  double seconds = 8.0;
+  std::string out = "lahaut.png";
+  int width = 1280;
+  int height = 720;
+  double fps = 30.0;
+  std::string camera = "default";
+  std::optional<int> frames;
+  bool json = false;
+  std::string house_mesh;
+  std::string balloon_mesh;
+  int samples = 4;
+};
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+// Checks what CLI11 cannot say in one line of ours; throws RenderError.
+void validate(const RenderOptions& o) {
+  using render::RenderError;
+  if (o.width < 16 || o.height < 16 || o.width > kMaxSide || o.height > kMaxSide)
+    throw RenderError("bad size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+                      " (width and height must be 16.." + std::to_string(kMaxSide) + ")");
+  if (!(o.fps > 0.0 && o.fps <= 1000.0)) throw RenderError("bad --fps (expected 0 < F <= 1000)");
+  if (!(o.seconds >= 0.0 && o.seconds <= 1e6)) throw RenderError("bad --seconds (expected 0..1e6)");
+  if (o.frames && (*o.frames < 1 || *o.frames > 1000000)) throw RenderError("bad --frames (expected 1..1000000)");
+  const auto& names = render::camera_preset_names();
+  if (std::find(names.begin(), names.end(), o.camera) == names.end())
+    throw RenderError("unknown camera '" + o.camera + "' (expected " + join(names) + ")");
+}
+
+class Renderer {
+ public:
+  Renderer(const RenderOptions& o, const SceneSpec& spec)
+      : o_(o),
+        context_(render::ContextOptions{}),
+        target_(o.width, o.height, o.samples),
+        scene_(render::RendererOptions{o.house_mesh, o.balloon_mesh}) {
+    scene_.set_stage(render::stage_from_spec(spec));
+  }
+
+  // Draws the snapshot and reads it back; returns the pixels. Times draw + resolve + readback.
+  const std::vector<uint8_t>& frame(const WorldSnapshot& snapshot) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const float aspect = static_cast<float>(o_.width) / static_cast<float>(o_.height);
+    const render::Camera camera = *render::camera_preset(o_.camera, snapshot, aspect);
+    target_.bind();
+    scene_.draw(snapshot, camera, {0, 0, o_.width, o_.height});
+    target_.read_rgb(pixels_);
+    ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    return pixels_;
+  }
+
+  const std::vector<double>& frame_ms() const { return ms_; }
+  const render::FrameStats& stats() const { return scene_.stats(); }
+  std::string gl_renderer() const { return context_.renderer_name(); }
+
+ private:
+  const RenderOptions& o_;
+  render::GlContext context_;
+  render::OffscreenTarget target_;
+  render::SceneRenderer scene_;
+  std::vector<uint8_t> pixels_;
+  std::vector<double> ms_;
+};
+
+int run_render(const RenderOptions& o) {
+  validate(o);
+  const SceneSpec spec = load_scene(o.scene);
+  std::unique_ptr<FrameSink> sink = FrameSink::open(o.out, o.width, o.height, o.fps);
+  Renderer renderer(o, spec);  // fails fast (no display, bad asset) before the stepping
+  Simulation sim(spec, o.scene.backend);
+  RunSummary summary;
+  int exit_code = kOk;
+
+  const auto step_to = [&](double t) {
+    const long target_steps = std::lround(t / spec.dt);
+    while (sim.steps() < target_steps && !sim.diverged()) {
+      sim.step();
+      summary.observe(sim.stats());
+    }
+  };
+  const double frame_dt = 1.0 / o.fps;
+  int frames = 0;
+  const auto emit = [&] {
+    sink->write(renderer.frame(sim.snapshot()));
+    ++frames;
+  };
+
+  if (o.frames) {
+    step_to(o.seconds);
+    for (int i = 0; i < *o.frames; ++i) {
+      if (i > 0) step_to(o.seconds + i * frame_dt);
+      emit();
+    }
+  } else if (sink->kind() == FrameSink::Kind::kPng) {
+    step_to(o.seconds);
+    emit();
+  } else {
+    // A clip of the stepped seconds: frame k shows time (k + 1) / fps.
+    const long n = std::max(1L, std::lround(o.seconds * o.fps));
+    for (long k = 0; k < n; ++k) {
+      step_to(static_cast<double>(k + 1) * frame_dt);
+      emit();
+    }
+  }
+  sink->close();
+
+  if (sim.diverged()) {
+    std::cerr << "lahaut render: the simulation diverged at t = " << sim.time() << ": " << sim.stats().divergence
+              << " (frames after that show the last state)\n";
+    exit_code = kDiverged;
+  }
+  const double ms = median(renderer.frame_ms());
+  const render::FrameStats& st = renderer.stats();
+  if (o.json) {
+    nlohmann::json j = summary.to_json(sim);
+    j["frames"] = frames;
+    j["ms_per_frame_median"] = ms;
+    j["ms_per_frame_p95"] = percentile(renderer.frame_ms(), 0.95);
+    j["draw_calls"] = st.draw_calls;
+    j["shadow_draw_calls"] = st.shadow_draw_calls;
+    j["balloons_drawn"] = st.balloons_drawn;
+    j["triangles"] = st.triangles;
+    j["width"] = o.width;
+    j["height"] = o.height;
+    j["out"] = sink->path();
+    j["camera"] = o.camera;
+    j["gl_renderer"] = renderer.gl_renderer();
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << std::fixed << std::setprecision(1) << "lahaut render: wrote " << sink->path() << " (" << o.width
+              << "x" << o.height << ", " << frames << (frames == 1 ? " frame" : " frames") << ", scene "
+              << spec.name << " on " << sim.backend_name() << " to t = " << std::setprecision(2) << sim.time()
+              << " s; " << std::setprecision(1) << ms << " ms per frame, " << st.draw_calls << " draw calls)\n";
+  }
+  return exit_code;
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app, int& exit_code) {
+  auto opts = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand("render", "step a scene and draw it offscreen to a PNG, a PNG sequence or an MP4");
+  add_scene_options(*cmd, opts->scene, "up");
+  cmd->add_option("--seconds", opts->seconds, "simulated seconds before the (last) frame")->capture_default_str();
+  cmd->add_option("--out", opts->out, "FILE.png (last frame), DIR/ (frame_00000.png ...) or FILE.mp4")
+      ->capture_default_str();
+  cmd->add_option("--width", opts->width, "image width in pixels")->capture_default_str();
+  cmd->add_option("--height", opts->height, "image height in pixels")->capture_default_str();
+  cmd->add_option("--fps", opts->fps, "frames per simulated second for sequences and --frames")->capture_default_str();
+  cmd->add_option("--camera", opts->camera, "camera preset: " + join(render::camera_preset_names()))
+      ->capture_default_str();
+  cmd->add_option("--frames", opts->frames, "draw N frames after the stepping, one frame's time apart");
+  cmd->add_flag("--json", opts->json, "print a JSON object: frames, ms_per_frame_median, draw_calls, ... + the step summary");
+  cmd->add_option("--house-mesh", opts->house_mesh, "draw this mesh as the house (scaled to the house's size)");
+  cmd->add_option("--balloon-mesh", opts->balloon_mesh, "draw this mesh as the balloon (big sphere of radius 1)");
+  cmd->add_option("--samples", opts->samples, "MSAA samples")->check(CLI::Range(0, 16))->capture_default_str();
+  cmd->callback([opts, &exit_code] {
+    try {
+      exit_code = run_render(*opts);
+    } catch (const render::RenderError& e) {
+      std::cerr << "lahaut render: " << e.what() << "\n";
+      exit_code = kBadInput;
+    }
+  });
+}
+
+}  // namespace lahaut::cli

@@ -1,0 +1,114 @@
+// What each sandbox action does to the state: balloons, pause and step, reset, backend switch,
+// camera and panel toggles, scene loading.
+#include <exception>
+
+#include "physics/scene_toml.hpp"
+#include "sandbox/sandbox_state.hpp"
+
+namespace lahaut::sandbox {
+
+namespace {
+
+// After any rebuild: a fresh run for the summary and the motor, the divergence forgotten.
+void after_rebuild(SandboxState& s) {
+  s.summary = RunSummary{};
+  s.thrust.clear();
+  if (s.paused_by_divergence) s.paused = false;
+  s.paused_by_divergence = false;
+  s.divergence_popup = false;
+}
+
+}  // namespace
+
+std::string other_backend(const std::string& name) { return name == "bullet" ? "custom" : "bullet"; }
+
+void init_state(SandboxState& s, SceneSpec spec, const std::string& backend, const std::string& source) {
+  s.sim = std::make_unique<Simulation>(spec, backend);
+  s.tunables.scene = spec;
+  s.defaults = s.tunables;
+  s.defaults.time_scale = 1.0;
+  s.scene_source = source;
+  s.load_text = source;
+  s.stage_changed = s.frame_requested = true;
+  after_rebuild(s);
+}
+
+void switch_backend(SandboxState& s, const std::string& name) {
+  Simulation& sim = *s.sim;
+  if (name == sim.backend_name()) return;
+  const std::string before = sim.backend_name();
+  try {
+    sim.set_backend(name);
+    s.status = "switched to " + name + ": the same scene, rebuilt";
+  } catch (const std::exception& e) {
+    sim.set_backend(before);  // back to the one that worked
+    s.status = "cannot switch to " + name + ": " + e.what();
+  }
+  after_rebuild(s);
+}
+
+void perform(SandboxState& s, Action a) {
+  Simulation& sim = *s.sim;
+  switch (a) {
+    case Action::kAddBalloon: sim.add_balloons(1); break;
+    case Action::kReleaseBalloon: sim.release_balloons(1); break;
+    case Action::kAddTen: sim.add_balloons(10); break;
+    case Action::kReleaseTen: sim.release_balloons(10); break;
+    case Action::kTogglePause:
+      s.paused = !s.paused;
+      s.paused_by_divergence = false;
+      s.status = s.paused ? "paused (N steps once)" : "running";
+      break;
+    case Action::kStepOnce:
+      if (s.paused) ++s.steps_requested;
+      break;
+    case Action::kReset:
+      sim.reset();
+      after_rebuild(s);
+      s.status = "reset " + sim.spec().name + " on " + sim.backend_name();
+      break;
+    case Action::kSwitchBackend: switch_backend(s, other_backend(sim.backend_name())); break;
+    case Action::kScreenshot: s.screenshot_requested = true; break;
+    case Action::kToggleFollow:
+      s.follow = !s.follow;
+      s.status = s.follow ? "camera follows the house" : "camera stays put";
+      break;
+    case Action::kFrameCamera: s.frame_requested = true; break;
+    case Action::kTogglePanels: s.show_panels = !s.show_panels; break;
+  }
+}
+
+void perform_pending(SandboxState& s) {
+  // perform() may not add to the queue, but a copy keeps that safe if it ever does.
+  const std::vector<Action> todo = std::move(s.pending);
+  s.pending.clear();
+  for (Action a : todo) perform(s, a);
+}
+
+void apply_tunables(SandboxState& s) { s.sim->apply_live_params(s.tunables.scene); }
+
+bool load_scene_into(SandboxState& s, const std::string& name_or_path) {
+  try {
+    SceneSpec spec = resolve_scene(name_or_path);
+    validate_scene(spec, "scene " + name_or_path);
+    // Built aside first: a scene that fails to build leaves the running one untouched.
+    auto next = std::make_unique<Simulation>(spec, s.sim->backend_name());
+    s.sim = std::move(next);
+    s.tunables.scene = spec;
+    s.defaults = s.tunables;
+    s.defaults.time_scale = 1.0;  // the sandbox's own: a new scene keeps the chosen speed
+    s.scene_source = name_or_path;
+    s.load_error.clear();
+    s.stage_changed = s.frame_requested = true;
+    s.history.clear();
+    after_rebuild(s);
+    s.status = "loaded " + spec.name + " (" + std::to_string(spec.balloons.count) + " balloons)";
+    return true;
+  } catch (const std::exception& e) {
+    s.load_error = e.what();
+    s.status = "scene not loaded: kept " + s.sim->spec().name;
+    return false;
+  }
+}
+
+}  // namespace lahaut::sandbox

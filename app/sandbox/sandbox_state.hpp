@@ -1,0 +1,67 @@
+// SandboxState: what the sandbox's panels read and change: the simulation, the live parameters
+// and their defaults (the scene as loaded), the view toggles, pause and step, the motor, the
+// messages for the status line. Panels and keys ask for actions; perform() carries them out.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sandbox/key_bindings.hpp"
+#include "sandbox/param_table.hpp"
+#include "sandbox/stats_history.hpp"
+#include "sandbox/thrust_control.hpp"
+#include "sandbox/view_filter.hpp"
+#include "sim/run_summary.hpp"
+#include "sim/simulation.hpp"
+
+namespace lahaut::sandbox {
+
+struct SandboxState {
+  std::unique_ptr<Simulation> sim;
+  std::string scene_source;  // the --scene argument or the last file/name loaded
+  Tunables tunables;         // what the sliders show; tunables.scene is the spec the sim runs
+  Tunables defaults;         // the scene as loaded: what "reset" goes back to
+
+  ViewToggles view;
+  ThrustControl thrust;
+  bool paused = false;
+  bool paused_by_divergence = false;
+  bool divergence_popup = false;  // open the "diverged" dialog next frame
+  int steps_requested = 0;        // single steps asked while paused
+  bool show_panels = true;
+  bool follow = true;
+  bool frame_requested = true;   // refit the camera on the next frame
+  bool screenshot_requested = false;
+  bool shadows_changed = false;  // the renderer must be rebuilt
+  bool stage_changed = true;     // the renderer's stage (ground) must be set again
+
+  std::string load_text;   // the "Load scene" field
+  std::string load_error;  // the last SceneError of a load, shown under the field
+  std::string status;      // the status line's message (last action, screenshot file, ...)
+
+  RunSummary summary;      // since the last rebuild, for --stats-on-exit
+  StatsHistory history;
+  double fps = 0.0;
+  double physics_ms = 0.0;  // mean wall ms per step over the last frame's steps
+  int steps_last_frame = 0;
+
+  std::vector<Action> pending;  // asked by panels and keys, done by perform() before the next step
+  void request(Action a) { pending.push_back(a); }
+};
+
+// Builds the state around a scene already validated.
+void init_state(SandboxState& state, SceneSpec spec, const std::string& backend, const std::string& source);
+void perform(SandboxState& state, Action action);
+void perform_pending(SandboxState& state);
+// After a slider moved: hands tunables.scene to the simulation (no rebuild).
+void apply_tunables(SandboxState& state);
+// "Load scene...": a registered name or a .toml file. On failure the running scene is kept and
+// the error goes to load_error; returns whether it loaded.
+bool load_scene_into(SandboxState& state, const std::string& name_or_path);
+// Rebuilds the same scene (live parameters included) on another backend.
+void switch_backend(SandboxState& state, const std::string& name);
+// The other backend's name (custom <-> bullet).
+std::string other_backend(const std::string& name);
+
+}  // namespace lahaut::sandbox

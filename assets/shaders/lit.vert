@@ -1,0 +1,17 @@
+#version 330 core
+// Static meshes: house, ground, curtains (the model matrix has a uniform scale).
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_uv;
+uniform mat4 u_model;
+uniform mat4 u_view_proj;
+out vec3 v_world;
+out vec3 v_normal;
+out vec2 v_uv;
+void main() {
+  vec4 w = u_model * vec4(a_position, 1.0);
+  v_world = w.xyz;
+  v_normal = mat3(u_model) * a_normal;
+  v_uv = a_uv;
+  gl_Position = u_view_proj * w;
+}

@@ -1,0 +1,112 @@
+// BulletBackend's public face: build the world from a spec, take live parameters, step with
+// controls (one Bullet tick per substep), and report.
+#include "bullet_backend.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "bullet_convert.hpp"
+#include "bullet_scene.hpp"
+#include "forces.hpp"
+
+namespace lahaut {
+
+BulletBackend::BulletBackend() = default;
+BulletBackend::~BulletBackend() = default;
+
+void BulletBackend::build(const SceneSpec& spec) {
+  scene_.reset();  // frees the previous world completely before the next one is made
+  auto s = std::make_unique<bullet::Scene>();
+  s->spec = spec;
+  s->h = spec.dt / std::max(1, spec.substeps);
+  s->factory = std::make_unique<BalloonFactory>(s->spec);
+  bullet::create_world(*s);
+  for (const BalloonInit& b : s->factory->initial()) bullet::add_balloon(*s, b);
+  bullet::create_curtains(*s);
+  bullet::compute_stats(*s);
+  scene_ = std::move(s);
+}
+
+void BulletBackend::update_params(const SceneSpec& spec) {
+  if (!scene_) return;
+  bullet::Scene& s = *scene_;
+  SceneSpec& cur = s.spec;
+  cur.gravity = spec.gravity;
+  cur.house.drag = spec.house.drag;
+  cur.balloons.buoyancy = spec.balloons.buoyancy;
+  cur.balloons.lift = spec.balloons.lift;
+  cur.balloons.drag = spec.balloons.drag;
+  cur.balloons.restitution = spec.balloons.restitution;
+  cur.balloons.spawn_height = spec.balloons.spawn_height;
+  cur.balloons.spawn_speed = spec.balloons.spawn_speed;
+  cur.balloons.free_lifetime = spec.balloons.free_lifetime;
+  cur.balloons.palette = spec.balloons.palette;
+  cur.strings.stiffness = spec.strings.stiffness;
+  cur.strings.damping = spec.strings.damping;
+  cur.air = spec.air;
+  cur.curtains.stiffness = spec.curtains.stiffness;
+  cur.curtains.shear_stiffness = spec.curtains.shear_stiffness;
+  cur.curtains.bend_stiffness = spec.curtains.bend_stiffness;
+  cur.curtains.damping = spec.curtains.damping;
+  cur.curtains.wind_scale = spec.curtains.wind_scale;
+  cur.curtains.gravity = spec.curtains.gravity;
+  cur.thrust = spec.thrust;
+
+  const btVector3 g = bullet::to_bt(cur.gravity);
+  s.world->setGravity(g);
+  s.world->getWorldInfo().m_gravity = g;
+  if (!cur.house.fixed) s.house->setGravity(g);
+  for (auto& b : s.balloons) b->body->setGravity(g);
+  bullet::apply_balloon_materials(s);
+  for (auto& b : s.balloons) bullet::apply_rope_material(s, *b->rope);
+  bullet::apply_curtain_materials(s);
+}
+
+void BulletBackend::step(double dt, const Controls& controls) {
+  if (!scene_ || scene_->stats.diverged || !(dt > 0.0)) return;
+  bullet::Scene& s = *scene_;
+  const auto start = std::chrono::steady_clock::now();
+
+  const int substeps = std::max(1, s.spec.substeps);
+  const double h = dt / substeps;
+  if (h != s.h) {  // the soft-body materials are mapped for a tick length
+    s.h = h;
+    for (auto& b : s.balloons) bullet::apply_rope_material(s, *b->rope);
+    bullet::apply_curtain_materials(s);
+  }
+
+  s.thrust = forces::cap_thrust(s.spec.thrust, controls.thrust);
+  for (int i = 0; i < controls.release_balloons; ++i) bullet::release_last_attached(s);
+  for (int i = 0; i < controls.add_balloons; ++i) {
+    if (static_cast<int>(s.balloons.size()) >= s.spec.balloon_capacity()) break;
+    bullet::add_balloon(s, s.factory->spawn(bullet::house_base(s)));
+  }
+
+  // maxSubSteps = 0 makes stepSimulation take exactly one tick of length h, with gravity
+  // applied before it and forces cleared after it.
+  for (int k = 0; k < substeps; ++k) {
+    s.world->stepSimulation(static_cast<btScalar>(h), 0, static_cast<btScalar>(h));
+    s.time += h;
+    if (bullet::check_divergence(s)) break;
+  }
+  bullet::remove_expired_balloons(s);
+  bullet::compute_stats(s);
+  s.stats.step_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void BulletBackend::snapshot(WorldSnapshot& out) const {
+  if (!scene_) {
+    out.clear();
+    return;
+  }
+  bullet::fill_snapshot(*scene_, out);
+}
+
+StepStats BulletBackend::stats() const { return scene_ ? scene_->stats : StepStats{}; }
+
+uint64_t BulletBackend::state_hash() const { return scene_ ? bullet::hash_state(*scene_) : 0; }
+
+double BulletBackend::time() const { return scene_ ? scene_->time : 0.0; }
+
+}  // namespace lahaut

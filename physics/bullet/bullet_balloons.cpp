@@ -1,0 +1,188 @@
+// Balloons: two-sphere rigid bodies pushed by buoyancy and drag, held within reach of their
+// anchor by an inelastic tether, released on demand and removed some seconds later.
+#include <algorithm>
+#include <cmath>
+
+#include "bullet_convert.hpp"
+#include "bullet_scene.hpp"
+#include "forces.hpp"
+
+namespace lahaut::bullet {
+
+btVector3 balloon_axis(const Balloon& b) {
+  return b.body->getWorldTransform().getBasis().getColumn(1);
+}
+
+btVector3 knot_position(const Balloon& b) {
+  const btScalar down = static_cast<btScalar>(b.init.offset + b.init.small_radius);
+  return b.body->getWorldTransform().getOrigin() - balloon_axis(b) * down;
+}
+
+int attached_count(const Scene& s) {
+  int n = 0;
+  for (const auto& b : s.balloons) n += b->attached ? 1 : 0;
+  return n;
+}
+
+// Bullet multiplies the two restitutions of a contact: sqrt makes balloon on balloon = restitution.
+static btScalar balloon_restitution(const SceneSpec& spec) {
+  return static_cast<btScalar>(std::sqrt(std::clamp(spec.balloons.restitution, 0.0, 1.0)));
+}
+
+void add_balloon(Scene& s, const BalloonInit& init) {
+  auto b = std::make_unique<Balloon>();
+  b->init = init;
+  b->big = std::make_unique<btSphereShape>(static_cast<btScalar>(init.radius));
+  b->small = std::make_unique<btSphereShape>(static_cast<btScalar>(init.small_radius));
+  b->shape = std::make_unique<btCompoundShape>(false, 2);
+  btTransform local;
+  local.setIdentity();
+  b->shape->addChildShape(local, b->big.get());  // child 0: big sphere, at the body origin
+  local.setOrigin(btVector3(0, static_cast<btScalar>(-init.offset), 0));
+  b->shape->addChildShape(local, b->small.get());  // child 1: small sphere, offset below
+
+  const btScalar mass = static_cast<btScalar>(s.spec.balloons.mass);
+  btVector3 inertia(0, 0, 0);
+  b->shape->calculateLocalInertia(mass, inertia);
+  btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, b->shape.get(), inertia);
+  info.m_friction = static_cast<btScalar>(kBalloonFriction);
+  info.m_restitution = balloon_restitution(s.spec);
+  info.m_linearDamping = 0.0f;  // drag is a force, from forces.hpp
+  info.m_angularDamping = static_cast<btScalar>(kBalloonAngularDamping);
+  b->body = std::make_unique<btRigidBody>(info);
+  // Start leaning along the string (knot toward the anchor), as a tethered balloon hangs.
+  btTransform t;
+  t.setIdentity();
+  t.setOrigin(to_bt(init.position));
+  const btVector3 along = to_bt(init.position - (house_base(s) + init.anchor));
+  if (along.length() > btScalar(1e-6))
+    t.setRotation(shortestArcQuat(btVector3(0, 1, 0), along.normalized()));
+  b->body->setWorldTransform(t);
+  b->body->setLinearVelocity(to_bt(init.velocity));
+  b->body->setActivationState(DISABLE_DEACTIVATION);
+  b->body->setUserIndex(kBalloonKind);
+  b->body->setUserPointer(b.get());
+  s.world->addRigidBody(b->body.get(), kBalloonGroup, kGroundGroup | kHouseGroup | kBalloonGroup);
+
+  b->rope = make_rope(s, *b);
+  s.world->addSoftBody(b->rope.get(), kClothGroup, 0);
+  s.balloons.push_back(std::move(b));
+}
+
+void remove_balloon(Scene& s, size_t index) {
+  Balloon& b = *s.balloons[index];
+  if (b.rope) s.world->removeSoftBody(b.rope.get());
+  s.world->removeRigidBody(b.body.get());
+  s.balloons.erase(s.balloons.begin() + static_cast<std::ptrdiff_t>(index));
+}
+
+void release_last_attached(Scene& s) {
+  for (size_t i = s.balloons.size(); i-- > 0;) {
+    Balloon& b = *s.balloons[i];
+    if (!b.attached) continue;
+    b.attached = false;
+    b.released_at = s.time;
+    free_rope_start(s, b);
+    return;
+  }
+}
+
+void remove_expired_balloons(Scene& s) {
+  for (size_t i = s.balloons.size(); i-- > 0;) {
+    const Balloon& b = *s.balloons[i];
+    // A hair of tolerance so that "5 s later" in steps of dt is not one step late by rounding.
+    if (!b.attached && s.time - b.released_at >= s.spec.balloons.free_lifetime - 1e-9)
+      remove_balloon(s, i);
+  }
+}
+
+void apply_balloon_forces(Scene& s) {
+  for (auto& bp : s.balloons) {
+    btRigidBody& body = *bp->body;
+    const Vec3 x = to_vec(body.getWorldTransform().getOrigin());
+    const Vec3 v = to_vec(body.getLinearVelocity());
+    // Buoyancy acts at the big sphere's centre, which is the body origin: no torque.
+    const Vec3 f = forces::balloon_buoyancy(s.spec, x.y) +
+                   forces::linear_drag(s.spec.balloons.drag, v, s.spec.air.wind);
+    body.applyCentralForce(to_bt(f));
+  }
+}
+
+namespace {
+
+double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+// The centre is within reach of the anchor: back onto the sphere, outward relative speed removed.
+void hold_centre(const SceneSpec& spec, Balloon& b, const Vec3& anchor, const Vec3& anchor_v) {
+  btTransform& t = b.body->getWorldTransform();
+  const Vec3 d = to_vec(t.getOrigin()) - anchor;
+  const double len = norm(d);
+  const double reach = b.init.reach();
+  if (len <= reach || len <= 0.0) return;
+  const Vec3 u = d / len;
+  t.setOrigin(to_bt(anchor + u * reach));
+  const Vec3 v = to_vec(b.body->getLinearVelocity());
+  const double vr = dot(v - anchor_v, u);
+  if (vr <= 0.0) return;
+  b.body->setLinearVelocity(to_bt(v - vr * u));
+  // The string pulls at the knot, not at the centre: the same impulse's moment leans the
+  // balloon along its string (and does nothing once it is aligned).
+  const btVector3 arm = knot_position(b) - t.getOrigin();
+  const btVector3 impulse = to_bt(-u * (vr * spec.balloons.mass));
+  b.body->applyTorqueImpulse(arm.cross(impulse));
+}
+
+// The knot is within string length of the anchor: where a tilted balloon would carry it beyond,
+// turn the balloon about its centre (toward the string, the least turn that does it) and remove
+// the spin that tilts it further. Always possible once the centre is within reach.
+void hold_knot(Balloon& b, const Vec3& anchor) {
+  btTransform& t = b.body->getWorldTransform();
+  const Vec3 cd = to_vec(t.getOrigin()) - anchor;
+  const double dist = norm(cd);
+  const double down = b.init.offset + b.init.small_radius;
+  const double length = b.init.string_length;
+  if (dist <= 1e-9 || down <= 0.0) return;
+  const Vec3 u = cd / dist;
+  const Vec3 axis = to_vec(balloon_axis(b));
+  // |c - down axis - anchor| <= length  <=>  u . axis >= min_cos
+  const double min_cos = (dist * dist + down * down - length * length) / (2.0 * dist * down);
+  const double cos_now = std::clamp(dot(u, axis), -1.0, 1.0);
+  if (min_cos <= -1.0 || cos_now >= min_cos) return;
+  Vec3 n = cross(axis, u);
+  double nl = norm(n);
+  if (nl < 1e-9) {  // upside down on the string's line: any horizontal-ish turn will do
+    n = cross(axis, std::abs(axis.x) < 0.9 ? Vec3{1.0, 0.0, 0.0} : Vec3{0.0, 0.0, 1.0});
+    nl = norm(n);
+  }
+  n /= nl;
+  const double turn = std::acos(cos_now) - std::acos(std::clamp(min_cos, -1.0, 1.0));
+  t.setRotation(btQuaternion(to_bt(n), static_cast<btScalar>(turn)) * t.getRotation());
+  b.body->updateInertiaTensor();
+  const Vec3 w = to_vec(b.body->getAngularVelocity());
+  const double wn = dot(w, n);
+  if (wn < 0.0) b.body->setAngularVelocity(to_bt(w - wn * n));
+}
+
+}  // namespace
+
+void enforce_tethers(Scene& s) {
+  const Vec3 house = house_base(s);
+  const Vec3 house_v = house_velocity(s);
+  for (auto& bp : s.balloons) {
+    if (!bp->attached) continue;
+    const Vec3 anchor = house + bp->init.anchor;
+    hold_centre(s.spec, *bp, anchor, house_v);
+    hold_knot(*bp, anchor);
+  }
+}
+
+void apply_balloon_materials(Scene& s) {
+  const btScalar r = balloon_restitution(s.spec);
+  for (auto& b : s.balloons) b->body->setRestitution(r);
+}
+
+}  // namespace lahaut::bullet

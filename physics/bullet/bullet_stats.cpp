@@ -1,0 +1,145 @@
+// Step statistics (string stretch, balloon overlaps, counts, kinetic energy) and the divergence
+// check that stops the simulation with a message naming the part that blew up.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "bullet_convert.hpp"
+#include "bullet_scene.hpp"
+
+namespace lahaut::bullet {
+
+namespace {
+
+// Empty when fine, else why.
+std::string bad_state(const btVector3& x, const btVector3& v) {
+  if (!finite(x)) return "non-finite position";
+  if (!finite(v)) return "non-finite velocity";
+  if (x.length() > kMaxDistance) return "position beyond " + std::to_string(kMaxDistance);
+  if (v.length() > kMaxSpeed)
+    return "speed " + std::to_string(v.length()) + " beyond " + std::to_string(kMaxSpeed);
+  return {};
+}
+
+bool check_nodes(Scene& s, const btSoftBody& body, const std::string& part) {
+  for (int j = 0; j < body.m_nodes.size(); ++j) {
+    const std::string why = bad_state(body.m_nodes[j].m_x, body.m_nodes[j].m_v);
+    if (!why.empty()) {
+      s.stats.diverged = true;
+      s.stats.divergence = part + " node " + std::to_string(j) + ": " + why;
+      return true;
+    }
+  }
+  return false;
+}
+
+double node_energy(const btSoftBody& body, double particle_mass) {
+  double e = 0.0;
+  for (int j = 0; j < body.m_nodes.size(); ++j)
+    e += 0.5 * particle_mass * body.m_nodes[j].m_v.length2();
+  return e;
+}
+
+}  // namespace
+
+bool check_divergence(Scene& s) {
+  auto fail = [&](const std::string& part, const std::string& why) {
+    s.stats.diverged = true;
+    s.stats.divergence = part + ": " + why;
+    return true;
+  };
+  std::string why =
+      bad_state(s.house->getWorldTransform().getOrigin(), s.house->getLinearVelocity());
+  if (!why.empty()) return fail("house", why);
+  for (size_t i = 0; i < s.balloons.size(); ++i) {
+    const Balloon& b = *s.balloons[i];
+    const std::string part = "balloon " + std::to_string(i);
+    why = bad_state(b.body->getWorldTransform().getOrigin(), b.body->getLinearVelocity());
+    if (!why.empty()) return fail(part, why);
+    if (!finite(b.body->getAngularVelocity()) || b.body->getAngularVelocity().length() > kMaxSpeed)
+      return fail(part, "angular velocity out of bounds");
+    if (check_nodes(s, *b.rope, part + " string")) return true;
+  }
+  for (size_t i = 0; i < s.curtains.size(); ++i)
+    if (check_nodes(s, *s.curtains[i].cloth, "curtain " + std::to_string(i))) return true;
+  return false;
+}
+
+void compute_stats(Scene& s) {
+  StepStats& st = s.stats;
+  st.max_string_stretch = 0.0;
+  st.max_penetration = 0.0;
+  st.max_penetration_ratio = 0.0;
+  st.balloons_attached = 0;
+  st.balloons_free = 0;
+  st.strings_awake = 0;
+  st.contacts = 0;
+
+  const Vec3 house = house_base(s);
+  double ke = 0.0;
+  if (!s.spec.house.fixed) ke += 0.5 * s.spec.house.mass * s.house->getLinearVelocity().length2();
+  for (const auto& bp : s.balloons) {
+    const Balloon& b = *bp;
+    if (b.attached) {
+      ++st.balloons_attached;
+      const Vec3 d = to_vec(knot_position(b)) - (house + b.init.anchor);
+      const double len = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+      st.max_string_stretch = std::max(st.max_string_stretch, len / b.init.string_length - 1.0);
+    } else {
+      ++st.balloons_free;
+    }
+    if (b.rope->isActive()) ++st.strings_awake;
+    const btRigidBody& body = *b.body;
+    const btVector3 w = body.getAngularVelocity();
+    const btVector3 inv_i = body.getInvInertiaDiagLocal();
+    const btVector3 wl = w * body.getWorldTransform().getBasis();  // to body frame
+    double rot = 0.0;
+    for (int k = 0; k < 3; ++k)
+      if (inv_i[k] > 0) rot += 0.5 * wl[k] * wl[k] / inv_i[k];
+    ke += 0.5 * s.spec.balloons.mass * body.getLinearVelocity().length2() + rot;
+    ke += node_energy(*b.rope, s.spec.strings.particle_mass);
+  }
+  for (const Curtain& c : s.curtains) ke += node_energy(*c.cloth, s.spec.curtains.particle_mass);
+  st.kinetic_energy = ke;
+
+  // Overlaps of balloon spheres, from the current poses of the pairs the broadphase found close
+  // (one manifold per child pair: gather the balloon pairs once each).
+  std::vector<std::pair<const Balloon*, const Balloon*>> pairs;
+  btDispatcher& dispatcher = *s.world->getDispatcher();
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+    const btPersistentManifold* mf = dispatcher.getManifoldByIndexInternal(m);
+    const btCollisionObject* a = mf->getBody0();
+    const btCollisionObject* b = mf->getBody1();
+    if (a->getUserIndex() != kBalloonKind || b->getUserIndex() != kBalloonKind ||
+        mf->getNumContacts() == 0)
+      continue;
+    const auto* ba = static_cast<const Balloon*>(a->getUserPointer());
+    const auto* bb = static_cast<const Balloon*>(b->getUserPointer());
+    pairs.emplace_back(std::min(ba, bb), std::max(ba, bb));
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  for (const auto& [a, b] : pairs) {
+    const btVector3 ca[2] = {a->body->getWorldTransform().getOrigin(),
+                             a->body->getWorldTransform().getOrigin() -
+                                 balloon_axis(*a) * static_cast<btScalar>(a->init.offset)};
+    const btVector3 cb[2] = {b->body->getWorldTransform().getOrigin(),
+                             b->body->getWorldTransform().getOrigin() -
+                                 balloon_axis(*b) * static_cast<btScalar>(b->init.offset)};
+    const double ra[2] = {a->init.radius, a->init.small_radius};
+    const double rb[2] = {b->init.radius, b->init.small_radius};
+    for (int i = 0; i < 2; ++i) {
+      for (int j = 0; j < 2; ++j) {
+        const double depth = ra[i] + rb[j] - (ca[i] - cb[j]).length();
+        if (depth <= 0.0) continue;
+        ++st.contacts;
+        st.max_penetration = std::max(st.max_penetration, depth);
+        st.max_penetration_ratio =
+            std::max(st.max_penetration_ratio, depth / std::min(ra[i], rb[j]));
+      }
+    }
+  }
+}
+
+}  // namespace lahaut::bullet

@@ -1,0 +1,138 @@
+// The Bullet world itself: collision configuration, broadphase, solvers, the ground slab and the
+// house, and their orderly teardown.
+#include <algorithm>
+
+#include "bullet_convert.hpp"
+#include "bullet_scene.hpp"
+#include "forces.hpp"
+
+namespace lahaut::bullet {
+
+void install_tick_callbacks(Scene& s);  // bullet_ticks.cpp
+
+namespace {
+
+std::unique_ptr<btRigidBody> make_static_box(btBoxShape* shape, const btVector3& centre,
+                                             double friction) {
+  btRigidBody::btRigidBodyConstructionInfo info(0.0f, nullptr, shape, btVector3(0, 0, 0));
+  info.m_friction = static_cast<btScalar>(friction);
+  info.m_restitution = 0.0f;
+  auto body = std::make_unique<btRigidBody>(info);
+  btTransform t;
+  t.setIdentity();
+  t.setOrigin(centre);
+  body->setWorldTransform(t);
+  return body;
+}
+
+}  // namespace
+
+Scene::~Scene() {
+  // Everything leaves the world before it is deleted; the world goes before its helpers.
+  if (world) {
+    while (!balloons.empty()) remove_balloon(*this, balloons.size() - 1);
+    for (auto& c : curtains) world->removeSoftBody(c.cloth.get());
+    if (house) world->removeRigidBody(house.get());
+    if (ground) world->removeRigidBody(ground.get());
+  }
+  curtains.clear();
+  house.reset();
+  ground.reset();
+  house_shape.reset();
+  ground_shape.reset();
+  world.reset();
+  curtain_info.reset();
+  soft_solver.reset();
+  solver.reset();
+  broadphase.reset();
+  dispatcher.reset();
+  config.reset();
+}
+
+void create_world(Scene& s) {
+  const SceneSpec& spec = s.spec;
+  s.config = std::make_unique<btSoftBodyRigidBodyCollisionConfiguration>();
+  s.dispatcher = std::make_unique<btCollisionDispatcher>(s.config.get());
+  s.broadphase = std::make_unique<btDbvtBroadphase>();
+  s.solver = std::make_unique<btSequentialImpulseConstraintSolver>();
+  s.soft_solver = std::make_unique<btDefaultSoftBodySolver>();
+  s.world = std::make_unique<btSoftRigidDynamicsWorld>(
+      s.dispatcher.get(), s.broadphase.get(), s.solver.get(), s.config.get(), s.soft_solver.get());
+  s.world->setGravity(to_bt(spec.gravity));
+  btSoftBodyWorldInfo& rope_info = s.world->getWorldInfo();
+  rope_info.m_gravity = to_bt(spec.gravity);
+
+  s.curtain_info = std::make_unique<btSoftBodyWorldInfo>();
+  s.curtain_info->m_broadphase = s.broadphase.get();
+  s.curtain_info->m_dispatcher = s.dispatcher.get();
+  s.curtain_info->m_gravity = btVector3(0, static_cast<btScalar>(-spec.curtains.gravity), 0);
+  s.curtain_info->m_sparsesdf.Initialize();
+
+  // Ground: a static slab whose top face is the ground plane.
+  const double half = std::max(1.0, spec.ground.size) * 0.5;
+  s.ground_shape = std::make_unique<btBoxShape>(
+      btVector3(static_cast<btScalar>(half), static_cast<btScalar>(kGroundThickness * 0.5),
+                static_cast<btScalar>(half)));
+  s.ground = make_static_box(
+      s.ground_shape.get(),
+      btVector3(0, static_cast<btScalar>(spec.ground.height - kGroundThickness * 0.5), 0),
+      spec.ground.friction);
+  s.ground->setUserIndex(kGroundKind);
+  s.world->addRigidBody(s.ground.get(), kGroundGroup, kHouseGroup | kBalloonGroup);
+
+  // House: a box that only translates; its body centre is half its height above the base.
+  s.house_shape = std::make_unique<btBoxShape>(to_bt(spec.house.size * 0.5));
+  const btVector3 centre = to_bt(spec.house.position + Vec3{0.0, spec.house.size.y * 0.5, 0.0});
+  if (spec.house.fixed) {
+    s.house = make_static_box(s.house_shape.get(), centre, 1.0);
+  } else {
+    btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(spec.house.mass), nullptr,
+                                                  s.house_shape.get(), btVector3(0, 0, 0));
+    info.m_friction = 1.0f;  // Bullet multiplies frictions: house on ground = ground.friction
+    info.m_restitution = 0.0f;
+    s.house = std::make_unique<btRigidBody>(info);
+    btTransform t;
+    t.setIdentity();
+    t.setOrigin(centre);
+    s.house->setWorldTransform(t);
+    s.house->setAngularFactor(0.0f);
+    s.house->setActivationState(DISABLE_DEACTIVATION);
+  }
+  s.house->setUserIndex(kHouseKind);
+  s.world->addRigidBody(s.house.get(), kHouseGroup, kGroundGroup | kBalloonGroup);
+
+  install_tick_callbacks(s);
+}
+
+Vec3 house_base(const Scene& s) {
+  return to_vec(s.house->getWorldTransform().getOrigin()) -
+         Vec3{0.0, s.spec.house.size.y * 0.5, 0.0};
+}
+
+Vec3 house_velocity(const Scene& s) { return to_vec(s.house->getLinearVelocity()); }
+
+void apply_house_forces(Scene& s) {
+  if (s.spec.house.fixed) return;
+  const Vec3 base = house_base(s);
+  const Vec3 v = house_velocity(s);
+  const Vec3 f = forces::house_lift(s.spec, attached_count(s), base.y) +
+                 forces::linear_drag(s.spec.house.drag, v, s.spec.air.wind) + s.thrust;
+  s.house->applyCentralForce(to_bt(f));  // weight: world gravity
+}
+
+void clamp_house_to_ground(Scene& s) {
+  if (s.spec.house.fixed) return;
+  // Bullet's contact leaves a sliver of penetration; the house must never be below the ground.
+  btTransform& t = s.house->getWorldTransform();
+  const btScalar lowest = static_cast<btScalar>(s.spec.ground.height + s.spec.house.size.y * 0.5);
+  if (t.getOrigin().y() < lowest) {
+    t.getOrigin().setY(lowest);
+    btVector3 v = s.house->getLinearVelocity();
+    if (v.y() < 0) {
+      v.setY(0);
+      s.house->setLinearVelocity(v);
+    }
+  }
+}
+
+}  // namespace lahaut::bullet

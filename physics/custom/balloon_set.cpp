@@ -1,0 +1,109 @@
+#include "custom/balloon_set.hpp"
+
+#include <cmath>
+
+#include "forces.hpp"
+
+namespace lahaut::custom {
+namespace {
+
+template <class T>
+void compact_vector(std::vector<T>& a, const std::vector<uint8_t>& keep) {
+  size_t w = 0;
+  for (size_t r = 0; r < a.size(); ++r)
+    if (keep[r]) a[w++] = a[r];
+  a.resize(w);
+}
+
+}  // namespace
+
+void BalloonSet::reset(int capacity) {
+  capacity_ = capacity;
+  auto prep = [&](auto& a) {
+    a.clear();
+    a.reserve(capacity);
+  };
+  prep(p), prep(v), prep(u), prep(anchor), prep(color);
+  prep(radius), prep(small_radius), prep(offset), prep(length), prep(reach), prep(free_age);
+  prep(attached);
+}
+
+bool BalloonSet::add(const BalloonInit& b, const Vec3& house_p) {
+  if (size() >= capacity_) return false;
+  p.push_back(b.position);
+  v.push_back(b.velocity);
+  u.push_back(Vec3{0.0, 1.0, 0.0});
+  anchor.push_back(b.anchor);
+  color.push_back(b.color);
+  radius.push_back(b.radius);
+  small_radius.push_back(b.small_radius);
+  offset.push_back(b.offset);
+  length.push_back(b.string_length);
+  reach.push_back(b.reach());
+  free_age.push_back(0.0);
+  attached.push_back(1);
+  const Vec3 d = b.position - anchor_world(size() - 1, house_p);
+  const double l = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+  if (l > 1e-12) u.back() = d / l;
+  return true;
+}
+
+void BalloonSet::release(int i) {
+  attached[i] = 0;
+  free_age[i] = 0.0;
+}
+
+void BalloonSet::compact(const std::vector<uint8_t>& keep) {
+  compact_vector(p, keep), compact_vector(v, keep), compact_vector(u, keep);
+  compact_vector(anchor, keep), compact_vector(color, keep);
+  compact_vector(radius, keep), compact_vector(small_radius, keep), compact_vector(offset, keep);
+  compact_vector(length, keep), compact_vector(reach, keep), compact_vector(free_age, keep);
+  compact_vector(attached, keep);
+}
+
+int BalloonSet::attached_count() const {
+  int n = 0;
+  for (uint8_t a : attached) n += a;
+  return n;
+}
+
+int BalloonSet::last_attached() const {
+  for (int i = size() - 1; i >= 0; --i)
+    if (attached[i]) return i;
+  return -1;
+}
+
+void BalloonSet::apply_forces(const SceneSpec& spec, double h) {
+  const double m = spec.balloons.mass;
+  const double c = spec.balloons.drag;
+  const Vec3 wind = spec.air.wind;
+  const Vec3 weight = forces::weight(spec, m);
+  // Drag is taken implicitly (v' = (v + h (f + c w) / m) / (1 + h c / m)): the same terminal
+  // velocity (f - c (v - w) = 0) as forces::linear_drag, stable at any drag.
+  const double damp = 1.0 / (1.0 + h * c / m);
+  const int n = size();
+  for (int i = 0; i < n; ++i) {
+    const Vec3 f = forces::balloon_buoyancy(spec, p[i].y) + weight + c * wind;
+    v[i] = (v[i] + (h / m) * f) * damp;
+  }
+}
+
+void BalloonSet::move(double h) {
+  const int n = size();
+  for (int i = 0; i < n; ++i) p[i] += h * v[i];
+}
+
+void BalloonSet::update_axes(const Vec3& house_p) {
+  const int n = size();
+  for (int i = 0; i < n; ++i) {
+    if (!attached[i]) {
+      u[i] = Vec3{0.0, 1.0, 0.0};
+      continue;
+    }
+    const Vec3 d = p[i] - (house_p + anchor[i]);
+    const double l = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+    u[i] = l > 1e-12 ? d / l : Vec3{0.0, 1.0, 0.0};
+  }
+}
+
+}  // namespace lahaut::custom

@@ -1,0 +1,160 @@
+#include "custom/custom_backend.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "custom/balloon_constraints.hpp"
+
+namespace lahaut {
+
+CustomBackend::CustomBackend() { build(SceneSpec{}); }
+CustomBackend::~CustomBackend() = default;
+
+custom::HouseFrame CustomBackend::house_frame() const {
+  return {house_.p, house_.v, spec_.house.size, spec_.ground.height};
+}
+
+void CustomBackend::build(const SceneSpec& spec) {
+  spec_ = spec;
+  factory_.reset();
+  factory_.emplace(spec_);
+  time_ = 0.0;
+  steps_ = 0;
+  thrust_ = Vec3{0.0};
+  house_ = custom::HouseState{};
+  house_.p = spec_.house.position;
+  house_.p.y = std::max(house_.p.y, spec_.ground.height);
+
+  const int capacity = std::max(spec_.balloon_capacity(), std::max(0, spec_.balloons.count));
+  balloons_.reset(capacity);
+  strings_.reset(spec_.strings, capacity);
+  keep_.reserve(capacity);
+  for (const BalloonInit& b : factory_->initial()) {
+    if (!balloons_.add(b, house_.p)) break;
+    const int i = balloons_.size() - 1;
+    strings_.add(balloons_.anchor_world(i, house_.p), balloons_.knot(i), house_.v, balloons_.v[i]);
+  }
+  curtains_.build(spec_.curtains, house_.p);
+  stats_ = StepStats{};
+  contacts_.prepare(balloons_, 0.0);
+  measure(0.0);
+}
+
+void CustomBackend::update_params(const SceneSpec& s) {
+  spec_.balloons.lift = s.balloons.lift;
+  spec_.balloons.buoyancy = s.balloons.buoyancy;
+  spec_.balloons.drag = s.balloons.drag;
+  spec_.balloons.restitution = s.balloons.restitution;
+  spec_.balloons.free_lifetime = s.balloons.free_lifetime;
+  spec_.house.drag = s.house.drag;
+  spec_.ground.friction = s.ground.friction;
+  spec_.air = s.air;
+  spec_.strings.stiffness = s.strings.stiffness;
+  spec_.strings.damping = s.strings.damping;
+  spec_.strings.sleep_speed = s.strings.sleep_speed;
+  spec_.strings.sleep_age = s.strings.sleep_age;
+  strings_.set_params(spec_.strings);  // refactors at the next step
+  spec_.curtains.stiffness = s.curtains.stiffness;
+  spec_.curtains.shear_stiffness = s.curtains.shear_stiffness;
+  spec_.curtains.bend_stiffness = s.curtains.bend_stiffness;
+  spec_.curtains.damping = s.curtains.damping;
+  spec_.curtains.wind_scale = s.curtains.wind_scale;
+  curtains_.set_params(spec_.curtains);
+  spec_.thrust = s.thrust;
+}
+
+void CustomBackend::add_balloon() {
+  if (balloons_.size() >= balloons_.capacity()) return;  // full: "add" does nothing
+  const BalloonInit b = factory_->spawn(house_.p);
+  balloons_.add(b, house_.p);
+  const int i = balloons_.size() - 1;
+  strings_.add(balloons_.anchor_world(i, house_.p), balloons_.knot(i), house_.v, balloons_.v[i]);
+}
+
+void CustomBackend::release_balloon() {
+  const int i = balloons_.last_attached();
+  if (i < 0) return;
+  strings_.release(i, balloons_.anchor_world(i, house_.p), house_.v, balloons_.knot(i), balloons_.v[i]);
+  balloons_.release(i);
+}
+
+void CustomBackend::remove_expired() {
+  const int n = balloons_.size();
+  bool any = false;
+  keep_.assign(n, 1);
+  for (int i = 0; i < n; ++i)
+    if (!balloons_.attached[i] && balloons_.free_age[i] >= spec_.balloons.free_lifetime) {
+      keep_[i] = 0;
+      any = true;
+    }
+  if (!any) return;
+  balloons_.compact(keep_);
+  strings_.compact(keep_);
+}
+
+void CustomBackend::substep(double h, const Vec3& thrust) {
+  // Velocities first, everything at its old position: the house, then the balloons' forces,
+  // then their constraints against each other and the world (the house's new velocity).
+  custom::house_update_velocity(house_, spec_, balloons_.attached_count(), thrust, h);
+  balloons_.apply_forces(spec_, h);
+
+  // Broad phase once per substep, with a margin covering how far two balloons can close in.
+  double v_max2 = 0.0, r_max = 0.0;
+  for (int i = 0; i < balloons_.size(); ++i) {
+    const Vec3& v = balloons_.v[i];
+    v_max2 = std::max(v_max2, v.x * v.x + v.y * v.y + v.z * v.z);
+    r_max = std::max(r_max, balloons_.radius[i]);
+  }
+  const double margin = std::min(2.0 * std::sqrt(v_max2) * h + 0.05 * r_max, 2.0 * r_max);
+  contacts_.prepare(balloons_, margin);
+
+  const custom::HouseFrame before = house_frame();
+  for (int it = 0; it < kVelocityIterations; ++it) {
+    contacts_.solve_velocities(balloons_, spec_.balloons.restitution);
+    custom::solve_world_velocities(balloons_, before);
+  }
+
+  custom::house_move(house_, spec_, h);
+  balloons_.move(h);
+
+  // Whatever overlap is left is projected away without touching velocities.
+  const custom::HouseFrame after = house_frame();
+  for (int it = 0; it < kPositionIterations; ++it) {
+    contacts_.project_positions(balloons_);
+    custom::project_world_positions(balloons_, after);
+  }
+  balloons_.update_axes(house_.p);
+
+  strings_.step(h, spec_.gravity, house_, balloons_);
+}
+
+void CustomBackend::step(double dt, const Controls& controls) {
+  if (stats_.diverged) {
+    stats_.step_ms = 0.0;
+    return;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  thrust_ = controls.thrust;
+
+  remove_expired();
+  for (int k = 0; k < controls.release_balloons; ++k) release_balloon();
+  for (int k = 0; k < controls.add_balloons; ++k) add_balloon();
+
+  if (dt > 0.0) {
+    const Vec3 house_p0 = house_.p;
+    const int n = std::max(1, spec_.substeps);
+    const double h = dt / n;
+    for (int s = 0; s < n; ++s) substep(h, controls.thrust);
+    curtains_.step(dt, house_p0, house_.p, spec_.air.wind);
+    for (int i = 0; i < balloons_.size(); ++i)
+      if (!balloons_.attached[i]) balloons_.free_age[i] += dt;
+    time_ += dt;
+  }
+  ++steps_;
+
+  measure(0.0);
+  stats_.step_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace lahaut

@@ -1,0 +1,85 @@
+// CustomBackend: the hand-written solver, the original project's methods made sound and fast.
+// Each step: the house (semi-implicit Euler, the original's lift model), the balloons (forces,
+// hashed-grid contacts, tether, ground and house box; velocity pass then position projection),
+// the strings (backward Euler, one constant tridiagonal solve per string) in the scene's
+// substeps; then the curtains in their own substeps. Parts live in physics/custom/*, one role each.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "backend.hpp"
+#include "balloon_factory.hpp"
+#include "custom/balloon_constraints.hpp"
+#include "custom/balloon_set.hpp"
+#include "custom/contacts.hpp"
+#include "custom/curtains.hpp"
+#include "custom/house.hpp"
+#include "custom/strings.hpp"
+
+namespace lahaut {
+
+class CustomBackend : public Backend {
+ public:
+  CustomBackend();
+  ~CustomBackend() override;
+  CustomBackend(const CustomBackend&) = delete;
+  CustomBackend& operator=(const CustomBackend&) = delete;
+
+  std::string_view name() const override { return "custom"; }
+  void build(const SceneSpec& spec) override;
+  void update_params(const SceneSpec& spec) override;
+  // Adds (at the chimney, while there is capacity; beyond it "add" does nothing and draws no
+  // random numbers) and releases (most recently attached first) happen at the start of the step.
+  // Once diverged, stepping changes nothing.
+  void step(double dt, const Controls& controls) override;
+  // Non-finite values never reach the snapshot: they are written as 0.
+  void snapshot(WorldSnapshot& out) const override;
+  StepStats stats() const override { return stats_; }
+  uint64_t state_hash() const override;
+  double time() const override { return time_; }
+
+  // Access to the parts, for tests and tools (writing into them is for tests).
+  const SceneSpec& spec() const { return spec_; }
+  const custom::HouseState& house() const { return house_; }
+  const custom::BalloonSet& balloons() const { return balloons_; }
+  custom::BalloonSet& balloons() { return balloons_; }
+  const custom::StringSet& strings() const { return strings_; }
+  custom::StringSet& strings() { return strings_; }
+  const custom::CurtainSet& curtains() const { return curtains_; }
+  int64_t steps() const { return steps_; }
+
+  // Gauss-Seidel sweeps per substep: velocities (impulses) then positions (projection).
+  static constexpr int kVelocityIterations = 2;
+  static constexpr int kPositionIterations = 4;
+  // A speed beyond this (scene units per second) or a position beyond kMaxDistance is divergence.
+  static constexpr double kMaxSpeed = 1e4;
+  static constexpr double kMaxDistance = 1e7;
+
+ private:
+  void substep(double h, const Vec3& thrust);
+  void add_balloon();
+  void release_balloon();
+  void remove_expired();
+  void measure(double step_ms);
+  std::string find_divergence() const;
+  custom::HouseFrame house_frame() const;
+
+  SceneSpec spec_;
+  std::optional<BalloonFactory> factory_;  // reads spec_, so it lives beside it
+  custom::HouseState house_;
+  custom::BalloonSet balloons_;
+  custom::ContactSolver contacts_;
+  custom::StringSet strings_;
+  custom::CurtainSet curtains_;
+  std::vector<uint8_t> keep_;
+  Vec3 thrust_{0.0};
+  double time_ = 0.0;
+  int64_t steps_ = 0;
+  StepStats stats_;
+};
+
+}  // namespace lahaut

@@ -1,0 +1,188 @@
+// What CustomBackend tells the outside: statistics and divergence after a step, the snapshot
+// the renderer reads, and the state hash.
+#include <cmath>
+#include <cstdio>
+
+#include "custom/custom_backend.hpp"
+#include "state_hash.hpp"
+
+namespace lahaut {
+namespace {
+
+inline double norm2(const Vec3& a) { return a.x * a.x + a.y * a.y + a.z * a.z; }
+inline bool finite(const Vec3& a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); }
+// Nothing non-finite goes to readers: a diverged part is drawn at the origin instead.
+inline glm::vec3 out(const Vec3& a) { return finite(a) ? glm::vec3(a) : glm::vec3(0.0f); }
+
+// Rotates +y onto the unit vector u: half-way quaternion (1 + y.u, y x u), normalised.
+glm::quat up_to(const Vec3& u) {
+  if (!finite(u)) return glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+  const double w = 1.0 + u.y;
+  if (w < 1e-9) return glm::quat(0.0f, 1.0f, 0.0f, 0.0f);  // u = -y: half a turn about x
+  const double x = u.z, z = -u.x;
+  const double l = std::sqrt(w * w + x * x + z * z);
+  return glm::quat(static_cast<float>(w / l), static_cast<float>(x / l), 0.0f, static_cast<float>(z / l));
+}
+
+// "" when (p, v) is sound, else why not.
+const char* unsound(const Vec3& p, const Vec3& v, double max_speed, double max_distance) {
+  if (!finite(p)) return "non-finite position";
+  if (!finite(v)) return "non-finite velocity";
+  if (norm2(v) > max_speed * max_speed) return "speed beyond the divergence bound";
+  if (norm2(p) > max_distance * max_distance) return "position beyond the divergence bound";
+  return "";
+}
+
+}  // namespace
+
+std::string CustomBackend::find_divergence() const {
+  char buf[160];
+  auto report = [&](const char* part, int index, const char* why) {
+    if (index >= 0)
+      std::snprintf(buf, sizeof buf, "%s %d: %s at step %lld (t = %.3f s)", part, index, why,
+                    static_cast<long long>(steps_), time_);
+    else
+      std::snprintf(buf, sizeof buf, "%s: %s at step %lld (t = %.3f s)", part, why,
+                    static_cast<long long>(steps_), time_);
+    return std::string(buf);
+  };
+  const char* why = unsound(house_.p, house_.v, kMaxSpeed, kMaxDistance);
+  if (*why) return report("house", -1, why);
+  for (int i = 0; i < balloons_.size(); ++i)
+    if (*(why = unsound(balloons_.p[i], balloons_.v[i], kMaxSpeed, kMaxDistance)))
+      return report("balloon", i, why);
+  const int n = strings_.particles();
+  for (int s = 0; s < strings_.size(); ++s)
+    for (int k = 0; k < n; ++k)
+      if (*(why = unsound(strings_.points(s)[k], strings_.velocities(s)[k], kMaxSpeed, kMaxDistance)))
+        return report("string", s, why);
+  const int per = curtains_.per_curtain();
+  for (int c = 0; c < curtains_.count(); ++c)
+    for (int k = 0; k < per; ++k) {
+      const size_t i = static_cast<size_t>(c) * per + k;
+      if (*(why = unsound(curtains_.x[i], curtains_.v[i], kMaxSpeed, kMaxDistance)))
+        return report("curtain", c, why);
+    }
+  return {};
+}
+
+void CustomBackend::measure(double step_ms) {
+  StepStats& st = stats_;
+  st.step_ms = step_ms;
+  const int nb = balloons_.size();
+  st.balloons_attached = balloons_.attached_count();
+  st.balloons_free = nb - st.balloons_attached;
+  st.strings_awake = strings_.awake_count();
+
+  st.max_string_stretch = 0.0;
+  for (int i = 0; i < nb; ++i) {
+    if (!balloons_.attached[i]) continue;
+    const Vec3 d = balloons_.knot(i) - balloons_.anchor_world(i, house_.p);
+    st.max_string_stretch = std::max(st.max_string_stretch, std::sqrt(norm2(d)) / balloons_.length[i] - 1.0);
+  }
+
+  const custom::ContactMeasure cm = contacts_.measure(balloons_);
+  st.max_penetration = cm.max_penetration;
+  st.max_penetration_ratio = cm.max_penetration_ratio;
+  st.contacts = cm.contacts;
+
+  double ke = spec_.house.fixed ? 0.0 : 0.5 * spec_.house.mass * norm2(house_.v);
+  for (int i = 0; i < nb; ++i) ke += 0.5 * spec_.balloons.mass * norm2(balloons_.v[i]);
+  const int n = strings_.particles();
+  const double ms = spec_.strings.particle_mass;
+  for (int s = 0; s < strings_.size(); ++s) {
+    if (!strings_.awake[s]) {
+      // Collapsed: its particles ride with the anchor.
+      ke += 0.5 * ms * n * norm2(house_.v);
+      continue;
+    }
+    for (int k = 0; k < n; ++k) ke += 0.5 * ms * norm2(strings_.velocities(s)[k]);
+  }
+  const double mc = curtains_.particle_mass();
+  for (const Vec3& v : curtains_.v) ke += 0.5 * mc * norm2(v);
+  st.kinetic_energy = ke;
+
+  std::string why = find_divergence();
+  if (!std::isfinite(ke) && why.empty()) why = "kinetic energy non-finite";
+  if (!why.empty()) {
+    st.diverged = true;
+    st.divergence = std::move(why);
+  }
+}
+
+void CustomBackend::snapshot(WorldSnapshot& o) const {
+  o.clear();
+  o.time = time_;
+  o.house_position = out(house_.p);
+  o.house_velocity = out(house_.v);
+  o.house_size = out(spec_.house.size);
+  o.thrust = out(thrust_);
+
+  const int nb = balloons_.size();
+  o.balloons.reserve(nb);
+  for (int i = 0; i < nb; ++i) {
+    BalloonView b;
+    b.position = out(balloons_.p[i]);
+    b.orientation = up_to(balloons_.u[i]);
+    b.radius = static_cast<float>(balloons_.radius[i]);
+    b.small_radius = static_cast<float>(balloons_.small_radius[i]);
+    b.offset = static_cast<float>(balloons_.offset[i]);
+    b.color = out(balloons_.color[i]);
+    b.attached = balloons_.attached[i] != 0;
+    o.balloons.push_back(b);
+  }
+
+  const int n = strings_.particles();
+  for (int s = 0; s < strings_.size(); ++s) {
+    const Vec3* p = strings_.points(s);
+    if (strings_.awake[s]) {
+      for (int k = 0; k < n; ++k) o.string_points.push_back(out(p[k]));
+    } else {
+      o.string_points.push_back(out(p[0]));
+      o.string_points.push_back(out(p[n - 1]));
+    }
+    o.string_offsets.push_back(static_cast<uint32_t>(o.string_points.size()));
+  }
+
+  o.curtains.resize(curtains_.count());
+  for (int c = 0; c < curtains_.count(); ++c) {
+    CurtainView& cv = o.curtains[c];
+    cv.rows = curtains_.rows();
+    cv.cols = curtains_.cols();
+    cv.points.clear();
+    const Vec3* p = curtains_.points(c);
+    for (int k = 0; k < curtains_.per_curtain(); ++k) cv.points.push_back(out(p[k]));
+  }
+}
+
+uint64_t CustomBackend::state_hash() const {
+  StateHasher h;
+  h.add(time_);
+  h.add(steps_);
+  h.add(house_.p), h.add(house_.v);
+  const int nb = balloons_.size();
+  h.add(nb);
+  for (int i = 0; i < nb; ++i) {
+    h.add(balloons_.p[i]), h.add(balloons_.v[i]);
+    h.add(balloons_.attached[i]), h.add(balloons_.free_age[i]);
+  }
+  const int n = strings_.particles();
+  h.add(strings_.size());
+  for (int s = 0; s < strings_.size(); ++s) {
+    h.add(strings_.awake[s]), h.add(strings_.free_end[s]);
+    const Vec3* p = strings_.points(s);
+    const Vec3* v = strings_.velocities(s);
+    if (strings_.awake[s]) {
+      h.add_bytes(p, sizeof(Vec3) * n);
+      h.add_bytes(v, sizeof(Vec3) * n);
+    } else {
+      h.add(p[0]), h.add(p[n - 1]);
+    }
+  }
+  h.add(curtains_.count());
+  h.add_bytes(curtains_.x.data(), sizeof(Vec3) * curtains_.x.size());
+  h.add_bytes(curtains_.v.data(), sizeof(Vec3) * curtains_.v.size());
+  return h.value();
+}
+
+}  // namespace lahaut

@@ -1,0 +1,168 @@
+#include "custom/strings.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lahaut::custom {
+namespace {
+
+inline double norm2(const Vec3& a) { return a.x * a.x + a.y * a.y + a.z * a.z; }
+
+}  // namespace
+
+void StringSet::reset(const StringSpec& spec, int capacity) {
+  n_ = std::max(2, spec.particles);
+  capacity_ = capacity;
+  params_ = spec;
+  factored_h_ = -1.0;
+  const size_t np = static_cast<size_t>(capacity) * n_;
+  x.clear(), x.reserve(np);
+  v.clear(), v.reserve(np);
+  for (auto* a : {&awake, &free_end}) a->clear(), a->reserve(capacity);
+  awake_time.clear(), awake_time.reserve(capacity);
+  sleep_rel.clear(), sleep_rel.reserve(capacity);
+  rhs_.assign(n_, Vec3{0.0});
+}
+
+void StringSet::set_params(const StringSpec& spec) {
+  params_.stiffness = spec.stiffness;
+  params_.damping = spec.damping;
+  params_.particle_mass = spec.particle_mass;
+  params_.sleep_speed = spec.sleep_speed;
+  params_.sleep_age = spec.sleep_age;
+  factored_h_ = -1.0;
+}
+
+void StringSet::add(const Vec3& anchor, const Vec3& knot, const Vec3& anchor_v, const Vec3& knot_v) {
+  x.resize(x.size() + n_);
+  v.resize(v.size() + n_);
+  awake.push_back(1);
+  free_end.push_back(0);
+  awake_time.push_back(0.0);
+  sleep_rel.push_back(Vec3{0.0});
+  expand(size() - 1, anchor, anchor_v, knot, knot_v);
+}
+
+void StringSet::expand(int s, const Vec3& anchor, const Vec3& anchor_v, const Vec3& knot,
+                       const Vec3& knot_v) {
+  Vec3* px = points(s);
+  Vec3* pv = v.data() + static_cast<size_t>(s) * n_;
+  for (int k = 0; k < n_; ++k) {
+    const double t = static_cast<double>(k) / (n_ - 1);
+    px[k] = anchor + t * (knot - anchor);
+    pv[k] = anchor_v;  // the interior moved with the anchor while asleep
+  }
+  pv[n_ - 1] = knot_v;
+  awake[s] = 1;
+  awake_time[s] = 0.0;
+}
+
+void StringSet::release(int s, const Vec3& anchor, const Vec3& anchor_v, const Vec3& knot,
+                        const Vec3& knot_v) {
+  if (!awake[s]) expand(s, anchor, anchor_v, knot, knot_v);
+  free_end[s] = 1;
+}
+
+void StringSet::compact(const std::vector<uint8_t>& keep) {
+  size_t w = 0;
+  for (size_t r = 0; r < keep.size(); ++r) {
+    if (!keep[r]) continue;
+    if (w != r) {
+      std::copy_n(x.begin() + r * n_, n_, x.begin() + w * n_);
+      std::copy_n(v.begin() + r * n_, n_, v.begin() + w * n_);
+      awake[w] = awake[r];
+      free_end[w] = free_end[r];
+      awake_time[w] = awake_time[r];
+      sleep_rel[w] = sleep_rel[r];
+    }
+    ++w;
+  }
+  x.resize(w * n_), v.resize(w * n_);
+  awake.resize(w), free_end.resize(w), awake_time.resize(w), sleep_rel.resize(w);
+}
+
+int StringSet::awake_count() const {
+  int n = 0;
+  for (uint8_t a : awake) n += a;
+  return n;
+}
+
+void StringSet::refactor(double h) {
+  // Row i of backward Euler with zero-rest-length springs and damping -c m v:
+  //   (m/h^2 + m c/h + 2K) x'_i - K x'_{i-1} - K x'_{i+1} = m (x_i + h v_i)/h^2 + m c x_i/h + m g
+  // The free end of a released string has one neighbour, hence K instead of 2K in its row.
+  const double m = params_.particle_mass, c = params_.damping, k = params_.stiffness;
+  const double base = m / (h * h) + m * c / h;
+  pinned_.factor(n_ - 2, base + 2.0 * k, base + 2.0 * k, -k);
+  hanging_.factor(n_ - 1, base + k, base + 2.0 * k, -k);
+  factored_h_ = h;
+}
+
+void StringSet::step(double h, const Vec3& gravity, const HouseState& house,
+                     const BalloonSet& balloons) {
+  if (h != factored_h_) refactor(h);
+  const double m = params_.particle_mass, c = params_.damping, k = params_.stiffness;
+  const double cx = m / (h * h) + m * c / h, cv = m / h;
+  const Vec3 mg = m * gravity;
+  const double g = std::sqrt(norm2(gravity));
+  const double wake_accel = kWakeAccel * (g > 0.0 ? g : 0.4);
+  const bool anchor_jerks = norm2(house.accel) > wake_accel * wake_accel;
+  const double sleep_v2 = params_.sleep_speed * params_.sleep_speed;
+  const int ns = size();
+  const int n = n_;
+
+  for (int s = 0; s < ns; ++s) {
+    Vec3* px = points(s);
+    Vec3* pv = v.data() + static_cast<size_t>(s) * n;
+    const Vec3 anchor = balloons.anchor_world(s, house.p);
+    const Vec3 knot = balloons.knot(s);
+    const Vec3 knot_v = balloons.v[s];
+
+    if (!awake[s]) {
+      const Vec3 rel = knot - anchor;
+      const double shift = kWakeShift * balloons.length[s];
+      const bool wake = anchor_jerks || norm2(rel - sleep_rel[s]) > shift * shift ||
+                        norm2(knot_v - house.v) > sleep_v2;
+      if (!wake) {
+        // Collapsed: only the two ends, which follow their owners.
+        px[0] = anchor, pv[0] = house.v;
+        px[n - 1] = knot, pv[n - 1] = knot_v;
+        continue;
+      }
+      // Re-expand between where the ends were, then step as usual.
+      expand(s, px[0], house.v, px[n - 1], knot_v);
+    }
+
+    const bool hanging = free_end[s] != 0;
+    const int first = hanging ? 0 : 1;  // first unknown
+    const int cnt = n - 1 - first;      // unknowns first .. n-2
+    for (int i = first; i < n - 1; ++i) rhs_[i - first] = cx * px[i] + cv * pv[i] + mg;
+    if (!hanging) rhs_[0] += k * anchor;
+    if (cnt > 0) rhs_[cnt - 1] += k * knot;
+    (hanging ? hanging_ : pinned_).solve(rhs_.data());
+
+    const double inv_h = 1.0 / h;
+    double max_rel2 = norm2(knot_v - house.v);
+    for (int i = first; i < n - 1; ++i) {
+      const Vec3 xn = rhs_[i - first];
+      pv[i] = (xn - px[i]) * inv_h;
+      px[i] = xn;
+      max_rel2 = std::max(max_rel2, norm2(pv[i] - house.v));
+    }
+    if (!hanging) {
+      pv[0] = (anchor - px[0]) * inv_h;
+      px[0] = anchor;
+    }
+    pv[n - 1] = (knot - px[n - 1]) * inv_h;
+    px[n - 1] = knot;
+
+    awake_time[s] += h;
+    // At rest relative to the anchor for long enough: collapse to the two ends.
+    if (!hanging && awake_time[s] >= params_.sleep_age && max_rel2 < sleep_v2) {
+      awake[s] = 0;
+      sleep_rel[s] = knot - anchor;
+    }
+  }
+}
+
+}  // namespace lahaut::custom

@@ -1,0 +1,65 @@
+// StringSet: one string per balloon, N particles joined by zero-rest-length springs, the first
+// at the anchor, the last at the balloon's knot. Integrated with backward Euler: zero-rest-length
+// springs are linear, so each axis is one constant tridiagonal system, factored once; the step is
+// unconditionally stable at any stiffness and step (the original's explicit strings diverged).
+// A string at rest collapses to its two ends (sleeps) and re-expands when disturbed.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "custom/balloon_set.hpp"
+#include "custom/house.hpp"
+#include "custom/tridiagonal.hpp"
+#include "scene_spec.hpp"
+
+namespace lahaut::custom {
+
+class StringSet {
+ public:
+  // Empties the set; strings of spec.particles particles (at least 2), room for `capacity`.
+  void reset(const StringSpec& spec, int capacity);
+  // Stiffness, damping, mass and sleep thresholds; refactors at the next step.
+  void set_params(const StringSpec& spec);
+  // A new awake string, straight from the anchor to the knot, velocities interpolated.
+  void add(const Vec3& anchor, const Vec3& knot, const Vec3& anchor_v, const Vec3& knot_v);
+  // The balloon was released: the first particle is no longer pinned (wakes it first).
+  void release(int s, const Vec3& anchor, const Vec3& anchor_v, const Vec3& knot, const Vec3& knot_v);
+  void compact(const std::vector<uint8_t>& keep);
+
+  // One backward-Euler step of length h, after the house and the balloons made theirs:
+  // string s belongs to balloon s.
+  void step(double h, const Vec3& gravity, const HouseState& house, const BalloonSet& balloons);
+
+  int size() const { return static_cast<int>(awake.size()); }
+  int particles() const { return n_; }
+  int awake_count() const;
+  Vec3* points(int s) { return x.data() + static_cast<size_t>(s) * n_; }
+  const Vec3* points(int s) const { return x.data() + static_cast<size_t>(s) * n_; }
+  const Vec3* velocities(int s) const { return v.data() + static_cast<size_t>(s) * n_; }
+
+  // Wake thresholds: the ends moved this fraction of the string length apart from where they
+  // were when it fell asleep, or the anchor accelerates faster than this fraction of |g|.
+  static constexpr double kWakeShift = 0.01;
+  static constexpr double kWakeAccel = 0.025;
+
+  // Particle k of string s is [s * particles() + k]. A sleeping string keeps only its ends current.
+  std::vector<Vec3> x, v;
+  std::vector<uint8_t> awake, free_end;  // free_end: first particle free (balloon released)
+  std::vector<double> awake_time;        // seconds since it was created or last woke
+  std::vector<Vec3> sleep_rel;           // knot - anchor when it fell asleep
+
+ private:
+  void refactor(double h);
+  void expand(int s, const Vec3& anchor, const Vec3& anchor_v, const Vec3& knot, const Vec3& knot_v);
+
+  int n_ = 2;
+  int capacity_ = 0;
+  StringSpec params_;
+  double factored_h_ = -1.0;
+  TridiagonalFactor pinned_;  // both ends known (Dirichlet): unknowns 1 .. N-2
+  TridiagonalFactor hanging_; // first end free (Neumann): unknowns 0 .. N-2
+  std::vector<Vec3> rhs_;
+};
+
+}  // namespace lahaut::custom

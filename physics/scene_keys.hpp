@@ -1,0 +1,100 @@
+// The one table of TOML scene keys: for each key its table, name, the SceneSpec member it
+// reads and writes, its unit and the range a sane value lies in. The loader, the writer,
+// validate_scene, scene_equal and the docs test all walk this table, so a key is declared once.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "scene_spec.hpp"
+
+namespace lahaut::scene_keys {
+
+// Accessors are captureless lambdas turned into function pointers: they reach nested members
+// (s.house.mass) that a single pointer-to-member cannot.
+template <class T>
+using Ref = T& (*)(SceneSpec&);
+using Accessor = std::variant<Ref<double>, Ref<int>, Ref<uint64_t>, Ref<bool>, Ref<std::string>,
+                              Ref<Vec3>, Ref<std::vector<Vec3>>>;
+
+// Where a number (or every component of a vector) must lie; non-finite is always refused.
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  bool hi_open = false;
+  bool contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+  std::string describe() const;  // "> 0", ">= 0", "in (0, 1]", ...
+};
+
+inline constexpr Range kAny{};
+inline constexpr Range kPositive{0.0, std::numeric_limits<double>::infinity(), true, false};
+inline constexpr Range kNonNegative{0.0, std::numeric_limits<double>::infinity(), false, false};
+inline constexpr Range kUnit{0.0, 1.0, false, false};
+inline constexpr Range kUnitOpenLow{0.0, 1.0, true, false};
+constexpr Range at_least(double lo) {
+  return {lo, std::numeric_limits<double>::infinity(), false, false};
+}
+constexpr Range closed(double lo, double hi) { return {lo, hi, false, false}; }
+
+enum class Kind { Float, Int, Seed, Bool, String, Vec3, Vec3List, Palette };
+
+struct Key {
+  std::string_view table;  // "" for top-level keys
+  std::string_view name;
+  Accessor ref;
+  std::string_view unit;
+  Range range = kAny;
+  bool palette = false;  // a Vec3List of colours: also accepts "#rrggbb" strings
+
+  Kind kind() const;
+  std::string full_name() const;       // "balloons.count", or "dt" at the top level
+  std::string_view type_name() const;  // as docs/scenes.md writes it: "float", "integer", ...
+
+  template <class F>
+  decltype(auto) visit(SceneSpec& s, F&& f) const {
+    return std::visit([&](auto get) -> decltype(auto) { return f(get(s)); }, ref);
+  }
+  // The writer and the comparisons only read; the accessors are shared with the loader.
+  template <class F>
+  decltype(auto) visit(const SceneSpec& s, F&& f) const {
+    return std::visit(
+        [&](auto get) -> decltype(auto) {
+          return f(std::as_const(get(const_cast<SceneSpec&>(s))));
+        },
+        ref);
+  }
+  template <class F>
+  decltype(auto) visit_pair(const SceneSpec& a, const SceneSpec& b, F&& f) const {
+    return std::visit(
+        [&](auto get) -> decltype(auto) {
+          return f(std::as_const(get(const_cast<SceneSpec&>(a))),
+                   std::as_const(get(const_cast<SceneSpec&>(b))));
+        },
+        ref);
+  }
+};
+
+// Every key, in file order: top-level keys, then the tables.
+const std::vector<Key>& table();
+// Names of the tables, in file order ("house", "balloons", ...).
+const std::vector<std::string_view>& table_names();
+const Key* find(std::string_view table, std::string_view name);
+
+// validate_scene with a location per key: `where_of("house.mass")` gives the message prefix,
+// so that a file loader can name the file and line that set the value.
+void validate(const SceneSpec& spec,
+              const std::function<std::string(std::string_view key)>& where_of);
+
+// Shortest text that reads back to the same double ("0.1", "1e+20", "inf").
+std::string format_double(double v);
+
+}  // namespace lahaut::scene_keys

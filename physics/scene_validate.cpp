@@ -1,0 +1,164 @@
+// validate_scene: every value of a SceneSpec checked for sense, and a rough memory estimate so
+// that a typo of a few zeros is refused with a message instead of an out-of-memory kill.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <type_traits>
+
+#include "scene_keys.hpp"
+#include "scene_toml.hpp"
+
+namespace lahaut {
+
+namespace {
+
+using scene_keys::format_double;
+
+// Rough per-item costs of a built scene, both backends and the snapshot together. They need
+// not be exact: the check is there to catch counts that are wrong by orders of magnitude.
+constexpr double kBytesPerBalloon = 1024.0;         // solver bodies, collider, factory init, view
+constexpr double kBytesPerStringParticle = 64.0;    // position + velocity (48) + snapshot point
+constexpr double kBytesPerCurtainParticle = 256.0;  // state, ~6 springs, snapshot point
+constexpr double kMemoryCap = 16.0 * 1024 * 1024 * 1024;
+
+std::string vec_text(const Vec3& v) {
+  std::string out = "[";
+  out += format_double(v.x);
+  out += ", ";
+  out += format_double(v.y);
+  out += ", ";
+  out += format_double(v.z);
+  return out += "]";
+}
+
+std::string bytes_text(double b) {
+  static const char* const kUnits[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+  int u = 0;
+  while (b >= 1024.0 && u < 6) {
+    b /= 1024.0;
+    ++u;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, b < 10.0 ? "%.1f %s" : "%.0f %s", b, kUnits[u]);
+  return buf;
+}
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw SceneError(where + ": " + what);
+}
+
+void check_number(const std::string& where, const std::string& name, double v,
+                  const scene_keys::Range& r) {
+  if (!std::isfinite(v)) fail(where, "'" + name + "' must be finite, got " + format_double(v));
+  if (!r.contains(v))
+    fail(where, "'" + name + "' must be " + r.describe() + ", got " + format_double(v));
+}
+
+void check_key(const scene_keys::Key& key, const SceneSpec& spec, const std::string& where) {
+  const std::string name = key.full_name();
+  key.visit(spec, [&](const auto& value) {
+    using T = std::decay_t<decltype(value)>;
+    if constexpr (std::is_same_v<T, double> || std::is_same_v<T, int>) {
+      check_number(where, name, static_cast<double>(value), key.range);
+    } else if constexpr (std::is_same_v<T, Vec3>) {
+      for (int i = 0; i < 3; ++i)
+        check_number(where, name + "[" + std::to_string(i) + "]", value[i], key.range);
+    } else if constexpr (std::is_same_v<T, std::vector<Vec3>>) {
+      if (key.palette && value.empty())
+        fail(where, "'" + name + "' must hold at least one colour, got []");
+      for (size_t i = 0; i < value.size(); ++i) {
+        const Vec3& c = value[i];
+        const std::string item = name + "[" + std::to_string(i) + "]";
+        for (int j = 0; j < 3; ++j) {
+          if (!std::isfinite(c[j]))
+            fail(where, "'" + item + "' must be finite, got " + vec_text(c));
+          if (!key.range.contains(c[j]))
+            fail(where, "'" + item + "' components must be " + key.range.describe() + ", got " +
+                            vec_text(c));
+        }
+      }
+    }
+  });
+}
+
+}  // namespace
+
+double scene_memory_limit_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page <= 0) return kMemoryCap;
+  return std::min(kMemoryCap, static_cast<double>(pages) * static_cast<double>(page));
+}
+
+double estimate_scene_bytes(const SceneSpec& s) {
+  // In doubles: the counts being checked may be absurd, and count + 64 must not overflow.
+  const double balloons = s.balloons.capacity > 0 ? s.balloons.capacity : s.balloons.count + 64.0;
+  const double per_balloon =
+      kBytesPerBalloon + std::max(0, s.strings.particles) * kBytesPerStringParticle;
+  const double curtain_particles = std::max(0, s.curtains.count) *
+                                   std::max(0.0, double(s.curtains.rows)) *
+                                   std::max(0.0, double(s.curtains.cols));
+  return std::max(0.0, balloons) * per_balloon + curtain_particles * kBytesPerCurtainParticle;
+}
+
+void validate_scene(const SceneSpec& spec, const std::string& where) {
+  scene_keys::validate(spec, [&](std::string_view) { return where; });
+}
+
+void scene_keys::validate(const SceneSpec& s,
+                          const std::function<std::string(std::string_view)>& where_of) {
+  for (const auto& key : table()) check_key(key, s, where_of(key.full_name()));
+  // A check between two keys is reported where a file set either of them ("" is never set).
+  const auto where_either = [&](std::string_view a, std::string_view b) {
+    std::string w = where_of(a);
+    return w != where_of("") ? w : where_of(b);
+  };
+
+  const auto& b = s.balloons;
+  if (b.scale_max < b.scale_min)
+    fail(where_either("balloons.scale_max", "balloons.scale_min"),
+         "'balloons.scale_max' must be >= balloons.scale_min (" + format_double(b.scale_min) +
+             "), got " + format_double(b.scale_max));
+  if (b.capacity != 0 && b.capacity < b.count)
+    fail(where_either("balloons.capacity", "balloons.count"),
+         "'balloons.capacity' must be 0 (count + 64) or >= balloons.count (" +
+             std::to_string(b.count) + "), got " + std::to_string(b.capacity));
+  const auto& c = s.curtains;
+  if (c.count > 0) {
+    if (c.rows < 2)
+      fail(where_either("curtains.rows", "curtains.count"),
+           "'curtains.rows' must be >= 2 when curtains.count > 0, got " + std::to_string(c.rows));
+    if (c.cols < 2)
+      fail(where_either("curtains.cols", "curtains.count"),
+           "'curtains.cols' must be >= 2 when curtains.count > 0, got " + std::to_string(c.cols));
+    if (c.rods.size() < static_cast<size_t>(c.count))
+      fail(where_either("curtains.rods", "curtains.count"),
+           "'curtains.rods' must give a rod for each of the " + std::to_string(c.count) +
+               " curtains (curtains.count), got " + std::to_string(c.rods.size()));
+  }
+
+  const double need = estimate_scene_bytes(s), limit = scene_memory_limit_bytes();
+  if (need > limit) {
+    const double balloon_part =
+        need - std::max(0, c.count) * double(c.rows) * double(c.cols) * kBytesPerCurtainParticle;
+    std::string key;
+    long long value;
+    if (balloon_part >= need / 2) {
+      const bool by_capacity = b.capacity > b.count;
+      key = by_capacity ? "balloons.capacity" : "balloons.count";
+      value = by_capacity ? b.capacity : b.count;
+      if (s.strings.particles > value) key = "strings.particles", value = s.strings.particles;
+    } else {
+      key = "curtains.count", value = c.count;
+      if (c.rows > value) key = "curtains.rows", value = c.rows;
+      if (c.cols > value) key = "curtains.cols", value = c.cols;
+    }
+    const bool capped = limit >= kMemoryCap;
+    fail(where_of(key), key + " = " + std::to_string(value) + " needs about " + bytes_text(need) +
+                            ", more than the " + bytes_text(limit) +
+                            (capped ? " a scene may use" : " this machine has"));
+  }
+}
+
+}  // namespace lahaut

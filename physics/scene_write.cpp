@@ -1,0 +1,114 @@
+// scene_to_toml: a SceneSpec as a complete TOML scene file, every key of the table given, with
+// numbers written so that they read back to the very same doubles.
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <type_traits>
+
+#include "scene_keys.hpp"
+#include "scene_toml.hpp"
+
+namespace lahaut {
+
+namespace {
+
+std::string float_text(double v) {
+  std::string t = scene_keys::format_double(v);
+  // TOML tells floats from integers by a '.' or an exponent; nan and inf are floats already.
+  if (t.find_first_of(".eEni") == std::string::npos) t += ".0";
+  return t;
+}
+
+std::string vec_text(const Vec3& v) {
+  std::string out = "[";
+  out += float_text(v.x);
+  out += ", ";
+  out += float_text(v.y);
+  out += ", ";
+  out += float_text(v.z);
+  return out += "]";
+}
+
+std::string string_text(const std::string& s) {
+  std::string out = "\"";
+  for (unsigned char c : s) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        if (c < 0x20 || c == 0x7f) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04X", c);
+          out += buf;
+        } else {
+          out += static_cast<char>(c);
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string value_text(const scene_keys::Key& key, const SceneSpec& spec) {
+  return key.visit(spec, [](const auto& v) -> std::string {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, double>) {
+      return float_text(v);
+    } else if constexpr (std::is_same_v<T, int>) {
+      return std::to_string(v);
+    } else if constexpr (std::is_same_v<T, uint64_t>) {
+      // TOML integers are signed 64-bit; larger seeds are written as a decimal string.
+      if (v > static_cast<uint64_t>(std::numeric_limits<int64_t>::max()))
+        return string_text(std::to_string(v));
+      return std::to_string(v);
+    } else if constexpr (std::is_same_v<T, bool>) {
+      return v ? "true" : "false";
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      return string_text(v);
+    } else if constexpr (std::is_same_v<T, Vec3>) {
+      return vec_text(v);
+    } else {
+      std::string out = "[";
+      for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + vec_text(v[i]);
+      return out + "]";
+    }
+  });
+}
+
+}  // namespace
+
+std::string scene_to_toml(const SceneSpec& spec) {
+  std::ostringstream out;
+  out << "# Lahaut scene, every key given (written by scene_to_toml; the format: "
+         "docs/scenes.md).\n";
+  std::string_view current;
+  for (const auto& key : scene_keys::table()) {
+    if (key.table != current) {
+      current = key.table;
+      out << "\n[" << current << "]\n";
+    }
+    out << key.name << " = " << value_text(key, spec) << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace lahaut

@@ -1,0 +1,43 @@
+// FrameStats: what one frame cost, counted where the GL draw calls are issued (every glDraw*
+// in the renderer goes through the wrappers below), so tests can check that instancing holds.
+#pragma once
+
+#include <epoxy/gl.h>
+
+namespace lahaut::render {
+
+struct FrameStats {
+  int draw_calls = 0;         // all glDraw* calls of the frame, shadow pass included
+  int shadow_draw_calls = 0;  // of which in the shadow pass
+  int balloons_drawn = 0;     // balloon instances (finite ones)
+  int balloons_skipped = 0;   // non-finite instances left out
+  int string_segments = 0;
+  int curtain_triangles = 0;
+  long triangles = 0;         // submitted triangles, instances included, all passes
+  double cpu_ms = 0.0;        // CPU time of draw() (GL may still be working)
+};
+
+namespace gl {
+
+inline void draw_elements(FrameStats& s, GLenum mode, GLsizei count, GLuint first_index) {
+  glDrawElements(mode, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(static_cast<size_t>(first_index) * 4));
+  ++s.draw_calls;
+  if (mode == GL_TRIANGLES) s.triangles += count / 3;
+}
+
+inline void draw_elements_instanced(FrameStats& s, GLenum mode, GLsizei count, GLuint first_index, GLsizei instances) {
+  glDrawElementsInstanced(mode, count, GL_UNSIGNED_INT,
+                          reinterpret_cast<const void*>(static_cast<size_t>(first_index) * 4), instances);
+  ++s.draw_calls;
+  if (mode == GL_TRIANGLES) s.triangles += static_cast<long>(count / 3) * instances;
+}
+
+inline void draw_arrays(FrameStats& s, GLenum mode, GLint first, GLsizei count) {
+  glDrawArrays(mode, first, count);
+  ++s.draw_calls;
+  if (mode == GL_TRIANGLES) s.triangles += count / 3;
+}
+
+}  // namespace gl
+
+}  // namespace lahaut::render

@@ -1,0 +1,151 @@
+// load_mesh: assimp import, node transforms baked in, triangles grouped by material so a house
+// of many objects costs one draw call per material.
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <assimp/Importer.hpp>
+#include <glm/common.hpp>
+#include <cctype>
+#include <map>
+
+#include "render/assets.hpp"
+#include "render/mesh_data.hpp"
+#include "render/render_error.hpp"
+
+namespace lahaut::render {
+
+namespace fs = std::filesystem;
+
+void MeshData::compute_bounds() {
+  if (vertices.empty()) {
+    bounds_min = bounds_max = glm::vec3(0.0f);
+    return;
+  }
+  bounds_min = bounds_max = vertices.front().position;
+  for (const Vertex& v : vertices) {
+    bounds_min = glm::min(bounds_min, v.position);
+    bounds_max = glm::max(bounds_max, v.position);
+  }
+}
+
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+// A texture named by a material: next to the mesh, else in assets/textures by file name.
+fs::path resolve_texture(const fs::path& mesh_file, const std::string& name) {
+  if (name.empty()) return {};
+  fs::path p(name);
+  if (p.is_absolute() && fs::exists(p)) return p;
+  const fs::path near = mesh_file.parent_path() / p;
+  if (fs::exists(near)) return near;
+  const fs::path shared = asset_dir() / "textures" / p.filename();
+  if (fs::exists(shared)) return shared;
+  warn("texture " + name + " named by " + mesh_file.string() + " not found; using the material colour");
+  return {};
+}
+
+Material read_material(const aiMaterial* m, const fs::path& file) {
+  Material out;
+  aiString name;
+  if (m->Get(AI_MATKEY_NAME, name) == AI_SUCCESS) out.name = name.C_Str();
+  aiColor3D c;
+  if (m->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS) out.color = {c.r, c.g, c.b};
+  if (m->Get(AI_MATKEY_COLOR_SPECULAR, c) == AI_SUCCESS) out.specular = std::max({c.r, c.g, c.b});
+  float f = 0.0f;
+  if (m->Get(AI_MATKEY_SHININESS, f) == AI_SUCCESS && f > 0.0f) out.shininess = f;
+  if (m->Get(AI_MATKEY_OPACITY, f) == AI_SUCCESS) out.opacity = std::clamp(f, 0.0f, 1.0f);
+  aiString tex;
+  if (m->GetTexture(aiTextureType_DIFFUSE, 0, &tex) == AI_SUCCESS) out.texture = resolve_texture(file, tex.C_Str());
+  out.glass = lower(out.name).find("glass") != std::string::npos || out.opacity < 0.99f;
+  if (out.glass && out.opacity >= 0.99f) out.opacity = 0.25f;
+  return out;
+}
+
+struct Group {
+  std::vector<Vertex> vertices;
+  std::vector<uint32_t> indices;
+};
+
+void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, std::map<unsigned, Group>& groups,
+             const std::vector<bool>& glass_meshes) {
+  const aiMatrix4x4 transform = parent * node->mTransformation;
+  aiMatrix3x3 normal_matrix(transform);
+  normal_matrix.Inverse().Transpose();
+  for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+    const aiMesh* mesh = scene->mMeshes[node->mMeshes[i]];
+    if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+    // An object called "glass" is glass whatever its material: keep it in a group of its own.
+    const unsigned key = mesh->mMaterialIndex + (glass_meshes[node->mMeshes[i]] ? 1000000u : 0u);
+    Group& g = groups[key];
+    const auto base = static_cast<uint32_t>(g.vertices.size());
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      Vertex out;
+      const aiVector3D p = transform * mesh->mVertices[v];
+      out.position = {p.x, p.y, p.z};
+      if (mesh->HasNormals()) {
+        aiVector3D n = normal_matrix * mesh->mNormals[v];
+        n.Normalize();
+        out.normal = {n.x, n.y, n.z};
+      }
+      if (mesh->HasTextureCoords(0)) out.uv = {mesh->mTextureCoords[0][v].x, mesh->mTextureCoords[0][v].y};
+      g.vertices.push_back(out);
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      for (int k = 0; k < 3; ++k) g.indices.push_back(base + face.mIndices[k]);
+    }
+  }
+  for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], transform, groups, glass_meshes);
+}
+
+}  // namespace
+
+MeshData load_mesh(const fs::path& file, const MeshLoadOptions& options) {
+  const std::string what = "cannot load mesh " + file.string() + ": ";
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw RenderError(what + "file not found");
+  Assimp::Importer importer;
+  unsigned flags = aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_SortByPType;
+  if (options.join_vertices) flags |= aiProcess_JoinIdenticalVertices;
+  const aiScene* scene = importer.ReadFile(file.string(), flags);
+  if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || scene->mRootNode == nullptr) {
+    std::string reason = importer.GetErrorString();
+    if (const auto nl = reason.find('\n'); nl != std::string::npos) reason.resize(nl);
+    throw RenderError(what + (reason.empty() ? "unreadable" : reason));
+  }
+  std::vector<bool> glass_meshes(scene->mNumMeshes, false);
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i)
+    glass_meshes[i] = lower(scene->mMeshes[i]->mName.C_Str()).find("glass") != std::string::npos;
+  std::map<unsigned, Group> groups;
+  collect(scene, scene->mRootNode, aiMatrix4x4(), groups, glass_meshes);
+
+  MeshData out;
+  out.source = file.string();
+  for (auto& [key, g] : groups) {
+    if (g.indices.empty()) continue;
+    MeshPart part;
+    const unsigned material_index = key % 1000000u;
+    if (material_index < scene->mNumMaterials) part.material = read_material(scene->mMaterials[material_index], file);
+    if (key >= 1000000u && !part.material.glass) {
+      part.material.glass = true;
+      part.material.opacity = std::min(part.material.opacity, 0.25f);
+    }
+    part.first_index = static_cast<uint32_t>(out.indices.size());
+    part.index_count = static_cast<uint32_t>(g.indices.size());
+    const auto base = static_cast<uint32_t>(out.vertices.size());
+    out.vertices.insert(out.vertices.end(), g.vertices.begin(), g.vertices.end());
+    for (uint32_t i : g.indices) out.indices.push_back(base + i);
+    out.parts.push_back(std::move(part));
+  }
+  if (out.indices.empty()) throw RenderError(what + "no triangles in the file");
+  out.compute_bounds();
+  return out;
+}
+
+}  // namespace lahaut::render

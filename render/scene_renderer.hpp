@@ -1,0 +1,75 @@
+// SceneRenderer: draws a WorldSnapshot with a Camera into the bound framebuffer: the sun's
+// shadow pass (house + balloon instances), then ground, house, exhaust pipes, balloons (one
+// instanced draw), curtains, strings (one GL_LINES batch), sky, and the blended window glass.
+// It owns GL resources only; the snapshot is read each frame and never kept.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "physics/scene_spec.hpp"
+#include "physics/snapshot.hpp"
+#include "render/camera.hpp"
+#include "render/frame_stats.hpp"
+#include "render/lighting.hpp"
+
+namespace lahaut::render {
+
+// What a scene has that the snapshot does not carry: where the ground is.
+struct Stage {
+  float ground_height = 0.0f;
+  float ground_size = 80.0f;
+};
+Stage stage_from_spec(const SceneSpec& spec);
+
+struct RendererOptions {
+  // Empty: assets/meshes/house.obj, in house-frame units (a procedural house if the file is
+  // missing). Set: a user mesh, which must load, scaled to the snapshot's house_size footprint.
+  std::filesystem::path house_mesh;
+  std::filesystem::path balloon_mesh;  // empty: assets/meshes/balloon.obj (user meshes scaled to radius 1)
+  int shadow_map_size = 2048;
+  bool shadows = true;
+};
+
+// A viewport of the bound framebuffer, in pixels.
+struct Viewport {
+  int x = 0, y = 0, width = 1280, height = 720;
+};
+
+inline constexpr int kPipeRings = 32;
+using PipeProfile = std::array<float, kPipeRings>;  // radius scale per ring, from the house outwards
+
+class SceneRenderer {
+ public:
+  // Needs a current GL 3.3 context. Loads shaders, meshes and textures; a file that exists
+  // but cannot be read throws RenderError; a missing generated asset gets a warning and a
+  // procedural stand-in.
+  explicit SceneRenderer(const RendererOptions& options = {});
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  void set_stage(const Stage& stage);
+  Lighting& lighting() { return lighting_; }
+  const Lighting& lighting() const { return lighting_; }
+  // Exhaust pipes: 0 left (-x), 1 right (+x). Defaults to all ones.
+  void set_pipe_profile(int pipe, const PipeProfile& radius_scale);
+
+  // Draws into the framebuffer bound now (0 for a window, OffscreenTarget::fbo() offscreen),
+  // clearing the viewport; leaves that framebuffer bound. Fills stats().
+  void draw(const WorldSnapshot& snapshot, const Camera& camera, const Viewport& viewport);
+  const FrameStats& stats() const { return stats_; }
+
+  const std::string& house_source() const;    // file or "procedural ..."
+  const std::string& balloon_source() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  Lighting lighting_;
+  FrameStats stats_;
+};
+
+}  // namespace lahaut::render

@@ -1,0 +1,212 @@
+// Loading scenes: registered names, the shipped asset files, extends chains, overrides, the
+// TOML round trip and scene_equal.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "scene_keys.hpp"
+#include "scene_test_support.hpp"
+#include "scenes/scene_registry.hpp"
+#include "scenes/scenes.hpp"
+
+namespace lahaut {
+namespace {
+
+using test::load_text;
+using test::scene_asset;
+using test::scene_fixture;
+
+::testing::AssertionResult same_scene(const SceneSpec& a, const SceneSpec& b) {
+  std::string diff;
+  if (scene_equal(a, b, &diff)) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "scenes differ at '" << diff << "'";
+}
+
+TEST(SceneRegistry, EveryNamedSceneValidates) {
+  ASSERT_FALSE(scene_registry().empty());
+  for (const auto& e : scene_registry()) {
+    SCOPED_TRACE(e.name);
+    const SceneSpec s = e.build();
+    EXPECT_EQ(s.name, e.name);
+    EXPECT_NO_THROW(validate_scene(s, "scene " + e.name));
+  }
+}
+
+TEST(SceneRegistry, ResolveByNameGivesTheBuilder) {
+  for (const auto& e : scene_registry()) {
+    SCOPED_TRACE(e.name);
+    EXPECT_TRUE(same_scene(resolve_scene(e.name), e.build()));
+  }
+}
+
+TEST(SceneRoundTrip, EveryNamedSceneSurvivesTomlAndBack) {
+  for (const auto& e : scene_registry()) {
+    SCOPED_TRACE(e.name);
+    const SceneSpec s = e.build();
+    const std::string text = scene_to_toml(s);
+    SceneSpec back;
+    ASSERT_NO_THROW(back = load_scene_string(text, e.name + ".toml", {})) << text;
+    EXPECT_TRUE(same_scene(back, s)) << text;
+    EXPECT_EQ(scene_to_toml(back), text);  // and the writer is deterministic
+  }
+}
+
+TEST(SceneRoundTrip, AwkwardValuesSurviveExactly) {
+  SceneSpec s;
+  s.name = "quotes \" and \\ backslash\ttab";
+  s.description = "two\nlines, a control \x01 char and UTF-8: Là-Haut ✓";
+  s.seed = 18446744073709551615ull;  // above TOML's int64: written as a string
+  s.dt = 0.1 + 0.2;                  // not 0.3
+  s.gravity = {1e-300, -9.80665, 123456789.125};
+  s.house.size = {1.0 / 3.0, 2.0 / 3.0, 1e22};
+  s.house.fixed = true;
+  s.balloons.palette = {{0.0, 1.0, 1.0 / 255.0}};
+  s.curtains.count = 3;
+  s.curtains.rods = {{0, 0, 0}, {1, 2, 3}, {-0.5, 1e-9, 7}};
+  s.balloons.capacity = 1000;
+  ASSERT_NO_THROW(validate_scene(s, "awkward"));
+  const std::string text = scene_to_toml(s);
+  SceneSpec back;
+  ASSERT_NO_THROW(back = load_scene_string(text, "awkward.toml", {})) << text;
+  EXPECT_TRUE(same_scene(back, s)) << text;
+}
+
+TEST(SceneRoundTrip, WriterGivesEveryKey) {
+  const std::string text = scene_to_toml(SceneSpec{});
+  for (const auto& k : scene_keys::table())
+    EXPECT_NE(text.find("\n" + std::string(k.name) + " = "), std::string::npos) << k.full_name();
+  for (auto t : scene_keys::table_names())
+    EXPECT_NE(text.find("\n[" + std::string(t) + "]\n"), std::string::npos) << t;
+}
+
+TEST(SceneAssets, EachShippedFileIsItsRegisteredScene) {
+  for (const char* name : {"seed", "balloon", "curtain"}) {
+    SCOPED_TRACE(name);
+    const SceneEntry* e = find_scene(name);
+    ASSERT_NE(e, nullptr);
+    const auto file = scene_asset(std::string(name) + ".toml");
+    EXPECT_TRUE(same_scene(load_scene_file(file), e->build()));
+    EXPECT_TRUE(same_scene(resolve_scene(file.string()), e->build()));
+  }
+}
+
+TEST(SceneAssets, SeedFileStatesEveryKey) {
+  std::ifstream in(scene_asset("seed.toml"));
+  ASSERT_TRUE(in);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const auto& k : scene_keys::table())
+    EXPECT_NE(text.find("\n" + std::string(k.name) + " = "), std::string::npos) << k.full_name();
+}
+
+TEST(SceneDefaults, EmptyFileIsTheSeedNumbers) {
+  const SceneSpec s = load_text("");
+  SceneSpec seed = seed_scene();
+  seed.name = SceneSpec{}.name;
+  seed.description = SceneSpec{}.description;
+  EXPECT_TRUE(same_scene(s, seed));
+  EXPECT_EQ(s.name, "custom");
+}
+
+TEST(SceneExtends, ByNameThenOverridesNestedKeys) {
+  const SceneSpec s = load_scene_file(scene_fixture("extends_name.toml"));
+  SceneSpec want = balloon_scene();
+  want.name = "three_balloons";
+  want.balloons.count = 3;
+  want.house.chimney = {0.0, 3.0, 0.0};
+  EXPECT_TRUE(same_scene(s, want));
+}
+
+TEST(SceneExtends, OverridingOneKeyOfATableKeepsTheOthers) {
+  const SceneSpec s =
+      load_text("extends = \"seed\"\n[house]\nmass = 12\n[strings]\nparticles = 4\n");
+  SceneSpec want = seed_scene();
+  want.house.mass = 12.0;  // an integer where a float is due reads as that float
+  want.strings.particles = 4;
+  EXPECT_TRUE(same_scene(s, want));
+}
+
+TEST(SceneExtends, DottedKeysAndInlineTablesWorkToo) {
+  const SceneSpec s =
+      load_text("extends = \"seed\"\nhouse.mass = 11.5\nair = { wind = [1, 0, 0] }\n");
+  SceneSpec want = seed_scene();
+  want.house.mass = 11.5;
+  want.air.wind = {1.0, 0.0, 0.0};
+  EXPECT_TRUE(same_scene(s, want));
+}
+
+TEST(SceneExtends, ChainedRelativeFilesResolveFromEachFilesDirectory) {
+  // chain_top -> sub/chain_mid -> ../chain_base -> ../../../assets/scenes/curtain.toml -> seed.toml
+  const SceneSpec s = resolve_scene(scene_fixture("chain_top.toml").string());
+  SceneSpec want = curtain_scene();
+  want.name = "chain_top";
+  want.curtains.rows = 10;  // chain_top overrides chain_base's 8
+  want.curtains.cols = 6;
+  want.air.wind = {0.0, 0.0, 3.0};
+  EXPECT_TRUE(same_scene(s, want));
+}
+
+TEST(SceneExtends, RelativeToTheBaseDirOfAString) {
+  const SceneSpec s =
+      load_scene_string("extends = \"balloon.toml\"\n[balloons]\ncount = 2\n", "inline.toml",
+                        std::filesystem::path(LAHAUT_ASSET_DIR) / "scenes");
+  SceneSpec want = balloon_scene();
+  want.balloons.count = 2;
+  EXPECT_TRUE(same_scene(s, want));
+}
+
+TEST(SceneExtends, OnlyTheMergedSceneIsValidated) {
+  // fixing_base alone has capacity 4 < count 10; its child sets capacity back to 0.
+  const SceneSpec s = load_scene_file(scene_fixture("fixing_child.toml"));
+  EXPECT_EQ(s.balloons.count, 10);
+  EXPECT_EQ(s.balloons.capacity, 0);
+}
+
+TEST(SceneValues, HexAndArrayColoursMix) {
+  const SceneSpec s = load_scene_file(scene_fixture("hex_palette.toml"));
+  ASSERT_EQ(s.balloons.palette.size(), 3u);
+  EXPECT_EQ(s.balloons.palette[0], Vec3(1.0, 0.0, 0.0));
+  EXPECT_EQ(s.balloons.palette[1], Vec3(0.0, 0.5, 1.0));
+  EXPECT_EQ(s.balloons.palette[2], Vec3(0.0, 1.0, 128.0 / 255.0));
+}
+
+TEST(SceneValues, ArraysReplaceTheirBase) {
+  const SceneSpec s = load_text("extends = \"seed\"\n[curtains]\ncount = 1\nrods = [[0, 1, 2]]\n");
+  ASSERT_EQ(s.curtains.rods.size(), 1u);
+  EXPECT_EQ(s.curtains.rods[0], Vec3(0.0, 1.0, 2.0));
+}
+
+TEST(SceneValues, LargeSeedAsIntegerOrString) {
+  EXPECT_EQ(load_text("seed = 9223372036854775807").seed, 9223372036854775807ull);
+  EXPECT_EQ(load_text("seed = \"18446744073709551615\"").seed, 18446744073709551615ull);
+}
+
+TEST(SceneEqual, NamesTheFirstDifferingKey) {
+  SceneSpec a = seed_scene(), b = seed_scene();
+  std::string diff;
+  EXPECT_TRUE(scene_equal(a, b, &diff));
+  b.strings.sleep_age = 2.5;
+  EXPECT_FALSE(scene_equal(a, b, &diff));
+  EXPECT_EQ(diff, "strings.sleep_age");
+  b = a;
+  b.balloons.palette.back().z = 0.73;
+  EXPECT_FALSE(scene_equal(a, b, &diff));
+  EXPECT_EQ(diff, "balloons.palette");
+  a.dt = b.dt = std::nan("");
+  b.balloons.palette = a.balloons.palette;
+  EXPECT_TRUE(scene_equal(a, b));  // NaN equals NaN: a spec always equals itself
+}
+
+TEST(SceneMemory, NamedScenesAreFarBelowTheLimit) {
+  for (const auto& e : scene_registry())
+    EXPECT_LT(estimate_scene_bytes(e.build()), scene_memory_limit_bytes() / 4) << e.name;
+  EXPECT_GT(scene_memory_limit_bytes(), 0.0);
+  EXPECT_LE(scene_memory_limit_bytes(), 16.0 * 1024 * 1024 * 1024);
+  SceneSpec big = seed_scene();
+  big.balloons.count = 20622;  // the film's lift-off canopy
+  EXPECT_GT(estimate_scene_bytes(big), 20622.0 * 10 * 48);
+  EXPECT_NO_THROW(validate_scene(big, "scene liftoff"));
+}
+
+}  // namespace
+}  // namespace lahaut
