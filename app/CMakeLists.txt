@@ -14,10 +14,28 @@ add_executable(lahaut main.cpp ${COMMAND_SOURCES})
 target_link_libraries(lahaut PRIVATE lahaut_sim CLI11::CLI11 Threads::Threads)
 
 if(LAHAUT_GUI)
+  # Dear ImGui comes from Debian's libimgui-dev (imgui.pc + libimgui.a); its GLFW and OpenGL 3
+  # backends are compiled here from the package's examples, the GL backend on libepoxy (the
+  # renderer's loader) instead of its own gl3w: IMGUI_IMPL_OPENGL_LOADER_CUSTOM with
+  # <epoxy/gl.h> included ahead of the backend's source.
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+  pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+  find_package(glfw3 REQUIRED)
+  set(IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends CACHE PATH
+      "where libimgui-dev ships imgui_impl_glfw.cpp and imgui_impl_opengl3.cpp")
+  add_library(lahaut_imgui_backends STATIC ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp
+                                           ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
+  target_include_directories(lahaut_imgui_backends SYSTEM PUBLIC /usr/include/imgui /usr/include/imgui/backends)
+  target_compile_definitions(lahaut_imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+  target_compile_options(lahaut_imgui_backends PRIVATE -include epoxy/gl.h -w)
+  target_link_libraries(lahaut_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::EPOXY glfw)
+
   file(GLOB SANDBOX_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/*.cpp)
   if(SANDBOX_SOURCES)
     target_sources(lahaut PRIVATE ${SANDBOX_SOURCES})
   endif()
+  target_link_libraries(lahaut PRIVATE lahaut_imgui_backends PkgConfig::STB)
   file(GLOB GUI_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/gui/*.cpp)
   target_sources(lahaut PRIVATE ${GUI_COMMAND_SOURCES})
   target_link_libraries(lahaut PRIVATE lahaut_render)

@@ -3,6 +3,8 @@
 #include <epoxy/gl.h>
 
 #include <chrono>
+#include <cstdlib>
+#include <cstring>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <optional>
@@ -149,6 +151,11 @@ void SceneRenderer::set_pipe_profile(int pipe, const PipeProfile& radius_scale) 
 const std::string& SceneRenderer::house_source() const { return impl_->house_source; }
 const std::string& SceneRenderer::balloon_source() const { return impl_->balloon_source; }
 
+static bool skip(const char* what) {
+  const char* e = std::getenv("LAHAUT_DEBUG_SKIP");
+  return e != nullptr && std::strstr(e, what) != nullptr;
+}
+
 void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, const Viewport& vp) {
   const auto t0 = std::chrono::steady_clock::now();
   Impl& r = *impl_;
@@ -179,7 +186,7 @@ void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, co
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
-  if (r.options.shadows) {
+  if (r.options.shadows && !skip("shadow")) {
     r.shadow_map->begin();
     glDisable(GL_CULL_FACE);
     r.shadow.use();
@@ -252,7 +259,7 @@ void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, co
   r.lit.set("u_two_sided", 0);
   material(r.lit, r.ground->parts()[0].material, &r.ground_texture, 3);
   r.ground->bind();
-  r.ground->draw_all(stats_);
+  if (!skip("ground")) r.ground->draw_all(stats_);
 
   // House, opaque parts (drawn two-sided: generated and user meshes may be open).
   glDisable(GL_CULL_FACE);
@@ -260,7 +267,7 @@ void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, co
   r.house->bind();
   for (size_t i = 0; i < r.house->parts().size(); ++i) {
     const MeshPart& part = r.house->parts()[i];
-    if (part.material.glass) continue;
+    if (part.material.glass || skip("house")) continue;
     material(r.lit, part.material, r.house->texture(i), 0);
     r.house->draw_part(stats_, i);
   }
@@ -303,7 +310,7 @@ void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, co
   // Sky where nothing was drawn.
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
-  r.sky->draw(stats_, view, proj, sun);
+  if (!skip("sky")) r.sky->draw(stats_, view, proj, sun);
 
   // Window glass, blended over what is behind it (curtains).
   glDepthFunc(GL_LESS);

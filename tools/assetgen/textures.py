@@ -40,7 +40,7 @@ def walls(path):
     base = (0.64, 0.73, 0.75)   # faded blue-grey paint
     fade = noise.fbm(N, N, 4, 4, 4, seed=11)            # chalky blotches
     grain = noise.fbm(N, N, 3, 96, 3, seed=12, gain=0.6)  # streaks along the boards
-    fine = noise.grid(N, N, 128, 256, seed=13)
+    fine = noise.grid(N, N, 256, 512, seed=13)
     tints = [rng.uniform(-0.025, 0.025) for _ in range(boards)]
     joints = []
     for b in range(boards):
@@ -58,15 +58,16 @@ def walls(path):
         row_j = joints[b]
         for x in range(N):
             k = y * N + x
-            v = prof * (1.0 + tints[b] + 0.07 * (fade[k] - 0.5) + 0.06 * (grain[k] - 0.5)
-                        + 0.025 * (fine[k] - 0.5))
+            figure = math.sin(14.0 * grain[k] + 5.0 * fade[k])
+            v = prof * (1.0 + tints[b] + 0.09 * (fade[k] - 0.5) + 0.025 * (grain[k] - 0.5)
+                        + 0.022 * figure + 0.03 * (fine[k] - 0.5))
             for jx in row_j:
                 d = (x - jx) % N
                 if d < 2 and t > 0.08:
                     v *= 0.72
                 elif d == 2 and t > 0.08:
                     v *= 1.06
-            chalk = 0.05 * max(0.0, fade[k] - 0.55)
+            chalk = 0.16 * max(0.0, fade[k] - 0.52)
             px.append((base[0] * v + chalk, base[1] * v + chalk, base[2] * v + chalk))
     png.write_png(path, N, N, _to_bytes(px))
 

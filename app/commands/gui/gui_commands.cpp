@@ -4,6 +4,9 @@
 
 namespace lahaut::cli {
 
-void add_gui_commands(CLI::App& app, int& exit_code) { add_render_command(app, exit_code); }
+void add_gui_commands(CLI::App& app, int& exit_code) {
+  add_render_command(app, exit_code);
+  add_run_command(app, exit_code);
+}
 
 }  // namespace lahaut::cli

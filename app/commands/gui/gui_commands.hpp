@@ -7,5 +7,6 @@
 namespace lahaut::cli {
 
 void add_render_command(CLI::App& app, int& exit_code);  // render_command.cpp
+void add_run_command(CLI::App& app, int& exit_code);     // run_command.cpp: the sandbox
 
 }  // namespace lahaut::cli

@@ -1,0 +1,110 @@
+// `lahaut bench`: headless timing of one scene on one or both backends: median and p95 ms per
+// step after a warm-up, steps per second, resident memory, accuracy and the state hash.
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include "commands/commands.hpp"
+#include "commands/scene_options.hpp"
+#include "physics/scene_error.hpp"
+#include "sim/process_memory.hpp"
+#include "sim/run_summary.hpp"
+
+namespace lahaut::cli {
+
+namespace {
+
+struct BenchOptions {
+  SceneOptions scene;
+  std::string which = "custom";
+  int steps = 600;
+  int warmup = 60;
+  bool json = false;
+  std::string csv;
+};
+
+nlohmann::json bench_one(const SceneSpec& spec, const std::string& backend, const BenchOptions& o,
+                         std::ofstream* csv) {
+  const uint64_t rss_before = resident_bytes();
+  Simulation sim(spec, backend);
+  for (int i = 0; i < o.warmup && !sim.diverged(); ++i) sim.step();
+  RunSummary summary;
+  std::vector<double> ms;
+  ms.reserve(o.steps);
+  for (int i = 0; i < o.steps && !sim.diverged(); ++i) {
+    sim.step();
+    const StepStats s = sim.stats();
+    summary.observe(s);
+    ms.push_back(s.step_ms);
+    if (csv) *csv << backend << ',' << i << ',' << s.step_ms << ',' << s.max_string_stretch << ',' << s.max_penetration_ratio << '\n';
+  }
+  nlohmann::json j = summary.to_json(sim);
+  const double med = median(ms);
+  j["measured_steps"] = ms.size();
+  j["warmup"] = o.warmup;
+  j["median_ms"] = med;
+  j["p95_ms"] = percentile(ms, 0.95);
+  j["steps_per_second"] = med > 0.0 ? 1000.0 / med : 0.0;
+  j["resident_mb"] = resident_bytes() / 1048576.0;
+  j["world_mb"] = (resident_bytes() > rss_before ? resident_bytes() - rss_before : 0) / 1048576.0;
+  j["peak_resident_mb"] = peak_resident_bytes() / 1048576.0;
+  j["balloons"] = spec.balloons.count;
+  return j;
+}
+
+void print_row(const nlohmann::json& j) {
+  std::cout << std::fixed << std::setprecision(3) << std::setw(7) << j["backend"].get<std::string>() << "  median "
+            << j["median_ms"].get<double>() << " ms  p95 " << j["p95_ms"].get<double>() << " ms  "
+            << std::setprecision(1) << j["steps_per_second"].get<double>() << " steps/s  rss "
+            << j["resident_mb"].get<double>() << " MB  stretch " << std::setprecision(3)
+            << 100.0 * j["max_string_stretch"].get<double>() << " %  penetration "
+            << 100.0 * j["max_penetration_ratio"].get<double>() << " % r  hash " << j["state_hash"].get<std::string>()
+            << (j["diverged"].get<bool>() ? "  DIVERGED" : "") << "\n";
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand("bench", "time a scene headless on one or both backends");
+  add_scene_options(*cmd, o->scene, "seed");
+  cmd->remove_option(cmd->get_option("--backend"));
+  cmd->add_option("--backend", o->which, "custom, bullet or both")
+      ->check(CLI::IsMember({"custom", "bullet", "both"}))
+      ->capture_default_str();
+  cmd->add_option("--steps", o->steps, "measured steps")->check(CLI::Range(1, 10000000))->capture_default_str();
+  cmd->add_option("--warmup", o->warmup, "steps run before measuring")->check(CLI::Range(0, 10000000))->capture_default_str();
+  cmd->add_flag("--json", o->json, "print one JSON object");
+  cmd->add_option("--csv", o->csv, "write backend, step, ms, stretch, penetration per measured step");
+  cmd->callback([o, &exit_code] {
+    const SceneSpec spec = load_scene(o->scene);
+    std::ofstream csv;
+    if (!o->csv.empty()) {
+      csv.open(o->csv);
+      if (!csv) throw SceneError(o->csv + ": cannot write the CSV file");
+      csv << "backend,step,ms,max_string_stretch,max_penetration_ratio\n";
+    }
+    std::vector<std::string> backends;
+    if (o->which == "both") backends = {"custom", "bullet"};
+    else backends = {o->which};
+    nlohmann::json out;
+    out["scene"] = spec.name;
+    out["steps"] = o->steps;
+    out["warmup"] = o->warmup;
+    out["backends"] = nlohmann::json::object();
+    for (const auto& b : backends) {
+      nlohmann::json r = bench_one(spec, b, *o, csv.is_open() ? &csv : nullptr);
+      if (!o->json) print_row(r);
+      if (r["diverged"].get<bool>()) exit_code = kDiverged;
+      out["backends"][b] = std::move(r);
+    }
+    if (backends.size() == 2) {
+      const double c = out["backends"]["custom"]["median_ms"], b = out["backends"]["bullet"]["median_ms"];
+      out["bullet_over_custom"] = c > 0.0 ? b / c : 0.0;
+      if (!o->json) std::cout << "bullet/custom time ratio " << std::setprecision(2) << out["bullet_over_custom"].get<double>() << "\n";
+    }
+    if (o->json) std::cout << out.dump(2) << "\n";
+  });
+}
+
+}  // namespace lahaut::cli

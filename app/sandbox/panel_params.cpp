@@ -1,0 +1,56 @@
+// The parameter panels (House, Balloons, Strings, Air, Curtains, Thrust, Time), drawn from
+// param_table: one slider per row, its tooltip, and a reset to the scene as loaded per panel.
+// A change goes to the simulation at once through apply_live_params (no rebuild).
+#include <imgui.h>
+
+#include <algorithm>
+#include <string>
+
+#include "sandbox/panels.hpp"
+
+namespace lahaut::sandbox {
+
+namespace {
+
+bool slider(const ParamRow& r, Tunables& t, Tunables& d) {
+  double& v = r.ref(t);
+  const double def = r.ref(d);
+  // The scene's own value always fits on the slider, even outside the usual range.
+  const double lo = std::min(r.min, def), hi = std::max(r.max, def);
+  ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp;
+  if (r.logarithmic) flags |= ImGuiSliderFlags_Logarithmic;
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
+  const bool changed = ImGui::SliderScalar(r.label, ImGuiDataType_Double, &v, &lo, &hi, r.format, flags);
+  if (ImGui::IsItemHovered()) {
+    std::string where = r.key.empty() ? std::string("sandbox setting") : "scene key " + std::string(r.key);
+    ImGui::SetTooltip("%s\n\n%s, scene value %g. Ctrl+click to type a value.", r.tooltip, where.c_str(), def);
+  }
+  return changed;
+}
+
+}  // namespace
+
+void draw_param_panels(SandboxState& s) {
+  bool changed = false;
+  for (std::string_view panel : param_panels()) {
+    const std::string name(panel);
+    const bool modified = panel_changed(panel, s.tunables, s.defaults);
+    // "###" keeps the header's id when its label gains the "modified" mark.
+    const std::string header = name + (modified ? "  *###" : "###") + name;
+    if (!ImGui::CollapsingHeader(header.c_str())) continue;
+    ImGui::PushID(name.c_str());
+    for (const ParamRow& r : param_rows())
+      if (r.panel == panel) changed |= slider(r, s.tunables, s.defaults);
+    ImGui::BeginDisabled(!modified);
+    if (ImGui::Button("reset to scene values")) {
+      reset_panel(panel, s.tunables, s.defaults);
+      changed = true;
+    }
+    ImGui::EndDisabled();
+    item_tooltip("Put this panel's sliders back to the scene as it was loaded");
+    ImGui::PopID();
+  }
+  if (changed) apply_tunables(s);
+}
+
+}  // namespace lahaut::sandbox

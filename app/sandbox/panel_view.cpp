@@ -1,0 +1,51 @@
+// The View section: show / hide each part of the scene, and the camera's follow mode.
+#include <imgui.h>
+
+#include "sandbox/panels.hpp"
+
+namespace lahaut::sandbox {
+
+namespace {
+
+// Parts SceneRenderer cannot leave out yet: shown, checked and disabled.
+void unsupported(const char* label, bool* value, const char* why) {
+  ImGui::BeginDisabled();
+  ImGui::Checkbox(label, value);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", why);
+}
+
+}  // namespace
+
+void draw_view_toggles(SandboxState& s) {
+  ViewToggles& v = s.view;
+  if (ImGui::BeginTable("##view", 3)) {
+    ImGui::TableNextColumn();
+    unsupported("house", &v.house, "The renderer has no switch for the house yet");
+    ImGui::TableNextColumn();
+    ImGui::Checkbox("balloons", &v.balloons);
+    item_tooltip("Draw the balloons (they are simulated either way)");
+    ImGui::TableNextColumn();
+    ImGui::Checkbox("strings", &v.strings);
+    item_tooltip("Draw the strings");
+    ImGui::TableNextColumn();
+    ImGui::Checkbox("curtains", &v.curtains);
+    item_tooltip("Draw the curtains");
+    ImGui::TableNextColumn();
+    if (ImGui::Checkbox("ground", &v.ground)) s.stage_changed = true;
+    item_tooltip("Draw the lawn");
+    ImGui::TableNextColumn();
+    unsupported("sky", &v.sky, "The renderer has no switch for the sky yet");
+    ImGui::TableNextColumn();
+    if (ImGui::Checkbox("shadows", &v.shadows)) s.shadows_changed = true;
+    item_tooltip("Sun shadows of the house and the canopy (rebuilds the renderer)");
+    ImGui::EndTable();
+  }
+  if (ImGui::Checkbox("follow the house [F]", &s.follow)) s.status = s.follow ? "camera follows the house" : "camera stays put";
+  item_tooltip("Keep the camera's orbit target on the house and its canopy (F)");
+  ImGui::SameLine();
+  if (ImGui::Button("Frame [C]", {-1.0f, 0.0f})) s.request(Action::kFrameCamera);
+  item_tooltip("Back to the default three-quarter view of the house and the canopy (C)");
+}
+
+}  // namespace lahaut::sandbox

@@ -1,0 +1,254 @@
+// The sandbox's loop: events, actions, fixed physics steps (Simulation::advance: an accumulator
+// with a cap, so the simulation behaves the same at any frame rate), panels, drawing, and the
+// exit files of automated runs.
+#include "sandbox/sandbox_app.hpp"
+
+#include <epoxy/gl.h>
+// epoxy first: GLFW then skips its own GL header.
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <numeric>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+#include "render/gl_context.hpp"
+#include "render/render_error.hpp"
+#include "render/scene_renderer.hpp"
+#include "sandbox/imgui_layer.hpp"
+#include "sandbox/input.hpp"
+#include "sandbox/orbit_controller.hpp"
+#include "sandbox/panels.hpp"
+#include "sandbox/sandbox_state.hpp"
+#include "sandbox/screenshot.hpp"
+
+namespace lahaut::sandbox {
+
+namespace {
+
+constexpr double kMaxFrameSeconds = 0.25;  // a longer frame (a drag, a stall) is not caught up
+
+std::unique_ptr<render::GlContext> open_window(const SandboxOptions& o, const std::string& title) {
+  render::ContextOptions c;
+  c.width = o.width;
+  c.height = o.height;
+  c.visible = true;
+  c.title = title;
+  c.vsync = o.vsync;
+  c.samples = 4;
+  try {
+    return std::make_unique<render::GlContext>(c);
+  } catch (const render::RenderError&) {
+    c.samples = 0;  // some X servers (Xvfb) offer no multisampled visual
+    return std::make_unique<render::GlContext>(c);
+  }
+}
+
+std::string window_title(const Simulation& sim) {
+  return "Lahaut - " + sim.spec().name + " (" + sim.backend_name() + ")";
+}
+
+class SandboxApp {
+ public:
+  explicit SandboxApp(const SandboxOptions& o) : options_(o) {
+    init_state(state_, o.spec, o.backend, o.scene_source);
+    title_ = window_title(*state_.sim);
+    context_ = open_window(o, title_);
+    renderer_ = make_renderer();
+    inputs_ = {&state_, &orbit_, o.height};
+    install_input(context_->window(), &inputs_);
+    imgui_ = std::make_unique<ImGuiLayer>(context_->window());
+    max_steps_ = std::max(1, static_cast<int>(std::ceil(kMaxFrameSeconds / state_.sim->spec().dt)));
+  }
+
+  int run() {
+    GLFWwindow* window = context_->window();
+    double last = glfwGetTime();
+    for (;;) {
+      const double frame_start = glfwGetTime();
+      glfwPollEvents();
+      const double wall_dt = std::clamp(frame_start - last, 0.0, 1.0);
+      last = frame_start;
+      state_.fps = state_.fps <= 0.0 ? 1.0 / std::max(wall_dt, 1e-3)
+                                     : 0.92 * state_.fps + 0.08 / std::max(wall_dt, 1e-4);
+
+      perform_pending(state_);
+      step_physics(wall_dt);
+      const bool last_frame = glfwWindowShouldClose(window) || quit_time_reached();
+      draw_frame(wall_dt, last_frame);
+      glfwSwapBuffers(window);
+      if (last_frame) break;
+      cap_frame_rate(frame_start);
+    }
+    finish();
+    return state_.sim->diverged() ? 3 : 0;
+  }
+
+ private:
+  std::unique_ptr<render::SceneRenderer> make_renderer() const {
+    render::RendererOptions r;
+    r.house_mesh = options_.house_mesh;
+    r.balloon_mesh = options_.balloon_mesh;
+    r.shadows = state_.view.shadows;
+    return std::make_unique<render::SceneRenderer>(r);
+  }
+
+  void step_physics(double wall_dt) {
+    SandboxState& s = state_;
+    Simulation& sim = *s.sim;
+    max_steps_ = std::max(1, static_cast<int>(std::ceil(kMaxFrameSeconds / sim.spec().dt)));
+    sim.set_thrust(s.thrust.thrust());
+    const long before = sim.steps();
+    if (!s.paused) {
+      sim.advance(std::min(wall_dt, kMaxFrameSeconds), s.tunables.time_scale, max_steps_);
+    } else {
+      for (int n = 0; s.steps_requested > 0 && n < max_steps_; --s.steps_requested, ++n) sim.step();
+      s.steps_requested = 0;
+      paused_seconds_ += wall_dt;
+    }
+    const long taken = sim.steps() - before;  // advance counts no-op steps of a diverged world
+    s.steps_last_frame = static_cast<int>(taken);
+    if (taken > 0) {
+      s.summary.observe(sim.stats());
+      simulated_seconds_ += static_cast<double>(taken) * sim.spec().dt;
+      const auto& ms = sim.step_ms();
+      const size_t k = std::min<size_t>(ms.size(), static_cast<size_t>(taken));
+      s.physics_ms = k == 0 ? 0.0 : std::accumulate(ms.end() - static_cast<long>(k), ms.end(), 0.0) / k;
+    }
+    if (sim.diverged() && !s.paused_by_divergence) {
+      s.paused = s.paused_by_divergence = s.divergence_popup = true;
+      s.status = "diverged: " + sim.stats().divergence;
+    }
+    const StepStats st = sim.stats();
+    const WorldSnapshot& w = sim.snapshot();
+    const glm::vec3 v = w.house_velocity;
+    s.history.tick(wall_dt, {static_cast<float>(s.fps), static_cast<float>(s.physics_ms),
+                             static_cast<float>(st.balloons_attached), static_cast<float>(st.balloons_free),
+                             w.house_position.y, std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z),
+                             static_cast<float>(100.0 * st.max_string_stretch),
+                             static_cast<float>(st.max_penetration)});
+  }
+
+  bool quit_time_reached() const {
+    return options_.quit_after >= 0.0 && simulated_seconds_ + paused_seconds_ >= options_.quit_after;
+  }
+
+  void update_renderer() {
+    SandboxState& s = state_;
+    if (s.shadows_changed) {
+      renderer_ = make_renderer();
+      s.shadows_changed = false;
+      s.stage_changed = true;
+    }
+    if (s.stage_changed) {
+      render::Stage stage = render::stage_from_spec(s.sim->spec());
+      // No ground switch in the renderer: a ground slab of size zero draws nothing.
+      if (!s.view.ground) stage.ground_size = 0.0f;
+      renderer_->set_stage(stage);
+      s.stage_changed = false;
+    }
+    const std::string title = window_title(*s.sim);
+    if (title != title_) {
+      glfwSetWindowTitle(context_->window(), title.c_str());
+      title_ = title;
+    }
+  }
+
+  void draw_frame(double wall_dt, bool last_frame) {
+    GLFWwindow* window = context_->window();
+    int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
+    glfwGetFramebufferSize(window, &fb_w, &fb_h);
+    glfwGetWindowSize(window, &win_w, &win_h);
+    if (fb_w <= 0 || fb_h <= 0 || win_w <= 0 || win_h <= 0) return;  // minimised
+    const float scale = static_cast<float>(fb_w) / static_cast<float>(win_w);
+
+    imgui_->begin_frame();
+    const Layout layout = compute_layout(static_cast<float>(win_w), static_cast<float>(win_h), state_.show_panels);
+    draw_panels(state_, layout);
+
+    update_renderer();
+    render::Viewport vp;
+    vp.x = static_cast<int>(std::lround(layout.side_width * scale));
+    vp.y = static_cast<int>(std::lround(layout.status_height * scale));
+    vp.width = std::max(1, fb_w - vp.x);
+    vp.height = std::max(1, fb_h - vp.y);
+    inputs_.viewport_height = std::max(1, static_cast<int>(vp.height / scale));
+    const float aspect = static_cast<float>(vp.width) / static_cast<float>(vp.height);
+
+    const WorldSnapshot& snapshot = state_.sim->snapshot();
+    if (state_.frame_requested || !orbit_.framed()) {
+      orbit_.frame(snapshot, aspect);
+      state_.frame_requested = false;
+    }
+    if (orbit_.follow() != state_.follow) orbit_.set_follow(state_.follow);
+    orbit_.update(snapshot, wall_dt);
+
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fb_w, fb_h);
+    glClearColor(0.09f, 0.10f, 0.12f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    filter_snapshot(snapshot, state_.view, drawn_);
+    renderer_->draw(drawn_, orbit_.camera(), vp);
+    glViewport(0, 0, fb_w, fb_h);
+    imgui_->end_frame();
+
+    if (state_.screenshot_requested) {
+      state_.screenshot_requested = false;
+      const std::filesystem::path file = timestamped_screenshot_name();
+      try {
+        write_png(file, fb_w, fb_h, read_back_buffer(fb_w, fb_h));
+        state_.status = "screenshot saved: " + file.string();
+      } catch (const std::exception& e) {
+        state_.status = e.what();
+      }
+    }
+    if (last_frame && !options_.screenshot_on_exit.empty()) {
+      last_pixels_ = read_back_buffer(fb_w, fb_h);
+      last_size_ = {fb_w, fb_h};
+    }
+  }
+
+  void cap_frame_rate(double frame_start) const {
+    if (options_.fps_cap <= 0) return;
+    const double left = 1.0 / options_.fps_cap - (glfwGetTime() - frame_start);
+    if (left > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(left));
+  }
+
+  void finish() {
+    if (!options_.stats_on_exit.empty()) {
+      std::ofstream out(options_.stats_on_exit);
+      if (!out) throw std::runtime_error(options_.stats_on_exit + ": cannot write the stats file");
+      out << state_.summary.to_json(*state_.sim).dump(2) << "\n";
+    }
+    if (!options_.screenshot_on_exit.empty())
+      write_png(options_.screenshot_on_exit, last_size_.first, last_size_.second, last_pixels_);
+  }
+
+  SandboxOptions options_;
+  SandboxState state_;
+  std::string title_;
+  std::unique_ptr<render::GlContext> context_;
+  std::unique_ptr<render::SceneRenderer> renderer_;
+  std::unique_ptr<ImGuiLayer> imgui_;
+  OrbitController orbit_;
+  InputTargets inputs_;
+  WorldSnapshot drawn_;  // the snapshot as drawn (hidden parts left out), reused
+  int max_steps_ = 15;
+  double simulated_seconds_ = 0.0, paused_seconds_ = 0.0;
+  std::vector<uint8_t> last_pixels_;
+  std::pair<int, int> last_size_{0, 0};
+};
+
+}  // namespace
+
+int run_sandbox(const SandboxOptions& options) {
+  SandboxApp app(options);
+  return app.run();
+}
+
+}  // namespace lahaut::sandbox

@@ -1,0 +1,31 @@
+// The interactive sandbox: a GLFW window with the scene drawn by SceneRenderer, Dear ImGui
+// panels, an orbit camera and a fixed-step simulation decoupled from the frame rate.
+#pragma once
+
+#include <string>
+
+#include "physics/scene_spec.hpp"
+
+namespace lahaut::sandbox {
+
+struct SandboxOptions {
+  SceneSpec spec;            // validated
+  std::string scene_source;  // what --scene said, shown in the Scene panel
+  std::string backend = "custom";
+  int width = 1280, height = 720;
+  // Quit once this many simulated seconds have run (< 0: never). While paused (Space, or a
+  // divergence), wall seconds count instead, so an automated run always ends.
+  double quit_after = -1.0;
+  std::string screenshot_on_exit;  // PNG of the last frame, panels included
+  std::string stats_on_exit;       // RunSummary JSON (the keys of `lahaut step --json`)
+  int fps_cap = 120;               // 0: none (vsync still applies)
+  bool vsync = true;
+  std::string house_mesh, balloon_mesh;  // user meshes for the renderer (empty: the generated ones)
+};
+
+// Runs until the window closes or quit_after is reached. Returns 0, or 3 (kDiverged) when the
+// simulation had diverged at exit. Throws render::RenderError when no window can be opened and
+// std::runtime_error when an exit file cannot be written.
+int run_sandbox(const SandboxOptions& options);
+
+}  // namespace lahaut::sandbox

@@ -1,0 +1,66 @@
+// The status bar along the bottom (scene, backend, time, state, the last message: a saved
+// screenshot, a load error) and the dialog that a divergence opens.
+#include <imgui.h>
+
+#include "sandbox/panels.hpp"
+
+namespace lahaut::sandbox {
+
+void draw_status_bar(SandboxState& s, const Layout& l) {
+  ImGui::SetNextWindowPos({0.0f, l.height - l.status_height}, ImGuiCond_Always);
+  ImGui::SetNextWindowSize({l.width, l.status_height}, ImGuiCond_Always);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {8.0f, 3.0f});
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus;
+  if (ImGui::Begin("##status", nullptr, flags)) {
+    const Simulation& sim = *s.sim;
+    const char* state = sim.diverged() ? "DIVERGED" : s.paused ? "paused" : "running";
+    const ImVec4 colour = sim.diverged() ? ImVec4{1.0f, 0.4f, 0.35f, 1.0f}
+                          : s.paused     ? ImVec4{1.0f, 0.8f, 0.3f, 1.0f}
+                                         : ImVec4{0.55f, 0.9f, 0.55f, 1.0f};
+    ImGui::AlignTextToFramePadding();
+    ImGui::Text("%s on %s  |  t = %.2f s  |", sim.spec().name.c_str(), sim.backend_name().c_str(), sim.time());
+    ImGui::SameLine();
+    ImGui::TextColored(colour, "%s", state);
+    if (s.tunables.time_scale != 1.0) {
+      ImGui::SameLine();
+      ImGui::Text("x%.2f", s.tunables.time_scale);
+    }
+    if (!s.status.empty()) {
+      ImGui::SameLine();
+      ImGui::TextUnformatted("|");
+      ImGui::SameLine();
+      ImGui::TextUnformatted(s.status.c_str());
+    }
+  }
+  ImGui::End();
+  ImGui::PopStyleVar(2);
+}
+
+void draw_divergence_dialog(SandboxState& s) {
+  if (s.divergence_popup) {
+    ImGui::OpenPopup("The simulation diverged");
+    s.divergence_popup = false;
+  }
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos({display.x * 0.5f, display.y * 0.5f}, ImGuiCond_Appearing, {0.5f, 0.5f});
+  if (ImGui::BeginPopupModal("The simulation diverged", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    const StepStats st = s.sim->stats();
+    ImGui::TextUnformatted("The backend stopped: its state is no longer finite or sane.");
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.0f);
+    ImGui::TextColored({1.0f, 0.5f, 0.4f, 1.0f}, "%s", st.divergence.empty() ? "(no detail)" : st.divergence.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::TextDisabled("Try a smaller dt, softer springs, or fewer balloons.");
+    if (ImGui::Button("Reset the scene", {160.0f, 0.0f})) {
+      s.request(Action::kReset);
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Stay paused", {120.0f, 0.0f})) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+}
+
+}  // namespace lahaut::sandbox
