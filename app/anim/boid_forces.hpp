@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace lahaut::anim::boids {
 
@@ -32,8 +33,10 @@ struct NeighbourSums {
   void add(float w, float d, float delta, float d_min, const glm::vec3& p, const glm::vec3& v,
            const glm::vec3& pj, const glm::vec3& vj) {
     if (d > 1e-6f) {  // coincident birds have no direction to push along
+      static int mode = getenv("SEPMODE") ? atoi(getenv("SEPMODE")) : 0;
       const float k = delta / std::max(d, d_min);
-      push += (w * k * k) * (p - pj);
+      if (mode == 2) { if (d < delta) push += (k - 1.0f) * (p - pj); }
+      else push += (w * k * k) * (p - pj);
     }
     velocity += w * (vj - v);
     weight += w;
@@ -44,6 +47,8 @@ struct NeighbourSums {
 // the original's lambda (p - c_close) gives for one bird there), growing as the bird comes closer.
 // The original's barycentre form shrinks with the distance instead, so crowded birds overlapped.
 inline glm::vec3 separation(const NeighbourSums& s, float lambda) {
+  static int mode = getenv("SEPMODE") ? atoi(getenv("SEPMODE")) : 0;
+  if (mode) return lambda * s.push;
   return lambda * s.push / std::max(1.0f, s.weight);
 }
 

@@ -24,7 +24,7 @@ void NeighbourGrid::build(std::span<const glm::vec3> points, float cell_size) {
   }
   const glm::vec3 extent = hi - lo;
   cell_ = std::max(cell_size, 1e-4f);
-  const double max_cells = std::max<double>(4096.0, 2.0 * static_cast<double>(n));
+  const double max_cells = std::max<double>(32768.0, 8.0 * static_cast<double>(n));
   for (int tries = 0; tries < 64; ++tries) {
     double d[3], total = 1.0;
     for (int a = 0; a < 3; ++a) {

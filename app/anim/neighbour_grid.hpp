@@ -15,7 +15,7 @@ namespace lahaut::anim {
 class NeighbourGrid {
  public:
   // Sort the points into cells of (at least) cell_size. If the box is so large that it would
-  // need more than max(4096, 2 n) cells, the cells grow instead (still exact, just slower).
+  // need more than max(32768, 8 n) cells, the cells grow instead (still exact, just slower).
   void build(std::span<const glm::vec3> points, float cell_size);
 
   // Calls f(index, squared distance) for every point within radius of q (q itself included

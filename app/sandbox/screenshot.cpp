@@ -3,6 +3,7 @@
 #include <epoxy/gl.h>
 #include <stb_image_write.h>
 
+#include <algorithm>
 #include <ctime>
 #include <stdexcept>
 

@@ -1,8 +1,8 @@
+// The balloons' tether, ground and house-box constraints.
 #include "custom/balloon_constraints.hpp"
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/common.hpp>
 
 namespace lahaut::custom {
@@ -16,7 +16,8 @@ inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y +
 // Signed distance from the surface of sphere (c, r) to the house box, and the outward normal.
 double box_gap(const Vec3& c, double r, const HouseFrame& h, Vec3& n) {
   const Vec3 lo{h.position.x - 0.5 * h.size.x, h.position.y, h.position.z - 0.5 * h.size.z};
-  const Vec3 hi{h.position.x + 0.5 * h.size.x, h.position.y + h.size.y, h.position.z + 0.5 * h.size.z};
+  const Vec3 hi{h.position.x + 0.5 * h.size.x, h.position.y + h.size.y,
+                h.position.z + 0.5 * h.size.z};
   // Most balloons fly well clear of the house: skip them cheaply.
   const double far = r + 1.0;
   if (c.y > hi.y + far || c.x > hi.x + far || c.x < lo.x - far || c.z > hi.z + far ||
@@ -60,7 +61,8 @@ void solve_world_velocities(BalloonSet& b, const HouseFrame& house) {
     for (int s = 0; s < 2; ++s) {
       if (c[s].y - r[s] - house.ground <= kTouch * r[s] && b.v[i].y < 0.0) b.v[i].y = 0.0;
       Vec3 nrm;
-      if (box_gap(c[s], r[s], house, nrm) <= kTouch * r[s]) stop_approach(b.v[i], nrm, house.velocity);
+      if (box_gap(c[s], r[s], house, nrm) <= kTouch * r[s])
+        stop_approach(b.v[i], nrm, house.velocity);
     }
     if (b.attached[i]) {
       const Vec3 d = b.p[i] - (house.position + b.anchor[i]);

@@ -1,3 +1,4 @@
+// The balloons' arrays and the force half of their step.
 #include "custom/balloon_set.hpp"
 
 #include <cmath>

@@ -42,7 +42,7 @@ class BalloonSet {
   std::vector<Vec3> anchor;  // attachment point, house frame
   std::vector<Vec3> color;
   std::vector<double> radius, small_radius, offset, length, reach;
-  std::vector<double> free_age;   // seconds since release
+  std::vector<double> free_age;  // seconds since release
   std::vector<uint8_t> attached;
 
  private:

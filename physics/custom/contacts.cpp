@@ -1,3 +1,4 @@
+// Balloon-balloon contacts: velocity impulses, position projection, overlap measurement.
 #include "custom/contacts.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Mass-spring curtains pinned to their rods, blown by the relative wind.
 #include "custom/curtains.hpp"
 
 #include <algorithm>
@@ -37,7 +38,8 @@ void CurtainSet::build(const CurtainSpec& spec, const Vec3& house_p) {
   for (int c = 0; c < count_; ++c)
     for (int r = 0; r < rows_; ++r)
       for (int k = 0; k < cols_; ++k)
-        x[static_cast<size_t>(c) * per + r * cols_ + k] = pin(c, k, house_p) - Vec3{0.0, r * dy, 0.0};
+        x[static_cast<size_t>(c) * per + r * cols_ + k] =
+            pin(c, k, house_p) - Vec3{0.0, r * dy, 0.0};
 
   springs_.clear();
   const Vec3* p = x.data();  // curtain 0: all share the layout up to a shift
@@ -95,8 +97,10 @@ void CurtainSet::substep(double h, const Vec3& house_p, const Vec3& house_v, con
         const int i = r * cols_ + k;
         // The normal from the neighbours either side (one-sided at the borders); the wind
         // pressure S (w . n) n does not care which way it points.
-        const Vec3 across = px[r * cols_ + std::min(k + 1, cols_ - 1)] - px[r * cols_ + std::max(k - 1, 0)];
-        const Vec3 down = px[std::min(r + 1, rows_ - 1) * cols_ + k] - px[std::max(r - 1, 0) * cols_ + k];
+        const Vec3 across =
+            px[r * cols_ + std::min(k + 1, cols_ - 1)] - px[r * cols_ + std::max(k - 1, 0)];
+        const Vec3 down =
+            px[std::min(r + 1, rows_ - 1) * cols_ + k] - px[std::max(r - 1, 0) * cols_ + k];
         Vec3 nrm = cross(across, down);
         const double l = std::sqrt(dot(nrm, nrm));
         Vec3 f = weight - params_.damping * pv[i];

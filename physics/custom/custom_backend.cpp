@@ -1,3 +1,4 @@
+// CustomBackend: building the world, live parameters, and the order of one step.
 #include "custom/custom_backend.hpp"
 
 #include <algorithm>
@@ -75,7 +76,8 @@ void CustomBackend::add_balloon() {
 void CustomBackend::release_balloon() {
   const int i = balloons_.last_attached();
   if (i < 0) return;
-  strings_.release(i, balloons_.anchor_world(i, house_.p), house_.v, balloons_.knot(i), balloons_.v[i]);
+  strings_.release(i, balloons_.anchor_world(i, house_.p), house_.v, balloons_.knot(i),
+                   balloons_.v[i]);
   balloons_.release(i);
 }
 
@@ -154,7 +156,8 @@ void CustomBackend::step(double dt, const Controls& controls) {
   ++steps_;
 
   measure(0.0);
-  stats_.step_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  stats_.step_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace lahaut

@@ -10,7 +10,9 @@ namespace lahaut {
 namespace {
 
 inline double norm2(const Vec3& a) { return a.x * a.x + a.y * a.y + a.z * a.z; }
-inline bool finite(const Vec3& a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); }
+inline bool finite(const Vec3& a) {
+  return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
+}
 // Nothing non-finite goes to readers: a diverged part is drawn at the origin instead.
 inline glm::vec3 out(const Vec3& a) { return finite(a) ? glm::vec3(a) : glm::vec3(0.0f); }
 
@@ -21,7 +23,8 @@ glm::quat up_to(const Vec3& u) {
   if (w < 1e-9) return glm::quat(0.0f, 1.0f, 0.0f, 0.0f);  // u = -y: half a turn about x
   const double x = u.z, z = -u.x;
   const double l = std::sqrt(w * w + x * x + z * z);
-  return glm::quat(static_cast<float>(w / l), static_cast<float>(x / l), 0.0f, static_cast<float>(z / l));
+  return glm::quat(static_cast<float>(w / l), static_cast<float>(x / l), 0.0f,
+                   static_cast<float>(z / l));
 }
 
 // "" when (p, v) is sound, else why not.
@@ -54,7 +57,8 @@ std::string CustomBackend::find_divergence() const {
   const int n = strings_.particles();
   for (int s = 0; s < strings_.size(); ++s)
     for (int k = 0; k < n; ++k)
-      if (*(why = unsound(strings_.points(s)[k], strings_.velocities(s)[k], kMaxSpeed, kMaxDistance)))
+      if (*(why =
+                unsound(strings_.points(s)[k], strings_.velocities(s)[k], kMaxSpeed, kMaxDistance)))
         return report("string", s, why);
   const int per = curtains_.per_curtain();
   for (int c = 0; c < curtains_.count(); ++c)
@@ -78,7 +82,8 @@ void CustomBackend::measure(double step_ms) {
   for (int i = 0; i < nb; ++i) {
     if (!balloons_.attached[i]) continue;
     const Vec3 d = balloons_.knot(i) - balloons_.anchor_world(i, house_.p);
-    st.max_string_stretch = std::max(st.max_string_stretch, std::sqrt(norm2(d)) / balloons_.length[i] - 1.0);
+    st.max_string_stretch =
+        std::max(st.max_string_stretch, std::sqrt(norm2(d)) / balloons_.length[i] - 1.0);
   }
 
   const custom::ContactMeasure cm = contacts_.measure(balloons_);
@@ -169,7 +174,7 @@ uint64_t CustomBackend::state_hash() const {
   const int n = strings_.particles();
   h.add(strings_.size());
   for (int s = 0; s < strings_.size(); ++s) {
-    h.add(strings_.awake[s]), h.add(strings_.free_end[s]);
+    h.add(strings_.awake[s]), h.add(strings_.free_end[s]), h.add(strings_.awake_time[s]);
     const Vec3* p = strings_.points(s);
     const Vec3* v = strings_.velocities(s);
     if (strings_.awake[s]) {

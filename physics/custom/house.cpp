@@ -1,3 +1,4 @@
+// The house's semi-implicit Euler step with ground contact and Coulomb friction.
 #include "custom/house.hpp"
 
 #include <algorithm>

@@ -7,7 +7,7 @@
 namespace lahaut::custom {
 
 struct HouseState {
-  Vec3 p{0.0};      // centre of the base, world
+  Vec3 p{0.0};  // centre of the base, world
   Vec3 v{0.0};
   Vec3 accel{0.0};  // of the last substep; wakes sleeping strings
 };

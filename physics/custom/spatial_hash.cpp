@@ -1,3 +1,4 @@
+// Broad phase: hashed uniform grid, counting sort, half-shell neighbour walk (see the header).
 #include "custom/spatial_hash.hpp"
 
 #include <algorithm>
@@ -10,11 +11,19 @@ namespace {
 // The 13 neighbour offsets that are lexicographically after (0,0,0), plus (0,0,0) itself: visiting
 // only these from each cell sees every pair of adjacent cells exactly once.
 constexpr std::array<std::array<int, 3>, 14> kHalfShell = {{{0, 0, 0},
-                                                           {1, -1, -1}, {1, -1, 0}, {1, -1, 1},
-                                                           {1, 0, -1},  {1, 0, 0},  {1, 0, 1},
-                                                           {1, 1, -1},  {1, 1, 0},  {1, 1, 1},
-                                                           {0, 1, -1},  {0, 1, 0},  {0, 1, 1},
-                                                           {0, 0, 1}}};
+                                                            {1, -1, -1},
+                                                            {1, -1, 0},
+                                                            {1, -1, 1},
+                                                            {1, 0, -1},
+                                                            {1, 0, 0},
+                                                            {1, 0, 1},
+                                                            {1, 1, -1},
+                                                            {1, 1, 0},
+                                                            {1, 1, 1},
+                                                            {0, 1, -1},
+                                                            {0, 1, 0},
+                                                            {0, 1, 1},
+                                                            {0, 0, 1}}};
 
 // Cell coordinates are kept within +-2^20 cells so three of them pack into one 64-bit key; far
 // or non-finite coordinates (a diverging state) land in the outermost cells instead of overflowing.
@@ -43,8 +52,8 @@ inline uint32_t hash_key(uint64_t k, uint32_t mask) {
 constexpr std::array<int64_t, 14> shell_deltas() {
   std::array<int64_t, 14> d{};
   for (size_t i = 0; i < kHalfShell.size(); ++i)
-    d[i] = (static_cast<int64_t>(kHalfShell[i][0]) << 42) + (static_cast<int64_t>(kHalfShell[i][1]) << 21) +
-           kHalfShell[i][2];
+    d[i] = (static_cast<int64_t>(kHalfShell[i][0]) << 42) +
+           (static_cast<int64_t>(kHalfShell[i][1]) << 21) + kHalfShell[i][2];
   return d;
 }
 constexpr std::array<int64_t, 14> kShellDelta = shell_deltas();
@@ -71,7 +80,8 @@ void SpatialHash::find_pairs(std::span<const Vec3> centres, std::span<const doub
   sorted_.resize(n);
   start_.assign(table + 1, 0);
   for (size_t i = 0; i < n; ++i) {
-    key_[i] = pack(cell_coord(centres[i].x, inv), cell_coord(centres[i].y, inv), cell_coord(centres[i].z, inv));
+    key_[i] = pack(cell_coord(centres[i].x, inv), cell_coord(centres[i].y, inv),
+                   cell_coord(centres[i].z, inv));
     bucket_[i] = hash_key(key_[i], mask);
     ++start_[bucket_[i] + 1];
   }

@@ -26,10 +26,10 @@ class SpatialHash {
  private:
   // Per sphere, then the same in bucket order (sorted_ maps back to the input index), so the
   // inner loops read memory sequentially.
-  std::vector<uint64_t> key_;       // packed cell coordinates
-  std::vector<uint32_t> bucket_;    // hash bucket
-  std::vector<uint32_t> start_;     // bucket -> first position in bucket order (counting sort)
-  std::vector<uint32_t> sorted_;    // position in bucket order -> sphere index
+  std::vector<uint64_t> key_;     // packed cell coordinates
+  std::vector<uint32_t> bucket_;  // hash bucket
+  std::vector<uint32_t> start_;   // bucket -> first position in bucket order (counting sort)
+  std::vector<uint32_t> sorted_;  // position in bucket order -> sphere index
   std::vector<uint64_t> s_key_;
   std::vector<Vec3> s_centre_;
   std::vector<double> s_radius_;

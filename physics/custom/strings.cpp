@@ -1,3 +1,4 @@
+// Backward-Euler strings with a pre-factored tridiagonal solve, sleeping and waking.
 #include "custom/strings.hpp"
 
 #include <algorithm>
@@ -33,7 +34,8 @@ void StringSet::set_params(const StringSpec& spec) {
   factored_h_ = -1.0;
 }
 
-void StringSet::add(const Vec3& anchor, const Vec3& knot, const Vec3& anchor_v, const Vec3& knot_v) {
+void StringSet::add(const Vec3& anchor, const Vec3& knot, const Vec3& anchor_v,
+                    const Vec3& knot_v) {
   x.resize(x.size() + n_);
   v.resize(v.size() + n_);
   awake.push_back(1);

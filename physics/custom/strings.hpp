@@ -24,7 +24,8 @@ class StringSet {
   // A new awake string, straight from the anchor to the knot, velocities interpolated.
   void add(const Vec3& anchor, const Vec3& knot, const Vec3& anchor_v, const Vec3& knot_v);
   // The balloon was released: the first particle is no longer pinned (wakes it first).
-  void release(int s, const Vec3& anchor, const Vec3& anchor_v, const Vec3& knot, const Vec3& knot_v);
+  void release(int s, const Vec3& anchor, const Vec3& anchor_v, const Vec3& knot,
+               const Vec3& knot_v);
   void compact(const std::vector<uint8_t>& keep);
 
   // One backward-Euler step of length h, after the house and the balloons made theirs:
@@ -51,14 +52,15 @@ class StringSet {
 
  private:
   void refactor(double h);
-  void expand(int s, const Vec3& anchor, const Vec3& anchor_v, const Vec3& knot, const Vec3& knot_v);
+  void expand(int s, const Vec3& anchor, const Vec3& anchor_v, const Vec3& knot,
+              const Vec3& knot_v);
 
   int n_ = 2;
   int capacity_ = 0;
   StringSpec params_;
   double factored_h_ = -1.0;
-  TridiagonalFactor pinned_;  // both ends known (Dirichlet): unknowns 1 .. N-2
-  TridiagonalFactor hanging_; // first end free (Neumann): unknowns 0 .. N-2
+  TridiagonalFactor pinned_;   // both ends known (Dirichlet): unknowns 1 .. N-2
+  TridiagonalFactor hanging_;  // first end free (Neumann): unknowns 0 .. N-2
   std::vector<Vec3> rhs_;
 };
 

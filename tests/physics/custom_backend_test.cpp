@@ -1,11 +1,12 @@
 // The custom solver as the rest of Lahaut sees it: through the Backend interface. Determinism
 // (state hash), the snapshot's shape, divergence handling, live parameters and statistics.
+#include "custom/custom_backend.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
 
-#include "custom/custom_backend.hpp"
 #include "physics/test_util.hpp"
 #include "scenes/scenes.hpp"
 
@@ -68,7 +69,8 @@ TEST(CustomBackend, SnapshotDescribesTheWorld) {
     EXPECT_TRUE(v.attached);
     // The orientation turns +y onto the balloon's axis, from its anchor through its centre.
     const glm::vec3 axis = v.orientation * glm::vec3(0.0f, 1.0f, 0.0f);
-    const glm::vec3 expected = glm::normalize(v.position - glm::vec3(b.balloons().anchor_world(i, b.house().p)));
+    const glm::vec3 expected =
+        glm::normalize(v.position - glm::vec3(b.balloons().anchor_world(i, b.house().p)));
     EXPECT_NEAR(glm::length(axis - expected), 0.0f, 1e-4f);
     EXPECT_NEAR(glm::length(glm::dot(v.orientation, v.orientation)), 1.0f, 1e-5f);
     EXPECT_FLOAT_EQ(v.radius, float(b.balloons().radius[i]));
@@ -76,8 +78,11 @@ TEST(CustomBackend, SnapshotDescribesTheWorld) {
     EXPECT_FLOAT_EQ(v.offset, float(b.balloons().offset[i]));
     // Each string runs from the chimney to its balloon's knot.
     EXPECT_NEAR(glm::length(snap.string_points[snap.string_offsets[i]] -
-                            glm::vec3(b.house().p + s.house.chimney)), 0.0f, 1e-4f);
-    EXPECT_NEAR(glm::length(snap.string_points[snap.string_offsets[i + 1] - 1] - glm::vec3(b.balloons().knot(i))), 0.0f, 1e-4f);
+                            glm::vec3(b.house().p + s.house.chimney)),
+                0.0f, 1e-4f);
+    EXPECT_NEAR(glm::length(snap.string_points[snap.string_offsets[i + 1] - 1] -
+                            glm::vec3(b.balloons().knot(i))),
+                0.0f, 1e-4f);
   }
   ASSERT_EQ(snap.curtains.size(), 2u);
   EXPECT_EQ(snap.curtains[0].rows, 12);
@@ -114,7 +119,8 @@ TEST(CustomBackend, DivergenceIsReportedByPartAndFreezesTheState) {
   WorldSnapshot snap;
   b.snapshot(snap);
   for (const auto& c : snap.curtains)
-    for (const glm::vec3& p : c.points) EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+    for (const glm::vec3& p : c.points)
+      EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
 }
 
 TEST(CustomBackend, UpdateParamsChangesLiftWithoutRebuilding) {

@@ -92,9 +92,8 @@ TEST(CustomBalloon, TetherFollowsTheHouseWithoutStretching) {
   CustomBackend b;
   b.build(s);
   double worst = 0.0;
-  test::run_for(b, 20.0, s.dt, test::thrust({1.2, 0.0, 0.0}), [&](const Backend&) {
-    worst = std::max(worst, b.stats().max_string_stretch);
-  });
+  test::run_for(b, 20.0, s.dt, test::thrust({1.2, 0.0, 0.0}),
+                [&](const Backend&) { worst = std::max(worst, b.stats().max_string_stretch); });
   EXPECT_GT(b.house().p.y, 5.0);
   EXPECT_LT(worst, 1e-6);
 }
@@ -133,7 +132,8 @@ TEST(CustomBalloon, ReleaseFreesTheLastAttachedAndRemovesItFreeLifetimeLater) {
 
   // Four balloons cannot hold a weight of 4 above the ground (lift 4 e^(-y/10) < 4): it sinks.
   double lowest = 1e9;
-  test::run_for(b, 30.0, s.dt, {}, [&](const Backend&) { lowest = std::min(lowest, b.house().p.y); });
+  test::run_for(b, 30.0, s.dt, {},
+                [&](const Backend&) { lowest = std::min(lowest, b.house().p.y); });
   EXPECT_DOUBLE_EQ(b.house().p.y, s.ground.height);
   EXPECT_GE(lowest, s.ground.height);
 }
@@ -199,8 +199,8 @@ TEST(CustomBalloon, PushedOutOfTheGroundAndOutOfTheHouse) {
   b.build(s);
   b.step(s.dt, test::release(2));
   const Vec3 h = b.house().p;
-  b.balloons().p[0] = {20.0, -3.0, 0.0};                  // under the ground
-  b.balloons().p[1] = h + Vec3{0.3, 1.8, 0.2};             // inside the house box
+  b.balloons().p[0] = {20.0, -3.0, 0.0};        // under the ground
+  b.balloons().p[1] = h + Vec3{0.3, 1.8, 0.2};  // inside the house box
   b.step(s.dt, {});
   const double top = h.y + s.house.size.y;
   EXPECT_GE(b.balloons().small_centre(0).y - b.balloons().small_radius[0], s.ground.height - 1e-9);

@@ -26,8 +26,8 @@ std::vector<std::pair<int, int>> sorted_pairs(const std::vector<SpherePair>& in)
   return out;
 }
 
-std::vector<std::pair<int, int>> brute_force(const std::vector<Vec3>& c, const std::vector<double>& r,
-                                             double margin) {
+std::vector<std::pair<int, int>> brute_force(const std::vector<Vec3>& c,
+                                             const std::vector<double>& r, double margin) {
   std::vector<std::pair<int, int>> out;
   for (size_t i = 0; i < c.size(); ++i)
     for (size_t j = i + 1; j < c.size(); ++j)
@@ -50,7 +50,8 @@ TEST(CustomBroadPhase, FindsExactlyTheBruteForcePairsOnRandomSpheres) {
       r[i] = rng.uniform(0.02, 0.3);
     }
     if (trial == 5)  // a few coincident and touching spheres
-      for (int i = 0; i < 20; ++i) c[i + 20] = c[i] + Vec3{r[i] + r[i + 20], 0.0, 0.0} * (i % 2 ? 1.0 : 0.0);
+      for (int i = 0; i < 20; ++i)
+        c[i + 20] = c[i] + Vec3{r[i] + r[i + 20], 0.0, 0.0} * (i % 2 ? 1.0 : 0.0);
     const double margin = 0.01 * trial;
     grid.find_pairs(c, r, margin, pairs);
     const auto expected = brute_force(c, r, margin);
@@ -90,7 +91,8 @@ SceneSpec empty_space(int count) {
 
 double balloon_energy(const CustomBackend& b) {
   double e = 0.0;
-  for (int i = 0; i < b.balloons().size(); ++i) e += 0.5 * b.spec().balloons.mass * glm::dot(b.balloons().v[i], b.balloons().v[i]);
+  for (int i = 0; i < b.balloons().size(); ++i)
+    e += 0.5 * b.spec().balloons.mass * glm::dot(b.balloons().v[i], b.balloons().v[i]);
   return e;
 }
 
@@ -160,7 +162,8 @@ TEST(CustomContacts, InitialOverlapsDoNotBecomeEnergy) {
   b.step(s.dt, test::release(40));
   Rng rng(7);
   for (int i = 0; i < 40; ++i) {
-    b.balloons().p[i] = Vec3{20.0, 20.0, 0.0} + Vec3{rng.uniform(-0.8, 0.8), rng.uniform(-0.8, 0.8), rng.uniform(-0.8, 0.8)};
+    b.balloons().p[i] = Vec3{20.0, 20.0, 0.0} + Vec3{rng.uniform(-0.8, 0.8), rng.uniform(-0.8, 0.8),
+                                                     rng.uniform(-0.8, 0.8)};
     b.balloons().v[i] = Vec3{0.0};
   }
   b.step(s.dt, {});
@@ -178,7 +181,8 @@ TEST(CustomContacts, CollisionsInACrowdNeverAddKineticEnergy) {
   b.step(s.dt, test::release(60));
   Rng rng(9);
   for (int i = 0; i < 60; ++i) {
-    b.balloons().p[i] = Vec3{20.0, 20.0, 0.0} + Vec3{rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2)};
+    b.balloons().p[i] =
+        Vec3{20.0, 20.0, 0.0} + Vec3{rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2)};
     b.balloons().v[i] = Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
   }
   const Vec3 momentum = balloon_momentum(b);
@@ -214,7 +218,8 @@ TEST(CustomContacts, FiftyBalloonCanopyKeepsStretchAndPenetrationSmall) {
   EXPECT_LT(ratio, 0.05);
   EXPECT_GE(lowest, s.ground.height);
   EXPECT_GT(contacts, 50) << "a crowded canopy";
-  std::printf("50 balloons, 30 s: max stretch %.2e, max penetration ratio %.4f, house y %.2f\n", stretch, ratio, b.house().p.y);
+  std::printf("50 balloons, 30 s: max stretch %.2e, max penetration ratio %.4f, house y %.2f\n",
+              stretch, ratio, b.house().p.y);
   EXPECT_GT(b.house().p.y, 5.0);
   EXPECT_FALSE(b.stats().diverged) << b.stats().divergence;
 }

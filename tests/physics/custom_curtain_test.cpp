@@ -28,15 +28,17 @@ TEST(CustomCurtain, TopRowStaysOnTheRodAsTheHouseMoves) {
   ASSERT_EQ(c.count(), 2);
   double moved = 0.0;
   const Vec3 start = b.house().p;
-  test::run_for(b, 15.0, s.dt, test::thrust({1.2, 0.0, -0.8}), [&](const Backend&) {  // ... and sails
-    moved = glm::length(b.house().p - start);
-    for (int k = 0; k < 2; ++k)
-      for (int col = 0; col < c.cols(); ++col) {
-        const Vec3 pin = b.house().p + s.curtains.rods[k] +
-                         Vec3{(double(col) / (c.cols() - 1) - 0.5) * s.curtains.width, 0.0, 0.0};
-        ASSERT_NEAR(glm::length(c.points(k)[col] - pin), 0.0, 1e-9);
-      }
-  });
+  test::run_for(b, 15.0, s.dt, test::thrust({1.2, 0.0, -0.8}),
+                [&](const Backend&) {  // ... and sails
+                  moved = glm::length(b.house().p - start);
+                  for (int k = 0; k < 2; ++k)
+                    for (int col = 0; col < c.cols(); ++col) {
+                      const Vec3 pin =
+                          b.house().p + s.curtains.rods[k] +
+                          Vec3{(double(col) / (c.cols() - 1) - 0.5) * s.curtains.width, 0.0, 0.0};
+                      ASSERT_NEAR(glm::length(c.points(k)[col] - pin), 0.0, 1e-9);
+                    }
+                });
   EXPECT_GT(moved, 5.0);
   // The rest of the cloth came along (it hangs below its rod, not left behind).
   for (int k = 0; k < 2; ++k) {
@@ -65,7 +67,8 @@ TEST(CustomCurtain, AtRestItHangsStraightWithBoundedStretch) {
   EXPECT_LT(max_strain(c, 0, 1), bound);
   EXPECT_LT(max_strain(c, 0, 2), bound);
   // No wind: it stays in its plane.
-  for (int k = 0; k < c.per_curtain(); ++k) EXPECT_NEAR(c.points(0)[k].z, s.curtains.rods[0].z, 1e-9);
+  for (int k = 0; k < c.per_curtain(); ++k)
+    EXPECT_NEAR(c.points(0)[k].z, s.curtains.rods[0].z, 1e-9);
 }
 
 TEST(CustomCurtain, WindBlowsItDownwindByTheExpectedAngle) {
@@ -87,9 +90,11 @@ TEST(CustomCurtain, WindBlowsItDownwindByTheExpectedAngle) {
   const double area = (s.curtains.width / (c.cols() - 1)) * (s.curtains.height / (c.rows() - 1));
   const double sw = area * s.air.wind.z, mg = s.curtains.particle_mass * s.curtains.gravity;
   double th = 0.0;
-  for (int i = 0; i < 50; ++i) th = std::atan(sw * std::cos(th) * std::cos(th) / (mg - sw * std::cos(th) * std::sin(th)));
+  for (int i = 0; i < 50; ++i)
+    th = std::atan(sw * std::cos(th) * std::cos(th) / (mg - sw * std::cos(th) * std::sin(th)));
   EXPECT_NEAR(tan_measured, std::tan(th), 0.05 * std::tan(th));
-  std::printf("curtain in wind: tan(theta) measured %.4f, expected %.4f\n", tan_measured, std::tan(th));
+  std::printf("curtain in wind: tan(theta) measured %.4f, expected %.4f\n", tan_measured,
+              std::tan(th));
 }
 
 TEST(CustomCurtain, FlyingHouseMakesItsOwnHeadwind) {

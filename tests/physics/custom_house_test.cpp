@@ -77,7 +77,8 @@ TEST(CustomHouse, NeverBelowTheGroundWhenBalloonsAreReleased) {
   ASSERT_GT(b.house().p.y, s.ground.height + 3.0);
   b.step(s.dt, test::release(10));  // all at once: the house falls
   double lowest = 1e9;
-  test::run_for(b, 40.0, s.dt, {}, [&](const Backend&) { lowest = std::min(lowest, b.house().p.y); });
+  test::run_for(b, 40.0, s.dt, {},
+                [&](const Backend&) { lowest = std::min(lowest, b.house().p.y); });
   EXPECT_GE(lowest, s.ground.height);
   EXPECT_DOUBLE_EQ(b.house().p.y, s.ground.height);
   EXPECT_GE(b.house().v.y, 0.0);

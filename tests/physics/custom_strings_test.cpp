@@ -49,7 +49,8 @@ TEST(CustomStrings, ThomasSolveMatchesDenseElimination) {
       std::vector<Vec3> x = r;
       f.solve(x.data());
       const std::vector<Vec3> ref = dense_solve(n, first, diag, -k, r);
-      for (int i = 0; i < n; ++i) EXPECT_NEAR(glm::length(x[i] - ref[i]), 0.0, 1e-12) << n << " " << neumann;
+      for (int i = 0; i < n; ++i)
+        EXPECT_NEAR(glm::length(x[i] - ref[i]), 0.0, 1e-12) << n << " " << neumann;
     }
   }
 }
@@ -148,7 +149,8 @@ TEST(CustomStrings, AtRestItCollapsesToItsEndsAndADisturbanceExpandsIt) {
   test::run_for(b, 0.5, s.dt);
   EXPECT_EQ(b.stats().strings_awake, 1);
   b.snapshot(snap);
-  EXPECT_EQ(snap.string_offsets[1] - snap.string_offsets[0], static_cast<uint32_t>(s.strings.particles));
+  EXPECT_EQ(snap.string_offsets[1] - snap.string_offsets[0],
+            static_cast<uint32_t>(s.strings.particles));
   // Re-expanded between its ends: no particle flung away.
   EXPECT_LT(max_distance_from_chord(b, 0), 0.2);
 }
