@@ -2,9 +2,74 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <numeric>
+#include <utility>
 
 namespace lahaut {
+namespace {
+
+inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+// Placed spheres in a dense uniform grid over the layout's bounding box, for its overlap checks
+// (build time only). Cells are linked lists through the sphere arrays.
+class SphereGrid {
+ public:
+  SphereGrid(const Vec3& lo, const Vec3& hi, double cell) : lo_(lo), inv_(1.0 / cell) {
+    for (int a = 0; a < 3; ++a) dim_[a] = std::max(1, static_cast<int>((hi[a] - lo[a]) * inv_) + 1);
+    head_.assign(static_cast<size_t>(dim_[0]) * dim_[1] * dim_[2], -1);
+  }
+  void add(const Vec3& c, double r) {
+    const int id = static_cast<int>(c_.size());
+    c_.push_back(c);
+    r_.push_back(r);
+    int x, y, z;
+    coords(c, x, y, z);
+    int& h = head_[index(x, y, z)];
+    link_.push_back(h);
+    h = id;
+  }
+  // True when a sphere (c, r) comes closer than `clearance` to a placed one. Spheres are at most
+  // half a cell in radius, so the 27 cells around c hold every candidate.
+  bool hits(const Vec3& c, double r, double clearance) const {
+    int x, y, z;
+    coords(c, x, y, z);
+    for (int ix = std::max(0, x - 1); ix <= std::min(dim_[0] - 1, x + 1); ++ix)
+      for (int iy = std::max(0, y - 1); iy <= std::min(dim_[1] - 1, y + 1); ++iy)
+        for (int iz = std::max(0, z - 1); iz <= std::min(dim_[2] - 1, z + 1); ++iz)
+          for (int id = head_[index(ix, iy, iz)]; id >= 0; id = link_[id]) {
+            const Vec3 d = c_[id] - c;
+            const double rr = r + r_[id] + clearance;
+            if (dot(d, d) < rr * rr) return true;
+          }
+    return false;
+  }
+
+ private:
+  void coords(const Vec3& c, int& x, int& y, int& z) const {
+    auto one = [&](int a) { return std::clamp(static_cast<int>(std::floor((c[a] - lo_[a]) * inv_)), 0, dim_[a] - 1); };
+    x = one(0), y = one(1), z = one(2);
+  }
+  size_t index(int x, int y, int z) const { return (static_cast<size_t>(x) * dim_[1] + y) * dim_[2] + z; }
+  Vec3 lo_;
+  double inv_;
+  int dim_[3];
+  std::vector<int> head_, link_;
+  std::vector<Vec3> c_;
+  std::vector<double> r_;
+};
+
+// Distance from a sphere centre to the house box, minus its radius (< 0: inside).
+double box_gap(const Vec3& c, double r, const Vec3& base, const Vec3& size) {
+  const Vec3 lo{base.x - 0.5 * size.x, base.y, base.z - 0.5 * size.z};
+  const Vec3 hi{base.x + 0.5 * size.x, base.y + size.y, base.z + 0.5 * size.z};
+  const Vec3 q{std::clamp(c.x, lo.x, hi.x), std::clamp(c.y, lo.y, hi.y), std::clamp(c.z, lo.z, hi.z)};
+  const Vec3 d = c - q;
+  return std::sqrt(dot(d, d)) - r;
+}
+
+}  // namespace
 
 BalloonFactory::BalloonFactory(const SceneSpec& spec) : spec_(spec), rng_(spec.seed ^ 0xB411005ull) {}
 
@@ -25,6 +90,14 @@ BalloonInit BalloonFactory::draw_balloon() {
   return out;
 }
 
+// The layout is where buoyant, tethered balloons come to rest: each as high as its string and
+// the others let it be. Candidate spots on a fine lattice inside the reach of the longest string
+// are visited from the highest down; each takes the balloon with the shortest string that
+// still reaches it (so the long strings are kept for the spots only they reach), provided the
+// balloon's two spheres, axis along its string, clear those placed already, the house and the
+// ground. For a few balloons that is a bunch above the chimney; for thousands, a canopy whose
+// shape is set by the spread of string lengths (equal strings give a dome with a flat bottom,
+// like a buoyant liquid in an upturned bowl). Strings start taut or within a lattice step of it.
 std::vector<BalloonInit> BalloonFactory::initial() {
   const int n = spec_.balloons.count;
   std::vector<BalloonInit> out;
@@ -32,32 +105,101 @@ std::vector<BalloonInit> BalloonFactory::initial() {
   for (int i = 0; i < n; ++i) out.push_back(draw_balloon());
   if (n == 0) return out;
 
-  // Shells of hexagonally packed balloons over a cap of the sphere around the chimney, from the
-  // tether's full reach inward, so that the canopy starts nearly free of overlaps.
-  const double mean_r = spec_.balloons.radius * 0.5 * (spec_.balloons.scale_min + spec_.balloons.scale_max);
-  double max_reach = 0.0;
-  for (const auto& b : out) max_reach = std::max(max_reach, b.reach());
-  const double cap = 70.0 * std::numbers::pi / 180.0;
-  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
   const Vec3 house = spec_.house.position;
-  int placed = 0;
-  for (int shell = 0; placed < n; ++shell) {
-    const double d = std::max(0.6, max_reach - shell * 2.0 * mean_r);
-    const double area = 2.0 * std::numbers::pi * d * d * (1.0 - std::cos(cap));
-    int in_shell = std::max(1, static_cast<int>(area / (2.0 * std::sqrt(3.0) * mean_r * mean_r)));
-    if (d <= 0.6) in_shell = n - placed;  // innermost: take the rest, contacts will sort them out
-    in_shell = std::min(in_shell, n - placed);
-    for (int k = 0; k < in_shell; ++k, ++placed) {
-      BalloonInit& b = out[placed];
-      // Fibonacci spiral over the cap: even spacing without a grid's seams.
-      const double cos_t = 1.0 - (1.0 - std::cos(cap)) * (k + 0.5) / in_shell;
-      const double sin_t = std::sqrt(std::max(0.0, 1.0 - cos_t * cos_t));
-      const double phi = golden * k + shell * 0.7;
-      const Vec3 dir{sin_t * std::cos(phi), cos_t, sin_t * std::sin(phi)};
-      b.position = house + b.anchor + std::min(d, b.reach()) * dir;
+  const Vec3 chimney = house + spec_.house.chimney;
+  // How far from the chimney a balloon's big sphere may go: its reach less its anchor's offset,
+  // so that |p - anchor| <= reach wherever it is put on that sphere around the chimney.
+  std::vector<double> eff(n);
+  double r_big = 0.0, eff_max = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 off = out[i].anchor - spec_.house.chimney;
+    eff[i] = out[i].reach() - std::sqrt(dot(off, off)) - 1e-9;
+    r_big = std::max(r_big, out[i].radius);
+    eff_max = std::max(eff_max, eff[i]);
+  }
+  // Balloons by usable reach (ties by index: deterministic); next_[k] skips those placed already.
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return eff[a] < eff[b]; });
+  std::vector<double> sorted_eff(n);
+  for (int k = 0; k < n; ++k) sorted_eff[k] = eff[order[k]];
+  std::vector<int> next(n + 1);
+  std::iota(next.begin(), next.end(), 0);
+  auto find = [&](int k) {
+    int root = k;
+    while (next[root] != root) root = next[root];
+    while (next[k] != root) k = std::exchange(next[k], root);
+    return root;
+  };
+
+  // Hexagonal layers, stacked ABC, a fraction of a radius apart: fine enough that the packing is
+  // set by the balloons' shapes, not by the lattice.
+  const double a = kLatticeStep * r_big;
+  const double dy = a * std::sqrt(2.0 / 3.0);
+  const double row = a * std::sqrt(3.0) * 0.5;
+  const double clearance = 0.02 * r_big;
+  const Vec3 reach_box{eff_max + 2.0 * r_big};
+  SphereGrid grid(chimney - reach_box, chimney + reach_box, 2.0 * r_big + clearance);
+  std::vector<uint8_t> placed(n, 0);
+  int left = n;
+  const double lowest = chimney.y + r_big;  // nothing below the chimney
+  struct Spot {
+    double x, z, d2;
+  };
+  std::vector<Spot> layer;
+  int longest = n - 1;  // sorted position of the longest string not yet placed
+  for (int k = 0; left > 0; ++k) {
+    const double y = chimney.y + eff_max - k * dy;
+    if (y < lowest) break;
+    const double h = y - chimney.y;
+    while (longest >= 0 && placed[order[longest]]) --longest;
+    const double reach_left = sorted_eff[longest];
+    const double disc2 = reach_left * reach_left - h * h;
+    if (disc2 < 0.0) continue;
+    const double disc = std::sqrt(disc2);
+    const double sx = (k % 3) * a * 0.5, sz = (k % 3) * row / 1.5;
+    layer.clear();
+    const int rows = static_cast<int>(disc / row) + 1, cols = static_cast<int>(disc / a) + 1;
+    for (int j = -rows; j <= rows; ++j)
+      for (int i = -cols; i <= cols; ++i) {
+        const double x = i * a + (j & 1) * 0.5 * a + sx, z = j * row + sz;
+        const double d2 = x * x + z * z;
+        if (d2 <= disc2) layer.push_back({x, z, d2});
+      }
+    // Within a layer the spots nearest the axis first, so that the canopy grows evenly.
+    std::stable_sort(layer.begin(), layer.end(), [](const Spot& p, const Spot& q) { return p.d2 < q.d2; });
+    for (const Spot& s : layer) {
+      const double rho = std::sqrt(s.d2 + h * h);
+      const int k0 = static_cast<int>(std::lower_bound(sorted_eff.begin(), sorted_eff.end(), rho) - sorted_eff.begin());
+      const int slot = find(k0);
+      if (slot >= n) continue;  // no string left that reaches this far
+      const int i = order[slot];
+      BalloonInit& b = out[i];
+      const Vec3 p = chimney + Vec3{s.x, h, s.z};
+      const Vec3 d = p - (house + b.anchor);
+      const Vec3 u = d / std::sqrt(dot(d, d));
+      const Vec3 q = p - u * b.offset;
+      if (grid.hits(p, b.radius, clearance) || grid.hits(q, b.small_radius, clearance)) continue;
+      if (box_gap(p, b.radius, house, spec_.house.size) < clearance ||
+          box_gap(q, b.small_radius, house, spec_.house.size) < clearance)
+        continue;
+      if (q.y - b.small_radius < spec_.ground.height + clearance) continue;
+      grid.add(p, b.radius);
+      grid.add(q, b.small_radius);
+      b.position = p;
       b.velocity = Vec3{0.0};
+      placed[i] = 1;
+      next[slot] = slot + 1;
+      --left;
     }
   }
+  // Whatever found no free spot (a scene asking for more balloons than fit above the chimney)
+  // goes straight above its anchor as far as its string allows; contacts sort them out.
+  for (int i = 0; i < n; ++i)
+    if (!placed[i]) {
+      out[i].position = house + out[i].anchor + Vec3{0.0, out[i].reach(), 0.0};
+      out[i].velocity = Vec3{0.0};
+    }
   return out;
 }
 

@@ -26,10 +26,14 @@ struct BalloonInit {
 class BalloonFactory {
  public:
   explicit BalloonFactory(const SceneSpec& spec);
-  // The scene's `balloons.count` balloons, laid out in shells above their anchors.
+  // The scene's `balloons.count` balloons where buoyant tethered balloons come to rest: each as
+  // high as its string and the others allow, none overlapping another, the house or the ground.
   std::vector<BalloonInit> initial();
   // One balloon for "add": spawn_height above the chimney, thrown up and out.
   BalloonInit spawn(const Vec3& house_position);
+
+  // Spacing of the layout's candidate lattice, in radii of the largest balloon.
+  static constexpr double kLatticeStep = 0.6;
 
  private:
   BalloonInit draw_balloon();

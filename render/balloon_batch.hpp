@@ -1,6 +1,8 @@
-// BalloonBatch: every balloon in one instanced draw. Per instance: a model matrix (position,
-// orientation, radius) and a colour, in one buffer shared by the detailed mesh (colour pass)
-// and the low one (shadow pass). Non-finite instances are left out.
+// BalloonBatch: all balloons in a fixed number of instanced draws, whatever their count: per
+// instance a model matrix (position, orientation, radius) and a colour, in one buffer. The
+// colour pass draws the balloons that look big on screen with the detailed mesh and the rest
+// with the low one (two draws, one per level of detail); the shadow pass draws them all with
+// the low mesh (one draw). Non-finite instances are left out.
 #pragma once
 
 #include <glm/mat4x4.hpp>
@@ -28,18 +30,24 @@ class BalloonBatch {
   BalloonBatch(const BalloonBatch&) = delete;
   BalloonBatch& operator=(const BalloonBatch&) = delete;
 
-  void upload(const WorldSnapshot& snapshot, FrameStats& stats);
-  void draw(FrameStats& stats) const;         // one draw call, whatever the count
+  // eye: the camera; pixels_per_unit: vertical pixels a unit length covers at distance 1
+  // (viewport height / (2 tan(fov/2))); balloons with a projected radius above lod_pixels get
+  // the detailed mesh.
+  void upload(const WorldSnapshot& snapshot, FrameStats& stats, const glm::vec3& eye, float pixels_per_unit,
+              float lod_pixels);
+  void draw(FrameStats& stats) const;         // two draw calls (detailed, low), whatever the count
   void draw_shadow(FrameStats& stats) const;  // one draw call
   int count() const { return count_; }
+  int detailed() const { return detailed_; }
 
  private:
-  void attach_instances(unsigned vao) const;
+  void attach_instances(unsigned vao, size_t first_instance) const;
   GpuMesh mesh_, shadow_mesh_;
   unsigned instance_vbo_ = 0;
   size_t capacity_ = 0;
-  int count_ = 0;
-  std::vector<BalloonInstance> scratch_;
+  int count_ = 0, detailed_ = 0;
+  std::vector<BalloonInstance> scratch_, sorted_;
+  unsigned low_vao_ = 0;  // the low mesh with instance attributes starting after the detailed ones
 };
 
 }  // namespace lahaut::render

@@ -160,9 +160,9 @@ std::optional<Camera> camera_preset(std::string_view name, const WorldSnapshot& 
   const std::vector<Sphere> all = framing_spheres(s);
   const glm::vec3 centre = centre_of(all);
   if (name == "default") {
-    // Three-quarter view from the front right, level with the middle of the picture or a touch
-    // below it: the house in the lower half, the canopy above it filling the top half.
-    return fit_camera(all, centre, 35.0f, -3.0f, aspect, 0.04f);
+    // Three-quarter view from the front right, from a little below: looking up at the house in
+    // the lower half and the canopy above it filling the top half.
+    return fit_camera(all, centre, 35.0f, -8.0f, aspect, 0.04f);
   }
   if (name == "front") return fit_camera(all, centre, 0.0f, 0.0f, aspect);
   if (name == "side") return fit_camera(all, centre, 90.0f, 0.0f, aspect);

@@ -10,6 +10,7 @@ struct FrameStats {
   int draw_calls = 0;         // all glDraw* calls of the frame, shadow pass included
   int shadow_draw_calls = 0;  // of which in the shadow pass
   int balloons_drawn = 0;     // balloon instances (finite ones)
+  int balloons_detailed = 0;  // of which drawn with the detailed mesh (the rest: the low one)
   int balloons_skipped = 0;   // non-finite instances left out
   int string_segments = 0;
   int curtain_triangles = 0;

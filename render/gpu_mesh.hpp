@@ -26,6 +26,10 @@ class GpuMesh {
   void update(const MeshData& data);  // new vertices and indices, same single part layout
 
   unsigned vao() const { return vao_; }
+  unsigned vbo() const { return vbo_; }
+  unsigned ebo() const { return ebo_; }
+  // Points attributes 0..2 of the bound VAO at this mesh's buffers (another VAO over the same data).
+  void attach_vertices() const;
   const std::vector<MeshPart>& parts() const { return parts_; }
   const Texture* texture(size_t part) const { return part < textures_.size() && textures_[part] ? &textures_[part] : nullptr; }
   glm::vec3 bounds_min() const { return min_; }

@@ -13,7 +13,7 @@ struct Lighting {
   glm::vec3 ground_ambient{0.20f, 0.22f, 0.14f};                           // bounce from the lawn
   float exposure = 1.0f;
   float fog_density = 0.0035f;  // per scene unit; distant ground fades into the horizon
-  float shadow_softness = 1.6f;  // PCF tap spacing in shadow-map texels
+  float shadow_softness = 0.06f;  // PCF tap spacing, world units (at least 1.5 shadow-map texels)
 };
 
 }  // namespace lahaut::render

@@ -3,8 +3,6 @@
 #include <epoxy/gl.h>
 
 #include <chrono>
-#include <cstdlib>
-#include <cstring>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <optional>
@@ -151,11 +149,6 @@ void SceneRenderer::set_pipe_profile(int pipe, const PipeProfile& radius_scale) 
 const std::string& SceneRenderer::house_source() const { return impl_->house_source; }
 const std::string& SceneRenderer::balloon_source() const { return impl_->balloon_source; }
 
-static bool skip(const char* what) {
-  const char* e = std::getenv("LAHAUT_DEBUG_SKIP");
-  return e != nullptr && std::strstr(e, what) != nullptr;
-}
-
 void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, const Viewport& vp) {
   const auto t0 = std::chrono::steady_clock::now();
   Impl& r = *impl_;
@@ -173,7 +166,9 @@ void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, co
     r.ground_built = built;
   }
 
-  r.balloons->upload(snapshot, stats_);
+  const float pixels_per_unit =
+      static_cast<float>(vp.height) / (2.0f * std::tan(glm::radians(camera.fov_y_deg) * 0.5f));
+  r.balloons->upload(snapshot, stats_, camera.eye, pixels_per_unit, r.options.balloon_lod_pixels);
   r.strings.upload(snapshot, stats_);
   r.curtains.upload(snapshot, stats_);
   const glm::mat4 house_model = r.house_model(snapshot);
@@ -186,7 +181,7 @@ void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, co
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
-  if (r.options.shadows && !skip("shadow")) {
+  if (r.options.shadows) {
     r.shadow_map->begin();
     glDisable(GL_CULL_FACE);
     r.shadow.use();
@@ -230,7 +225,7 @@ void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, co
     p.set("u_shadows_on", r.options.shadows ? 1 : 0);
     p.set("u_shadow_texel", 1.0f / static_cast<float>(r.shadow_map->size()));
     p.set("u_shadow_world_texel", r.shadow_map->world_texel());
-    p.set("u_shadow_softness", L.shadow_softness);
+    p.set("u_shadow_softness", std::max(1.5f, L.shadow_softness / r.shadow_map->world_texel()));
     p.set("u_fog_color", fog);
     p.set("u_fog_density", L.fog_density);
     p.set("u_exposure", L.exposure);
@@ -259,7 +254,7 @@ void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, co
   r.lit.set("u_two_sided", 0);
   material(r.lit, r.ground->parts()[0].material, &r.ground_texture, 3);
   r.ground->bind();
-  if (!skip("ground")) r.ground->draw_all(stats_);
+  r.ground->draw_all(stats_);
 
   // House, opaque parts (drawn two-sided: generated and user meshes may be open).
   glDisable(GL_CULL_FACE);
@@ -267,7 +262,7 @@ void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, co
   r.house->bind();
   for (size_t i = 0; i < r.house->parts().size(); ++i) {
     const MeshPart& part = r.house->parts()[i];
-    if (part.material.glass || skip("house")) continue;
+    if (part.material.glass) continue;
     material(r.lit, part.material, r.house->texture(i), 0);
     r.house->draw_part(stats_, i);
   }
@@ -302,20 +297,21 @@ void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, co
   material(r.lit, cloth, nullptr, 2);
   r.curtains.draw(stats_);
 
-  // Strings: one batch of lines.
-  common(r.line);
-  r.line.set("u_color", glm::vec3(0.80f, 0.78f, 0.72f));
-  r.strings.draw(stats_);
-
   // Sky where nothing was drawn.
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
-  if (!skip("sky")) r.sky->draw(stats_, view, proj, sun);
-
-  // Window glass, blended over what is behind it (curtains).
+  r.sky->draw(stats_, view, proj, sun);
   glDepthFunc(GL_LESS);
+
+  // Strings: one batch of lines, a little transparent (thin, pale), over the sky.
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  common(r.line);
+  r.line.set("u_color", glm::vec3(0.70f, 0.68f, 0.62f));
+  r.line.set("u_alpha", 0.45f);
+  r.strings.draw(stats_);
+
+  // Window glass, blended over what is behind it (curtains).
   common(r.lit);
   r.lit.set("u_model", house_model);
   r.lit.set("u_two_sided", 1);

@@ -30,6 +30,9 @@ struct RendererOptions {
   std::filesystem::path house_mesh;
   std::filesystem::path balloon_mesh;  // empty: assets/meshes/balloon.obj (user meshes scaled to radius 1)
   int shadow_map_size = 2048;
+  // Balloons whose radius covers more pixels than this get the detailed mesh, the others the
+  // low one (llvmpipe: 0.9 s -> 0.4 s a frame for `up` at 1280x720; no visible difference).
+  float balloon_lod_pixels = 40.0f;
   bool shadows = true;
 };
 

@@ -4,7 +4,7 @@
 #include <stb_image.h>
 
 #include <algorithm>
-#include <cstdlib>
+#include <string>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <utility>
@@ -32,6 +32,26 @@ void Texture::bind(int unit) const {
   glActiveTexture(GL_TEXTURE0 + unit);
   glBindTexture(target_, id_);
 }
+
+namespace {
+
+// Anisotropic filtering sharpens the lawn towards the horizon on a GPU, but Mesa's software
+// rasterisers do it in a slow loop (it made a 320x180 frame take 1.8 s instead of 0.13 s under
+// llvmpipe), so there it is off.
+float anisotropy() {
+  static const float level = [] {
+    const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const std::string name = r != nullptr ? r : "";
+    if (name.find("llvmpipe") != std::string::npos || name.find("softpipe") != std::string::npos) return 1.0f;
+    if (!epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") && epoxy_gl_version() < 46) return 1.0f;
+    GLfloat max_aniso = 1.0f;
+    glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &max_aniso);
+    return std::min(8.0f, max_aniso);
+  }();
+  return level;
+}
+
+}  // namespace
 
 Image load_image(const std::filesystem::path& file) {
   int w = 0, h = 0, channels = 0;
@@ -63,11 +83,7 @@ Texture make_texture(const Image& image, bool srgb) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  if (std::getenv("LAHAUT_ANISO") && (epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") || epoxy_gl_version() >= 46)) {
-    GLfloat max_aniso = 1.0f;
-    glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &max_aniso);
-    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, std::min(8.0f, max_aniso));
-  }
+  if (const float aniso = anisotropy(); aniso > 1.0f) glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, aniso);
   glBindTexture(GL_TEXTURE_2D, 0);
   return Texture(id, GL_TEXTURE_2D);
 }

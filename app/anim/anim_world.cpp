@@ -1,8 +1,7 @@
 #include "anim/anim_world.hpp"
 
-#include <glm/gtc/quaternion.hpp>
-
 #include <algorithm>
+#include <glm/gtc/quaternion.hpp>
 
 #include "state_hash.hpp"
 

@@ -25,7 +25,9 @@ FlockInputs flock_inputs(const WorldSnapshot& snap, float ground_height,
 class AnimWorld {
  public:
   AnimWorld() = default;
-  explicit AnimWorld(const AnimSpec& spec, float ground_height = 0.0f) { reset(spec, ground_height); }
+  explicit AnimWorld(const AnimSpec& spec, float ground_height = 0.0f) {
+    reset(spec, ground_height);
+  }
   void reset(const AnimSpec& spec, float ground_height = 0.0f);
   // Live parameters (bird count and pipe count need a reset).
   void set_params(const AnimSpec& spec);

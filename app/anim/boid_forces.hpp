@@ -2,12 +2,10 @@
 // against its formula on hand-placed birds. Unit masses: a force is an acceleration.
 #pragma once
 
-#include <glm/geometric.hpp>
-#include <glm/vec3.hpp>
-
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 
 namespace lahaut::anim::boids {
 
@@ -25,32 +23,25 @@ inline float neighbour_weight(float d, float delta, float radius, float far_weig
   return far_weight * (1.0f - x * x * (3.0f - 2.0f * x));
 }
 
-// Weighted sums over the neighbours j of one bird (p, v) at distance d_j.
+// Sums over the neighbours j of one bird (p, v), at distance d_j and with weight w_j.
 struct NeighbourSums {
-  glm::vec3 push{0.0f};      // sum w_j (delta / max(d_j, d_min))^2 (p - p_j)
+  glm::vec3 push{0.0f};      // sum over d_j < delta of (delta - d_j) (p - p_j) / d_j
   glm::vec3 velocity{0.0f};  // sum w_j (v_j - v)
   float weight = 0.0f;       // sum w_j
-  void add(float w, float d, float delta, float d_min, const glm::vec3& p, const glm::vec3& v,
+  void add(float w, float d, float delta, const glm::vec3& p, const glm::vec3& v,
            const glm::vec3& pj, const glm::vec3& vj) {
-    if (d > 1e-6f) {  // coincident birds have no direction to push along
-      static int mode = getenv("SEPMODE") ? atoi(getenv("SEPMODE")) : 0;
-      const float k = delta / std::max(d, d_min);
-      if (mode == 2) { if (d < delta) push += (k - 1.0f) * (p - pj); }
-      else push += (w * k * k) * (p - pj);
-    }
+    if (d < delta && d > 1e-6f) push += ((delta - d) / d) * (p - pj);  // coincident: no direction
     velocity += w * (vj - v);
     weight += w;
   }
 };
 
-// Away from each neighbour with magnitude lambda w(d) delta^2 / d: lambda delta at d = delta (what
-// the original's lambda (p - c_close) gives for one bird there), growing as the bird comes closer.
-// The original's barycentre form shrinks with the distance instead, so crowded birds overlapped.
-inline glm::vec3 separation(const NeighbourSums& s, float lambda) {
-  static int mode = getenv("SEPMODE") ? atoi(getenv("SEPMODE")) : 0;
-  if (mode) return lambda * s.push;
-  return lambda * s.push / std::max(1.0f, s.weight);
-}
+// Away from every neighbour closer than delta, lambda (delta - d) each, summed: a soft spring
+// that vanishes at delta, so nothing jumps as a bird crosses it (why the original weighted
+// farther birds 0.25), and that adds up in a crowd, so a big flock keeps its spacing. (The
+// original's lambda (p - c_close), toward the barycentre, is weakest for the closest pairs and
+// does not grow with the crowd: dense flocks collapsed onto themselves.)
+inline glm::vec3 separation(const NeighbourSums& s, float lambda) { return lambda * s.push; }
 
 // Toward the neighbours' weighted mean velocity: lambda (mean_v - v), same weighting.
 inline glm::vec3 alignment(const NeighbourSums& s, float lambda) {
@@ -58,7 +49,8 @@ inline glm::vec3 alignment(const NeighbourSums& s, float lambda) {
 }
 
 // The original's attraction-repulsion profile log(d/dc) + (d/dc)^2. Note: it changes sign at
-// d = 0.6529 dc (where log x = -x^2), not at dc; the original's text says "repulsive closer than dc".
+// d = 0.6529 dc (where log x = -x^2), not at dc; the original's text says "repulsive closer than
+// dc".
 inline float house_profile(float d, float dc) {
   const float x = d / dc;
   return std::log(x) + x * x;

@@ -1,9 +1,8 @@
 #include "anim/canopy_bound.hpp"
 
-#include <glm/common.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/common.hpp>
 #include <utility>
 
 namespace lahaut::anim {

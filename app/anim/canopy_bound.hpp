@@ -36,7 +36,7 @@ class CanopyBound {
   std::vector<Group> groups_;
   std::vector<Sphere> leaves_;
   // scratch, kept between builds
-  std::vector<uint64_t> keys_;          // (group key, leaf key, balloon index) packed for sorting
+  std::vector<uint64_t> keys_;  // (group key, leaf key, balloon index) packed for sorting
   std::vector<Sphere> members_;
 };
 

@@ -1,9 +1,8 @@
 #include "anim/exhaust.hpp"
 
-#include <glm/geometric.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 
 #include "state_hash.hpp"
 
@@ -118,11 +117,13 @@ void Exhaust::update_particles(float dt) {
   particles_.resize(live);
 }
 
-// Size grows quickly then slowly (ease-out); alpha fades in over the first 5 % and out as (1 - tau)^2.
+// Size grows quickly then slowly (ease-out); alpha fades in over the first 5 % and out as (1 -
+// tau)^2.
 static void shade(Particle& q, const ExhaustSpec& s) {
   const float tau = std::clamp(q.age / q.lifetime, 0.0f, 1.0f);
   const bool smoke = q.kind == ParticleKind::kSmoke;
-  const float s0 = smoke ? s.smoke_size0 : s.flame_size0, s1 = smoke ? s.smoke_size1 : s.flame_size1;
+  const float s0 = smoke ? s.smoke_size0 : s.flame_size0,
+              s1 = smoke ? s.smoke_size1 : s.flame_size1;
   const float a0 = smoke ? s.smoke_alpha : s.flame_alpha;
   q.size = s0 + (s1 - s0) * (1.0f - (1.0f - tau) * (1.0f - tau));
   q.alpha = a0 * smoothstep01(tau / 0.05f) * (1.0f - tau) * (1.0f - tau);
@@ -132,7 +133,8 @@ void Exhaust::emit_smoke(int pipe, float age, const ExhaustInputs& in) {
   const glm::vec3 axis = pipe_axis(pipe);
   glm::vec3 e1, e2;
   across(axis, e1, e2);
-  const glm::vec3 mouth = in.house_position + spec_.pipes[pipe].base + spec_.pipes[pipe].length * axis;
+  const glm::vec3 mouth =
+      in.house_position + spec_.pipes[pipe].base + spec_.pipes[pipe].length * axis;
   const float r = radius_at(pipe, 1.0f);
   for (int k = 0; k < spec_.smoke_per_puff; ++k) {
     if (static_cast<int>(particles_.size()) >= spec_.max_particles) return;
@@ -145,7 +147,8 @@ void Exhaust::emit_smoke(int pipe, float age, const ExhaustInputs& in) {
     q.velocity = spec_.inherit_velocity * in.house_velocity +
                  spec_.smoke_speed * static_cast<float>(rng_.uniform(0.7, 1.3)) * axis +
                  spec_.smoke_spread * jitter;
-    q.lifetime = spec_.smoke_lifetime * static_cast<float>(rng_.uniform(1.0 - spec_.lifetime_jitter, 1.0));
+    q.lifetime =
+        spec_.smoke_lifetime * static_cast<float>(rng_.uniform(1.0 - spec_.lifetime_jitter, 1.0));
     q.age = std::min(age, 0.999f * q.lifetime);
     q.position = mouth + rr * (std::cos(ang) * e1 + std::sin(ang) * e2) + q.age * q.velocity;
     q.color = spec_.smoke_color * static_cast<float>(rng_.uniform(0.9, 1.1));
@@ -159,15 +162,16 @@ void Exhaust::emit_flame(int pipe, float age, const ExhaustInputs& in) {
   const glm::vec3 axis = pipe_axis(pipe);
   glm::vec3 e1, e2;
   across(axis, e1, e2);
-  const glm::vec3 mouth = in.house_position + spec_.pipes[pipe].base + spec_.pipes[pipe].length * axis;
+  const glm::vec3 mouth =
+      in.house_position + spec_.pipes[pipe].base + spec_.pipes[pipe].length * axis;
   // Uniform over the cone's spherical cap: cos(phi) uniform in [cos(cone), 1].
   const double cone = std::clamp<double>(spec_.flame_cone, 0.0, kPi);
   const double cos_phi = 1.0 - rng_.uniform() * (1.0 - std::cos(cone));
   const double phi = std::acos(std::clamp(cos_phi, -1.0, 1.0));
   const double az = 2.0 * kPi * rng_.uniform();
   const glm::vec3 dir = static_cast<float>(cos_phi) * axis +
-                        static_cast<float>(std::sin(phi)) *
-                            (static_cast<float>(std::cos(az)) * e1 + static_cast<float>(std::sin(az)) * e2);
+                        static_cast<float>(std::sin(phi)) * (static_cast<float>(std::cos(az)) * e1 +
+                                                             static_cast<float>(std::sin(az)) * e2);
   Particle q;
   q.kind = ParticleKind::kFlame;
   q.pipe = static_cast<uint8_t>(pipe);
@@ -175,10 +179,13 @@ void Exhaust::emit_flame(int pipe, float age, const ExhaustInputs& in) {
   const double ang = 2.0 * kPi * rng_.uniform();
   q.velocity = spec_.inherit_velocity * in.house_velocity +
                spec_.flame_speed * static_cast<float>(rng_.uniform(0.85, 1.15)) * dir;
-  q.lifetime = spec_.flame_lifetime * static_cast<float>(rng_.uniform(1.0 - spec_.lifetime_jitter, 1.0));
+  q.lifetime =
+      spec_.flame_lifetime * static_cast<float>(rng_.uniform(1.0 - spec_.lifetime_jitter, 1.0));
   q.age = std::min(age, 0.999f * q.lifetime);
-  q.position = mouth + r * (static_cast<float>(std::cos(ang)) * e1 + static_cast<float>(std::sin(ang)) * e2) +
-               q.age * q.velocity;
+  q.position =
+      mouth +
+      r * (static_cast<float>(std::cos(ang)) * e1 + static_cast<float>(std::sin(ang)) * e2) +
+      q.age * q.velocity;
   // Hotter (yellower) toward the axis.
   const float edge = cone > 0.0 ? static_cast<float>(phi / cone) : 0.0f;
   q.color = spec_.flame_core + (spec_.flame_edge - spec_.flame_core) * edge;
@@ -224,7 +231,8 @@ void Exhaust::step(float dt, const ExhaustInputs& in) {
     // Drop bulges whose tail has left the pipe.
     int kept = 0;
     for (int b = 0; b < p.bulge_count; ++b)
-      if (!p.bulges[b].emitted || c * (t1 - p.bulges[b].t_puff) < 1.0 + 4.0 * w) p.bulges[kept++] = p.bulges[b];
+      if (!p.bulges[b].emitted || c * (t1 - p.bulges[b].t_puff) < 1.0 + 4.0 * w)
+        p.bulges[kept++] = p.bulges[b];
     p.bulge_count = kept;
 
     if (motor_on_) {
@@ -251,8 +259,9 @@ void Exhaust::fill_billboards() {
 }
 
 int Exhaust::smoke_count() const {
-  return static_cast<int>(std::count_if(particles_.begin(), particles_.end(),
-                                        [](const Particle& q) { return q.kind == ParticleKind::kSmoke; }));
+  return static_cast<int>(
+      std::count_if(particles_.begin(), particles_.end(),
+                    [](const Particle& q) { return q.kind == ParticleKind::kSmoke; }));
 }
 int Exhaust::flame_count() const { return static_cast<int>(particles_.size()) - smoke_count(); }
 

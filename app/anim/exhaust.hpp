@@ -5,10 +5,9 @@
 // house's current pose, grow and fade, and are exposed as billboards for one instanced draw.
 #pragma once
 
-#include <glm/vec3.hpp>
-
 #include <array>
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <span>
 #include <vector>
 
@@ -21,7 +20,7 @@ namespace lahaut::anim {
 struct ExhaustInputs {
   glm::vec3 house_position{0.0f};  // centre of the base; the pipes are given relative to it
   glm::vec3 house_velocity{0.0f};
-  bool motor_on = false;           // boost while the motor fires (thrust != 0)
+  bool motor_on = false;  // boost while the motor fires (thrust != 0)
 };
 
 enum class ParticleKind : uint8_t { kSmoke = 0, kFlame = 1 };
@@ -36,9 +35,9 @@ struct Particle {
 };
 
 struct PipeState {
-  int puffs = 0;                // smoke puffs that have left the mouth
+  int puffs = 0;                 // smoke puffs that have left the mouth
   double last_puff_time = -1.0;  // when the last one left (exactly, between steps)
-  long long flames = 0;         // flame particles emitted
+  long long flames = 0;          // flame particles emitted
 };
 
 class Exhaust {

@@ -1,6 +1,6 @@
 // Wing-beat blend weight of the two bird shapes (wings up, wings down), the original's
-// cubic factor with extrapolation: alpha = -e + (1 + 2e) |2 (frac(u)^3 - 0.5)|, u = speed t + phase.
-// alpha spans [-e, 1 + e]; the renderer blends mix(shape_a, shape_b, alpha) per vertex.
+// cubic factor with extrapolation: alpha = -e + (1 + 2e) |2 (frac(u)^3 - 0.5)|, u = speed t +
+// phase. alpha spans [-e, 1 + e]; the renderer blends mix(shape_a, shape_b, alpha) per vertex.
 #pragma once
 
 namespace lahaut::anim {

@@ -1,11 +1,13 @@
 #include "anim/flock.hpp"
 
-#include <glm/geometric.hpp>
-#include <glm/gtc/quaternion.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <limits>
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
 
 #include "anim/boid_forces.hpp"
 #include "anim/flap.hpp"
@@ -30,6 +32,11 @@ glm::vec3 any_across(const glm::vec3& f) {
   return glm::normalize(a - glm::dot(a, f) * f);
 }
 
+// See FlockSpec::scale_with_count.
+float count_scale(const FlockSpec& s, int n) {
+  return s.scale_with_count ? std::max(1.0f, std::cbrt(static_cast<float>(n) / 20.0f)) : 1.0f;
+}
+
 glm::quat frame(const glm::vec3& up, const glm::vec3& fwd) {
   return glm::quat_cast(glm::mat3(glm::cross(up, fwd), up, fwd));
 }
@@ -43,13 +50,12 @@ void Flock::reset(const FlockSpec& spec, float ground_height) {
   vel_.resize(n);
   up_.assign(n, kUp);
   lateral_.assign(n, glm::vec3(0.0f));
-  orient_.resize(n);
+  orient_.assign(n, glm::quat(1.0f, 0.0f, 0.0f, 0.0f));
   flap_.resize(n);
   flap_phase_.resize(n);
   flap_rate_.resize(n);
   acc_.assign(n, glm::vec3(0.0f));
-  // Keep the starting density of the original's 20 birds whatever the count.
-  const float radius = spec.spawn_radius * std::max(1.0f, std::cbrt(n / 20.0f));
+  const float radius = spec.spawn_radius * count_scale(spec, n);
   const float floor_y = ground_height + 0.5f;
   const double heading_angle = 2.0 * 3.14159265358979 * rng.uniform();
   const glm::vec3 heading(std::cos(heading_angle), 0.0f, std::sin(heading_angle));
@@ -60,7 +66,8 @@ void Flock::reset(const FlockSpec& spec, float ground_height) {
     // A flock sets off together: one heading, each bird within about 30 degrees of it.
     vel_[i] = spec.initial_speed * glm::normalize(heading + 0.5f * random_in_ball(rng));
     flap_phase_[i] = static_cast<float>(rng.uniform());
-    flap_rate_[i] = static_cast<float>(rng.uniform(1.0 - spec.flap_speed_jitter, 1.0 + spec.flap_speed_jitter));
+    flap_rate_[i] =
+        static_cast<float>(rng.uniform(1.0 - spec.flap_speed_jitter, 1.0 + spec.flap_speed_jitter));
   }
   time_ = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -69,7 +76,8 @@ void Flock::reset(const FlockSpec& spec, float ground_height) {
     u = glm::length(u) > 1e-3f ? glm::normalize(u) : any_across(f);
     up_[i] = u;
     orient_[i] = frame(u, f);
-    flap_[i] = flap_weight(time_, spec.flap_speed * flap_rate_[i], spec.flap_extrapolation, flap_phase_[i]);
+    flap_[i] = flap_weight(time_, spec.flap_speed * flap_rate_[i], spec.flap_extrapolation,
+                           flap_phase_[i]);
   }
   set_params(spec);
   samples_ = 0;
@@ -89,6 +97,7 @@ void Flock::set_params(const FlockSpec& spec) {
   spec_.count = count;
   spec_.centre = centre;
   spec_.seed = seed;
+  house_distance_ = spec_.house_distance * count_scale(spec_, static_cast<int>(pos_.size()));
   const float interval = std::max(spec_.heading_sample, 1e-3f);
   history_ = static_cast<int>(std::lround(spec_.abrupt_window / interval)) + 1;
   if (history_ != history && !headings_.empty()) {  // the ring changed shape: start it over
@@ -119,15 +128,20 @@ void Flock::prepare(const FlockInputs& in) {
   glm::dvec3 c(0.0);
   for (const glm::vec3& p : pos_) c += glm::dvec3(p);
   centre_ = n ? glm::vec3(c / static_cast<double>(n)) : glm::vec3(0.0f);
-  const float radius = spec_.neighbour_radius;
-  grid_.build(pos_, radius);
-  // Dense flock: shrink the neighbourhood so a bird expects about max_neighbours in it.
-  const double cell = grid_.cell_size();
-  const double expected = 4.18879 * grid_.mean_cell_occupancy() * (radius / cell) * (radius / cell) * (radius / cell);
-  neighbourhood_scale_ = 1.0f;
-  if (expected > spec_.max_neighbours && spec_.max_neighbours > 0.0f) {
-    neighbourhood_scale_ = std::max(0.05f, static_cast<float>(std::cbrt(spec_.max_neighbours / expected)));
-    grid_.build(pos_, radius * neighbourhood_scale_);
+  // Dense flock: shrink the alignment neighbourhood (never below 1.1 delta: separation always
+  // sees every bird closer than delta) so a bird expects about max_neighbours in it.
+  const float radius = std::max(spec_.neighbour_radius, 1.1f * spec_.separation_radius);
+  // Cells of half the query radius: a query scans 5^3 small cells (15.6 r^3) rather than 3^3
+  // big ones (27 r^3) around its ball (4.2 r^3).
+  grid_.build(pos_, 0.5f * radius, vel_);
+  const double cell = grid_.cell_size(), ratio = radius / cell;
+  const double expected = std::min(4.18879 * grid_.mean_cell_occupancy() * ratio * ratio * ratio,
+                                   static_cast<double>(pos_.size()) - 1.0);
+  neighbour_radius_ = radius;
+  if (spec_.max_neighbours > 0.0f && expected > spec_.max_neighbours) {
+    const float shrunk = radius * static_cast<float>(std::cbrt(spec_.max_neighbours / expected));
+    neighbour_radius_ = std::max(shrunk, 1.1f * spec_.separation_radius);
+    if (neighbour_radius_ < radius) grid_.build(pos_, 0.5f * neighbour_radius_, vel_);
   }
   if (spec_.steer_to_avoid)
     canopy_.build(in.balloons, spec_.canopy_cell);
@@ -150,33 +164,32 @@ ForceBreakdown Flock::compute(int i, const FlockInputs& in) const {
 
   boids::NeighbourSums sums;
   int count = 0;
-  const float delta = s.separation_radius * neighbourhood_scale_;
-  const float radius = s.neighbour_radius * neighbourhood_scale_, far = s.far_weight;
-  const float d_min = std::min(s.separation_min_distance, delta);
-  grid_.for_each_within(p, radius, [&](uint32_t j, float d2) {
-    if (static_cast<int>(j) == i) return;
-    const float d = std::sqrt(d2);
-    const float w = boids::neighbour_weight(d, delta, radius, far);
-    if (w <= 0.0f) return;
-    sums.add(w, d, delta, d_min, p, v, pos_[j], vel_[j]);
-    ++count;
-  });
+  const float delta = s.separation_radius, radius = neighbour_radius_, far = s.far_weight;
+  grid_.for_each_within_payload(
+      p, radius, [&](uint32_t j, float d2, const glm::vec3& pj, const glm::vec3& vj) {
+        if (static_cast<int>(j) == i) return;
+        const float d = std::sqrt(d2);
+        const float w = boids::neighbour_weight(d, delta, radius, far);
+        if (w <= 0.0f) return;
+        sums.add(w, d, delta, p, v, pj, vj);
+        ++count;
+      });
   f.neighbours = count;
   f.separation = boids::separation(sums, s.separation);
   f.alignment = boids::alignment(sums, s.alignment);
 
   const glm::vec3 anchor = in.house_anchor();
-  f.house = boids::house_attraction(p, anchor, s.house_attraction, s.house_distance, s.house_min_distance);
+  f.house =
+      boids::house_attraction(p, anchor, s.house_attraction, house_distance_, s.house_min_distance);
   f.house_alignment = boids::house_alignment(v, in.house_velocity, s.house_alignment);
   f.ground = boids::ground_repulsion(p, in.ground_height, s.ground_repulsion, s.ground_min_height);
   if (s.steer_to_avoid) {
     // Pushes away from an obstacle keep only their part across the flight: they turn the bird,
-    // they never brake it to a stop and send it back.
-    // Like the look-ahead steering, they act as a turn rate (force / max_speed), so a slow bird
-    // is not spun around faster than a fast one.
+    // they never brake it to a stop and send it back. The house's, like the look-ahead steering,
+    // acts as a turn rate (scaled by speed / max_speed), so a slow bird is not spun around faster.
     const float turn = std::min(1.0f, speed / s.max_speed);
     if (glm::dot(f.house, anchor - p) < 0.0f) f.house = turn * boids::lateral(f.house, fwd);
-    f.ground = turn * boids::lateral(f.ground, fwd);
+    f.ground = boids::lateral(f.ground, fwd);
     f.avoid = avoid(i, p, fwd, speed, in);
   }
   return f;
@@ -302,7 +315,18 @@ void Flock::step(float dt, const FlockInputs& in) {
   if (dt <= 0.0f) return;
   const int n = size();
   prepare(in);
-  for (int i = 0; i < n; ++i) acc_[i] = compute(i, in).total();
+  // In cell order, so neighbouring birds query the same cells one after another.
+  const std::span<const uint32_t> order = grid_.order();
+  const int threads = spec_.threads > 0 ? spec_.threads : 0;
+#if defined(_OPENMP)
+  const bool parallel = n >= 2048 && threads != 1;
+#pragma omp parallel for schedule(static) if (parallel) \
+    num_threads(threads > 0 ? threads : omp_get_max_threads())
+#endif
+  for (int k = 0; k < n; ++k) {
+    const auto i = static_cast<int>(order[k]);
+    acc_[i] = compute(i, in).total();
+  }
   for (int i = 0; i < n; ++i) {
     const glm::vec3 v_old = vel_[i];
     glm::vec3 v = boids::limit_speed(v_old + dt * acc_[i], spec_.min_speed, spec_.max_speed);
@@ -314,7 +338,8 @@ void Flock::step(float dt, const FlockInputs& in) {
   }
   time_ += dt;
   for (int i = 0; i < n; ++i)
-    flap_[i] = flap_weight(time_, spec_.flap_speed * flap_rate_[i], spec_.flap_extrapolation, flap_phase_[i]);
+    flap_[i] = flap_weight(time_, spec_.flap_speed * flap_rate_[i], spec_.flap_extrapolation,
+                           flap_phase_[i]);
   const double interval = std::max(spec_.heading_sample, 1e-3f);
   if (time_ + 1e-6 >= static_cast<double>(samples_) * interval) sample_headings();
 }

@@ -3,11 +3,10 @@
 // attribute) the renderer can upload as they are: position, orientation, flap weight.
 #pragma once
 
+#include <cstdint>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
-
-#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -22,13 +21,17 @@ namespace lahaut::anim {
 struct FlockInputs {
   glm::vec3 house_position{0.0f};  // centre of the base
   glm::vec3 house_velocity{0.0f};
-  glm::vec3 house_size{0.0f};      // all zero: a bodiless target (attraction to the point only)
+  glm::vec3 house_size{0.0f};        // all zero: a bodiless target (attraction to the point only)
   std::span<const Sphere> balloons;  // obstacles for steer-to-avoid (a coarse bound is built)
   float ground_height = 0.0f;
 
-  bool has_house_body() const { return house_size.x > 0.0f && house_size.y > 0.0f && house_size.z > 0.0f; }
+  bool has_house_body() const {
+    return house_size.x > 0.0f && house_size.y > 0.0f && house_size.z > 0.0f;
+  }
   // The point the attraction pulls toward: the centre of the house box.
-  glm::vec3 house_anchor() const { return house_position + glm::vec3(0.0f, 0.5f * house_size.y, 0.0f); }
+  glm::vec3 house_anchor() const {
+    return house_position + glm::vec3(0.0f, 0.5f * house_size.y, 0.0f);
+  }
   Box house_box() const {
     const glm::vec3 h(0.5f * house_size.x, 0.0f, 0.5f * house_size.z);
     return {house_position - h, house_position + h + glm::vec3(0.0f, house_size.y, 0.0f)};
@@ -51,8 +54,8 @@ struct FlockFigures {
   double min_bird_distance = 0.0;       // closest pair (0 with fewer than 2 birds)
   double mean_distance_to_house = 0.0;  // to the centre of the house box
   int birds_below_ground = 0;
-  long long abrupt_turns = 0;           // heading change > 90 degrees within 0.5 s, since reset
-  int birds_inside_house = 0;           // inside the house box (should stay 0)
+  long long abrupt_turns = 0;  // heading change > 90 degrees within 0.5 s, since reset
+  int birds_inside_house = 0;  // inside the house box (should stay 0)
 };
 
 class Flock {
@@ -77,11 +80,15 @@ class Flock {
   std::span<const glm::vec3> velocities() const { return vel_; }
   std::span<const glm::quat> orientations() const { return orient_; }
   std::span<const float> flap_weights() const { return flap_; }  // alpha, in [-e, 1 + e]
-  glm::mat3 basis(int i) const { return glm::mat3_cast(orient_[i]); }  // columns x, y (up), z (forward)
+  glm::mat3 basis(int i) const {
+    return glm::mat3_cast(orient_[i]);
+  }  // columns x, y (up), z (forward)
 
   long long abrupt_turns() const { return abrupt_total_; }
-  // Radii scale of the last step's neighbourhood (1 unless the flock was dense).
-  float neighbourhood_scale() const { return neighbourhood_scale_; }
+  // The last step's neighbour radius (spec's unless the flock was dense, see max_neighbours).
+  float neighbour_radius() const { return neighbour_radius_; }
+  // dc in use (spec's, grown with the count when scale_with_count).
+  float house_distance() const { return house_distance_; }
   std::span<const uint32_t> abrupt_turns_per_bird() const { return abrupt_bird_; }
   // How often the last-resort constraints had to act (a bird reached the house or the ground).
   long long house_contacts() const { return house_contacts_; }
@@ -111,17 +118,18 @@ class Flock {
   std::vector<glm::vec3> acc_;  // scratch
 
   // Abrupt-turn metric: a ring of heading samples per bird.
-  int history_ = 1;                    // samples per bird in the ring
-  int64_t samples_ = 0;                // samples taken so far (all birds sample together)
-  std::vector<glm::vec3> headings_;    // bird i's ring at [i * history_, (i + 1) * history_)
-  std::vector<int64_t> valid_from_;    // bird i's samples before this one are forgotten
+  int history_ = 1;                  // samples per bird in the ring
+  int64_t samples_ = 0;              // samples taken so far (all birds sample together)
+  std::vector<glm::vec3> headings_;  // bird i's ring at [i * history_, (i + 1) * history_)
+  std::vector<int64_t> valid_from_;  // bird i's samples before this one are forgotten
   std::vector<uint32_t> abrupt_bird_;
   long long abrupt_total_ = 0;
   long long house_contacts_ = 0, ground_contacts_ = 0;
 
   // Per-step caches.
   glm::vec3 centre_{0.0f};
-  float neighbourhood_scale_ = 1.0f;  // < 1 when the flock is dense (see max_neighbours)
+  float house_distance_ = 6.0f;    // dc, grown with the count (see scale_with_count)
+  float neighbour_radius_ = 6.0f;  // this step's: below spec's when the flock is dense
   NeighbourGrid grid_;
   CanopyBound canopy_;
   mutable NeighbourGrid figure_grid_;

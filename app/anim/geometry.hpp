@@ -1,11 +1,10 @@
 // Ray and point tests against the flock's obstacles (the house box, balloon spheres).
 #pragma once
 
-#include <glm/geometric.hpp>
-#include <glm/vec3.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 
 namespace lahaut::anim {
 

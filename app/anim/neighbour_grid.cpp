@@ -1,13 +1,15 @@
 #include "anim/neighbour_grid.hpp"
 
-#include <glm/common.hpp>
-
 #include <cmath>
+#include <glm/common.hpp>
 
 namespace lahaut::anim {
 
-void NeighbourGrid::build(std::span<const glm::vec3> points, float cell_size) {
+void NeighbourGrid::build(std::span<const glm::vec3> points, float cell_size,
+                          std::span<const glm::vec3> payload) {
   const size_t n = points.size();
+  const bool with_payload = payload.size() == n && n > 0;
+  payload_.resize(with_payload ? n : 0);
   sorted_.resize(n);
   order_.resize(n);
   cell_of_.resize(n);
@@ -66,6 +68,7 @@ void NeighbourGrid::build(std::span<const glm::vec3> points, float cell_size) {
     const uint32_t k = start_[cell_of_[i]]++;
     order_[k] = static_cast<uint32_t>(i);
     sorted_[k] = points[i];
+    if (with_payload) payload_[k] = payload[i];
   }
   for (int c = cells; c > 0; --c) start_[c] = start_[c - 1];
   start_[0] = 0;

@@ -2,17 +2,17 @@
 // orders them back to front for a camera (for plain alpha blending), reusing its buffers.
 #pragma once
 
+#include <cstdint>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
-
-#include <cstdint>
 #include <span>
 #include <utility>
 #include <vector>
 
 namespace lahaut::anim {
 
-// One instance, 32 bytes: world position, side length, linear RGB and alpha (soft-edged in the shader).
+// One instance, 32 bytes: world position, side length, linear RGB and alpha (soft-edged in the
+// shader).
 struct Billboard {
   glm::vec3 position{0.0f};
   float size = 0.0f;

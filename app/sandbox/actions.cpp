@@ -83,6 +83,11 @@ void perform_pending(SandboxState& s) {
   const std::vector<Action> todo = std::move(s.pending);
   s.pending.clear();
   for (Action a : todo) perform(s, a);
+  if (!s.load_requested.empty()) {
+    const std::string name = std::move(s.load_requested);
+    s.load_requested.clear();
+    load_scene_into(s, name);
+  }
 }
 
 void apply_tunables(SandboxState& s) { s.sim->apply_live_params(s.tunables.scene); }

@@ -26,6 +26,7 @@ void apply_style() {
   s.FramePadding = {6.0f, 3.0f};
   s.ItemSpacing = {6.0f, 4.0f};
   s.WindowPadding = {8.0f, 8.0f};
+  s.ScrollbarSize = 10.0f;
   s.Colors[ImGuiCol_WindowBg].w = 0.88f;
   s.Colors[ImGuiCol_Header] = {0.20f, 0.33f, 0.52f, 0.80f};
   s.Colors[ImGuiCol_HeaderHovered] = {0.26f, 0.42f, 0.66f, 0.90f};

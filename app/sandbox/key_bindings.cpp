@@ -23,6 +23,7 @@ const std::vector<KeyBinding>& key_bindings() {
 }
 
 std::optional<Action> action_for_key(int key, int mods) {
+  if ((mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER)) != 0) return std::nullopt;  // not ours
   const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
   // An exact Shift match first (Shift+A is not A); then a binding that ignores Shift.
   for (const KeyBinding& b : key_bindings())

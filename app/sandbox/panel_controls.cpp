@@ -1,8 +1,8 @@
 // The Controls section: balloons, pause / step / reset, backend, motor, screenshot. Every
-// button names its key; the keys themselves are bound in key_bindings.cpp.
+// button names its key (when it fits); the keys themselves are bound in key_bindings.cpp.
 #include <imgui.h>
 
-#include <cstdio>
+#include <string>
 
 #include "physics/backend.hpp"
 #include "sandbox/panels.hpp"
@@ -11,22 +11,27 @@ namespace lahaut::sandbox {
 
 namespace {
 
-bool half_button(const char* label) {
-  const float w = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
-  return ImGui::Button(label, {w, 0.0f});
-}
-
-bool third_button(const char* label) {
-  const float w = (ImGui::GetContentRegionAvail().x - 2.0f * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
-  return ImGui::Button(label, {w, 0.0f});
+// One of `per_row` equal buttons across the section: "label [key]", or "label" if that does not fit.
+bool key_button(const char* label, const char* key, int per_row, const char* tip) {
+  const float gap = ImGui::GetStyle().ItemSpacing.x;
+  const float row = ImGui::GetWindowContentRegionMax().x - ImGui::GetWindowContentRegionMin().x;
+  const float w = (row - (per_row - 1) * gap) / per_row;
+  std::string text = std::string(label) + " [" + key + "]";
+  if (ImGui::CalcTextSize(text.c_str()).x + 2.0f * ImGui::GetStyle().FramePadding.x > w) text = label;
+  text += "###";
+  text += label;
+  const bool pressed = ImGui::Button(text.c_str(), {w, 0.0f});
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s (%s)", tip, key);
+  return pressed;
 }
 
 // An arrow button held like an arrow key: a press (and the repeats while held) is one key event.
-void motor_button(SandboxState& s, const char* id, ImGuiDir dir, Arrow arrow) {
+void motor_button(SandboxState& s, const char* id, ImGuiDir dir, Arrow arrow, const char* tip) {
   ImGui::PushButtonRepeat(true);
   if (ImGui::ArrowButton(id, dir)) s.thrust.press(arrow, s.tunables.scene.thrust);
   ImGui::PopButtonRepeat();
   if (ImGui::IsItemDeactivated()) s.thrust.release(arrow);
+  item_tooltip(tip);
 }
 
 }  // namespace
@@ -34,61 +39,53 @@ void motor_button(SandboxState& s, const char* id, ImGuiDir dir, Arrow arrow) {
 void draw_controls(SandboxState& s) {
   const StepStats st = s.sim->stats();
   ImGui::Text("Balloons: %d attached, %d free", st.balloons_attached, st.balloons_free);
-  if (half_button("Add 1  [A]")) s.request(Action::kAddBalloon);
-  item_tooltip("Spawn one balloon at the chimney, tethered (A)");
+  if (key_button("Add 1", "A", 2, "Spawn one balloon at the chimney, tethered")) s.request(Action::kAddBalloon);
   ImGui::SameLine();
-  if (half_button("Release 1  [R]")) s.request(Action::kReleaseBalloon);
-  item_tooltip("Cut the string of the most recently attached balloon (R)");
-  if (half_button("Add 10  [Shift+A]")) s.request(Action::kAddTen);
-  item_tooltip("Spawn ten balloons at the chimney (Shift+A)");
+  if (key_button("Release 1", "R", 2, "Cut the string of the most recently attached balloon"))
+    s.request(Action::kReleaseBalloon);
+  if (key_button("Add 10", "Shift+A", 2, "Spawn ten balloons at the chimney")) s.request(Action::kAddTen);
   ImGui::SameLine();
-  if (half_button("Release 10  [Shift+R]")) s.request(Action::kReleaseTen);
-  item_tooltip("Release ten balloons (Shift+R)");
+  if (key_button("Release 10", "Shift+R", 2, "Release ten balloons")) s.request(Action::kReleaseTen);
 
-  if (third_button(s.paused ? "Run [Space]" : "Pause [Space]")) s.request(Action::kTogglePause);
-  item_tooltip("Pause or resume the simulation (Space)");
+  if (key_button(s.paused ? "Run" : "Pause", "Space", 3, "Pause or resume the simulation"))
+    s.request(Action::kTogglePause);
   ImGui::SameLine();
   ImGui::BeginDisabled(!s.paused);
-  if (third_button("Step [N]")) s.request(Action::kStepOnce);
-  item_tooltip("Advance one fixed step of the scene's dt while paused (N)");
+  if (key_button("Step", "N", 3, "Advance one fixed step of the scene's dt while paused")) s.request(Action::kStepOnce);
   ImGui::EndDisabled();
   ImGui::SameLine();
-  if (third_button("Reset [Bksp]")) s.request(Action::kReset);
-  item_tooltip("Rebuild the scene from its start, keeping the slider values (Backspace)");
+  if (key_button("Reset", "Bksp", 3, "Rebuild the scene from its start, keeping the slider values"))
+    s.request(Action::kReset);
 
   ImGui::AlignTextToFramePadding();
   ImGui::TextUnformatted("Backend");
   for (const std::string& name : backend_names()) {
     ImGui::SameLine();
     if (ImGui::RadioButton(name.c_str(), s.sim->backend_name() == name)) switch_backend(s, name);
+    item_tooltip("Run the same scene on this solver (Tab switches): it is rebuilt from its start");
   }
   ImGui::SameLine();
   ImGui::TextDisabled("[Tab]");
-  item_tooltip("Run the same scene on the other solver (Tab): it is rebuilt from its start");
 
   ImGui::AlignTextToFramePadding();
   ImGui::TextUnformatted("Motor");
   ImGui::SameLine();
-  motor_button(s, "##left", ImGuiDir_Left, Arrow::kLeft);
-  item_tooltip("Thrust -x while held (Left arrow)");
+  motor_button(s, "##left", ImGuiDir_Left, Arrow::kLeft, "Thrust -x while held (Left arrow)");
   ImGui::SameLine();
-  motor_button(s, "##right", ImGuiDir_Right, Arrow::kRight);
-  item_tooltip("Thrust +x while held (Right arrow)");
+  motor_button(s, "##right", ImGuiDir_Right, Arrow::kRight, "Thrust +x while held (Right arrow)");
   ImGui::SameLine();
-  motor_button(s, "##up", ImGuiDir_Up, Arrow::kUp);
-  item_tooltip("Thrust -z while held (Up arrow)");
+  motor_button(s, "##up", ImGuiDir_Up, Arrow::kUp, "Thrust -z while held (Up arrow)");
   ImGui::SameLine();
-  motor_button(s, "##down", ImGuiDir_Down, Arrow::kDown);
-  item_tooltip("Thrust +z while held (Down arrow)");
+  motor_button(s, "##down", ImGuiDir_Down, Arrow::kDown, "Thrust +z while held (Down arrow)");
   ImGui::SameLine();
   const Vec3 t = s.sim->controls().thrust;
   if (t.x != 0.0 || t.z != 0.0)
-    ImGui::TextColored({1.0f, 0.7f, 0.25f, 1.0f}, "x %+.1f z %+.1f", t.x, t.z);
+    ImGui::TextColored({1.0f, 0.7f, 0.25f, 1.0f}, "x %+.1f  z %+.1f", t.x, t.z);
   else
-    ImGui::TextDisabled("off");
+    ImGui::TextDisabled("off (arrow keys)");
 
-  if (ImGui::Button("Screenshot [F12]", {-1.0f, 0.0f})) s.request(Action::kScreenshot);
-  item_tooltip("Save the window to lahaut_YYYYmmdd_HHMMSS.png in the current directory (F12)");
+  if (key_button("Screenshot", "F12", 1, "Save the window to lahaut_YYYYmmdd_HHMMSS.png in the current directory"))
+    s.request(Action::kScreenshot);
 }
 
 }  // namespace lahaut::sandbox

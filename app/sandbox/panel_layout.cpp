@@ -12,7 +12,7 @@ Layout compute_layout(float w, float h, bool show_panels) {
   l.width = w;
   l.height = h;
   l.status_height = ImGui::GetFrameHeight() + 6.0f;
-  l.side_width = show_panels ? std::clamp(w * 0.27f, 250.0f, 350.0f) : 0.0f;
+  l.side_width = show_panels ? std::clamp(w * 0.28f, 250.0f, 360.0f) : 0.0f;
   if (show_panels && w < 700.0f) l.side_width = std::max(0.0f, w * 0.4f);
   return l;
 }
@@ -41,10 +41,11 @@ void draw_panels(SandboxState& s, const Layout& l) {
     }
     ImGui::End();
 
-    const float stats_width = std::min(290.0f, std::max(200.0f, (l.width - l.side_width) * 0.32f));
-    ImGui::SetNextWindowPos({l.width - 8.0f, 8.0f}, ImGuiCond_Always, {1.0f, 0.0f});
+    // Bottom right, over the lawn: the default view puts the canopy in the top half.
+    const float stats_width = std::min(270.0f, std::max(210.0f, (l.width - l.side_width) * 0.3f));
+    ImGui::SetNextWindowPos({l.width - 8.0f, l.height - l.status_height - 8.0f}, ImGuiCond_Always, {1.0f, 1.0f});
     ImGui::SetNextWindowSize({stats_width, 0.0f}, ImGuiCond_Always);
-    ImGui::SetNextWindowBgAlpha(0.72f);
+    ImGui::SetNextWindowBgAlpha(0.62f);
     const ImGuiWindowFlags corner = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing;
     if (ImGui::Begin("Stats", nullptr, corner)) draw_stats(s);

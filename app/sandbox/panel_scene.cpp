@@ -19,7 +19,13 @@ void draw_scene_loader(SandboxState& s) {
                                               ImGuiInputTextFlags_EnterReturnsTrue);
   item_tooltip("A named scene (up, seed, balloon, curtain, ...) or a path to a .toml scene file");
   ImGui::SameLine();
-  if (ImGui::Button("Load", {-1.0f, 0.0f}) || enter) load_scene_into(s, s.load_text);
+  // Loaded before the next step, not now: the panels below still read the running scene.
+  if (ImGui::Button("Load", {-1.0f, 0.0f}) || enter) {
+    if (s.load_text.empty())
+      s.load_error = "give a scene name (up, seed, ...) or a .toml file";
+    else
+      s.load_requested = s.load_text;
+  }
   item_tooltip("Load it; if it is bad, the running scene goes on and the error shows below");
 
   ImGui::SetNextItemWidth(-1.0f);
@@ -27,7 +33,7 @@ void draw_scene_loader(SandboxState& s) {
     for (const SceneEntry& e : scene_registry()) {
       if (ImGui::Selectable(e.name.c_str(), e.name == spec.name)) {
         s.load_text = e.name;
-        load_scene_into(s, e.name);
+        s.load_requested = e.name;
       }
       item_tooltip(e.description.c_str());
     }

@@ -32,8 +32,7 @@ void draw_view_toggles(SandboxState& s) {
     ImGui::Checkbox("curtains", &v.curtains);
     item_tooltip("Draw the curtains");
     ImGui::TableNextColumn();
-    if (ImGui::Checkbox("ground", &v.ground)) s.stage_changed = true;
-    item_tooltip("Draw the lawn");
+    unsupported("ground", &v.ground, "The renderer has no switch for the ground yet");
     ImGui::TableNextColumn();
     unsupported("sky", &v.sky, "The renderer has no switch for the sky yet");
     ImGui::TableNextColumn();

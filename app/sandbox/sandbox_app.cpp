@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <fstream>
 #include <memory>
 #include <numeric>
@@ -33,6 +34,11 @@ namespace {
 
 constexpr double kMaxFrameSeconds = 0.25;  // a longer frame (a drag, a stall) is not caught up
 
+// SIGINT / SIGTERM close the window like its close button, so an interrupted automated run
+// still writes its exit files.
+volatile std::sig_atomic_t g_stop_signal = 0;
+void on_stop_signal(int sig) { g_stop_signal = sig; }
+
 std::unique_ptr<render::GlContext> open_window(const SandboxOptions& o, const std::string& title) {
   render::ContextOptions c;
   c.width = o.width;
@@ -40,11 +46,12 @@ std::unique_ptr<render::GlContext> open_window(const SandboxOptions& o, const st
   c.visible = true;
   c.title = title;
   c.vsync = o.vsync;
-  c.samples = 4;
+  c.samples = o.samples;
   try {
     return std::make_unique<render::GlContext>(c);
   } catch (const render::RenderError&) {
-    c.samples = 0;  // some X servers (Xvfb) offer no multisampled visual
+    if (c.samples == 0) throw;
+    c.samples = 0;  // some X servers offer no multisampled visual
     return std::make_unique<render::GlContext>(c);
   }
 }
@@ -74,12 +81,11 @@ class SandboxApp {
       glfwPollEvents();
       const double wall_dt = std::clamp(frame_start - last, 0.0, 1.0);
       last = frame_start;
-      state_.fps = state_.fps <= 0.0 ? 1.0 / std::max(wall_dt, 1e-3)
-                                     : 0.92 * state_.fps + 0.08 / std::max(wall_dt, 1e-4);
+      count_frame(frame_start, wall_dt);
 
       perform_pending(state_);
       step_physics(wall_dt);
-      const bool last_frame = glfwWindowShouldClose(window) || quit_time_reached();
+      const bool last_frame = glfwWindowShouldClose(window) || g_stop_signal != 0 || quit_time_reached();
       draw_frame(wall_dt, last_frame);
       glfwSwapBuffers(window);
       if (last_frame) break;
@@ -103,6 +109,8 @@ class SandboxApp {
     Simulation& sim = *s.sim;
     max_steps_ = std::max(1, static_cast<int>(std::ceil(kMaxFrameSeconds / sim.spec().dt)));
     sim.set_thrust(s.thrust.thrust());
+    // The state before this frame's steps: what is drawn if one of them diverges.
+    if (!sim.diverged()) last_good_ = sim.snapshot();
     const long before = sim.steps();
     if (!s.paused) {
       sim.advance(std::min(wall_dt, kMaxFrameSeconds), s.tunables.time_scale, max_steps_);
@@ -134,6 +142,20 @@ class SandboxApp {
                              static_cast<float>(st.max_penetration)});
   }
 
+  // Frames counted over half a second: a steady number, right from the first frames.
+  void count_frame(double now, double wall_dt) {
+    ++fps_frames_;
+    if (fps_since_ < 0.0) fps_since_ = now;
+    const double span = now - fps_since_;
+    if (span >= 0.5) {
+      state_.fps = fps_frames_ / span;
+      fps_frames_ = 0;
+      fps_since_ = now;
+    } else if (state_.fps <= 0.0 && wall_dt > 0.0) {
+      state_.fps = 1.0 / wall_dt;
+    }
+  }
+
   bool quit_time_reached() const {
     return options_.quit_after >= 0.0 && simulated_seconds_ + paused_seconds_ >= options_.quit_after;
   }
@@ -146,10 +168,7 @@ class SandboxApp {
       s.stage_changed = true;
     }
     if (s.stage_changed) {
-      render::Stage stage = render::stage_from_spec(s.sim->spec());
-      // No ground switch in the renderer: a ground slab of size zero draws nothing.
-      if (!s.view.ground) stage.ground_size = 0.0f;
-      renderer_->set_stage(stage);
+      renderer_->set_stage(render::stage_from_spec(s.sim->spec()));
       s.stage_changed = false;
     }
     const std::string title = window_title(*s.sim);
@@ -180,7 +199,8 @@ class SandboxApp {
     inputs_.viewport_height = std::max(1, static_cast<int>(vp.height / scale));
     const float aspect = static_cast<float>(vp.width) / static_cast<float>(vp.height);
 
-    const WorldSnapshot& snapshot = state_.sim->snapshot();
+    // A diverged world is not drawn (its numbers are garbage): the last sane state stays up.
+    const WorldSnapshot& snapshot = state_.sim->diverged() ? last_good_ : state_.sim->snapshot();
     if (state_.frame_requested || !orbit_.framed()) {
       orbit_.frame(snapshot, aspect);
       state_.frame_requested = false;
@@ -237,8 +257,11 @@ class SandboxApp {
   std::unique_ptr<ImGuiLayer> imgui_;
   OrbitController orbit_;
   InputTargets inputs_;
-  WorldSnapshot drawn_;  // the snapshot as drawn (hidden parts left out), reused
+  WorldSnapshot last_good_;  // the snapshot before the last frame's steps
+  WorldSnapshot drawn_;      // the snapshot as drawn (hidden parts left out), reused
   int max_steps_ = 15;
+  int fps_frames_ = 0;
+  double fps_since_ = -1.0;
   double simulated_seconds_ = 0.0, paused_seconds_ = 0.0;
   std::vector<uint8_t> last_pixels_;
   std::pair<int, int> last_size_{0, 0};
@@ -247,6 +270,16 @@ class SandboxApp {
 }  // namespace
 
 int run_sandbox(const SandboxOptions& options) {
+  g_stop_signal = 0;
+  const auto old_int = std::signal(SIGINT, on_stop_signal);
+  const auto old_term = std::signal(SIGTERM, on_stop_signal);
+  struct Restore {
+    decltype(old_int) i, t;
+    ~Restore() {
+      std::signal(SIGINT, i);
+      std::signal(SIGTERM, t);
+    }
+  } restore{old_int, old_term};
   SandboxApp app(options);
   return app.run();
 }

@@ -18,6 +18,7 @@ struct SandboxOptions {
   double quit_after = -1.0;
   std::string screenshot_on_exit;  // PNG of the last frame, panels included
   std::string stats_on_exit;       // RunSummary JSON (the keys of `lahaut step --json`)
+  int samples = 4;                 // MSAA of the window (none if the display has no such visual)
   int fps_cap = 120;               // 0: none (vsync still applies)
   bool vsync = true;
   std::string house_mesh, balloon_mesh;  // user meshes for the renderer (empty: the generated ones)

@@ -47,6 +47,7 @@ struct SandboxState {
   int steps_last_frame = 0;
 
   std::vector<Action> pending;  // asked by panels and keys, done by perform() before the next step
+  std::string load_requested;   // a scene to load before the next step (it replaces `sim`)
   void request(Action a) { pending.push_back(a); }
 };
 

@@ -50,7 +50,8 @@ struct StatsHistory {
   // Returns true when this call took a sample.
   bool tick(double wall_dt, const std::array<float, kCount>& now) {
     since_sample += wall_dt;
-    if (since_sample < kPeriod && series[0].size() > 0) return false;
+    // (A hair of slack: two 1/60 s frames make one 1/30 s period despite rounding.)
+    if (since_sample + 1e-9 < kPeriod && series[0].size() > 0) return false;
     since_sample = std::min(since_sample - kPeriod, kPeriod);
     if (since_sample < 0.0) since_sample = 0.0;
     for (int i = 0; i < kCount; ++i) series[i].push(now[i]);

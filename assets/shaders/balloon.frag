@@ -18,7 +18,7 @@ void main() {
   float ndl = dot(n, u_towards_sun);
   float wrap = max((ndl + 0.4) / 1.4, 0.0);
   float vis = sun_visibility(v_world, n);
-  vec3 diffuse = albedo * (sky_light(n) * 0.8 + u_sun_color * wrap * mix(0.25, 1.0, vis) * 0.8);
+  vec3 diffuse = albedo * (sky_light(n) * 0.55 + u_sun_color * wrap * mix(0.25, 1.0, vis) * 0.85);
   float back = pow(max(dot(-v, u_towards_sun), 0.0), 4.0);
   vec3 through = albedo * u_sun_color * back * 0.35;
   vec3 h = normalize(v + u_towards_sun);
@@ -26,6 +26,6 @@ void main() {
   float gloss = 1.0 - knot;
   vec3 spec = u_sun_color * (1.6 * pow(nh, 120.0) + 0.08 * pow(nh, 10.0)) * vis * gloss;
   float fresnel = pow(1.0 - max(dot(n, v), 0.0), 3.0);
-  vec3 rim = mix(albedo, u_sky_ambient * 1.6, 0.55) * fresnel * 0.55 * gloss;
+  vec3 rim = (albedo * 0.45 + u_sky_ambient * 0.3) * fresnel * gloss;
   o_color = finish(diffuse + through + spec + rim, v_world, 1.0);
 }

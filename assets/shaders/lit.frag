@@ -43,7 +43,7 @@ void main() {
   if (u_mode == 1) {
     float fresnel = 0.04 + 0.96 * pow(1.0 - max(dot(n, v), 0.0), 5.0);
     vec3 reflected = texture(u_sky, reflect(-v, n)).rgb;
-    lit = mix(albedo * 0.3, reflected, 0.25 + 0.6 * fresnel) + u_sun_color * spec * vis;
+    lit = mix(albedo * 0.3, reflected, 0.12 + 0.7 * fresnel) + u_sun_color * spec * vis;
     alpha = mix(u_opacity, 1.0, fresnel);
   } else if (u_mode == 2) {
     lit += albedo * u_sun_color * 0.3 * max(dot(-n, u_towards_sun), 0.0) * vis;

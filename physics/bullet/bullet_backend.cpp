@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <string>
 
 #include "bullet_convert.hpp"
 #include "bullet_scene.hpp"
@@ -11,13 +14,41 @@
 
 namespace lahaut {
 
-BulletBackend::BulletBackend() = default;
+BulletBackend::BulletBackend() : BulletBackend(bullet::Tuning{}, "bullet") {}
+
+BulletBackend::BulletBackend(const bullet::Tuning& tuning, std::string name)
+    : tuning_(tuning), name_(std::move(name)) {}
 BulletBackend::~BulletBackend() = default;
 
 void BulletBackend::build(const SceneSpec& spec) {
   scene_.reset();  // frees the previous world completely before the next one is made
   auto s = std::make_unique<bullet::Scene>();
   s->spec = spec;
+  s->tuning = tuning_;
+  if (const char* env = std::getenv("LAHAUT_BULLET_TUNE"); env && name_ == "bullet") {  // EXPERIMENT
+    std::string all(env);
+    size_t pos = 0;
+    while (pos < all.size()) {
+      size_t end = all.find(',', pos);
+      if (end == std::string::npos) end = all.size();
+      const std::string kv = all.substr(pos, end - pos);
+      const size_t eq = kv.find('=');
+      const std::string k = kv.substr(0, eq);
+      const double v = eq == std::string::npos ? 1.0 : std::atof(kv.c_str() + eq + 1);
+      bullet::Tuning& t = s->tuning;
+      if (k == "park") t.park_unfiltered = v != 0;
+      else if (k == "pair") t.balloon_pair_algorithm = v != 0;
+      else if (k == "spec") t.speculative_margin = v;
+      else if (k == "iters") t.solver_iterations = static_cast<int>(v);
+      else if (k == "sweep") t.broadphase = v != 0 ? bullet::BroadphaseKind::kAxisSweep : bullet::BroadphaseKind::kDbvt;
+      else if (k == "sleep") t.sleeping = v != 0;
+      else if (k == "batch") t.batch_removal = v != 0;
+      else if (k == "rope") t.rope_iterations = static_cast<int>(v);
+      else if (k == "collide") t.ropes_collide = v != 0;
+      else if (k == "group") t.one_group_while_awake = v != 0;
+      pos = end + 1;
+    }
+  }
   s->h = spec.dt / std::max(1, spec.substeps);
   s->factory = std::make_unique<BalloonFactory>(s->spec);
   bullet::create_world(*s);
@@ -76,11 +107,15 @@ void BulletBackend::step(double dt, const Controls& controls) {
   }
 
   s.thrust = forces::cap_thrust(s.spec.thrust, controls.thrust);
+  if (controls.add_balloons > 0 || controls.release_balloons > 0) s.wake_request = true;
   for (int i = 0; i < controls.release_balloons; ++i) bullet::release_last_attached(s);
   for (int i = 0; i < controls.add_balloons; ++i) {
     if (static_cast<int>(s.balloons.size()) >= s.spec.balloon_capacity()) break;
     bullet::add_balloon(s, s.factory->spawn(bullet::house_base(s)));
   }
+  bullet::update_sleep(s);  // a control or a new or released balloon wakes them before the tick
+  if (s.tuning.one_group_while_awake)
+    s.world->getSimulationIslandManager()->setSplitIslands(s.asleep);
 
   // maxSubSteps = 0 makes stepSimulation take exactly one tick of length h, with gravity
   // applied before it and forces cleared after it.
@@ -90,6 +125,7 @@ void BulletBackend::step(double dt, const Controls& controls) {
     if (bullet::check_divergence(s)) break;
   }
   bullet::remove_expired_balloons(s);
+  bullet::update_sleep(s);
   bullet::compute_stats(s);
   s.stats.step_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "backend.hpp"
+#include "bullet_tuning.hpp"
 
 namespace lahaut {
 
@@ -15,12 +17,14 @@ struct Scene;
 
 class BulletBackend : public Backend {
  public:
-  BulletBackend();
+  BulletBackend();  // the tuned defaults, named "bullet"
+  BulletBackend(const bullet::Tuning& tuning, std::string name);
   ~BulletBackend() override;
   BulletBackend(const BulletBackend&) = delete;
   BulletBackend& operator=(const BulletBackend&) = delete;
 
-  std::string_view name() const override { return "bullet"; }
+  std::string_view name() const override { return name_; }
+  const bullet::Tuning& tuning() const { return tuning_; }
   void build(const SceneSpec& spec) override;
   void update_params(const SceneSpec& spec) override;
   void step(double dt, const Controls& controls) override;
@@ -30,6 +34,8 @@ class BulletBackend : public Backend {
   double time() const override;
 
  private:
+  bullet::Tuning tuning_;
+  std::string name_;
   std::unique_ptr<bullet::Scene> scene_;  // null until build()
 };
 

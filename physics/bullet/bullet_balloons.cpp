@@ -2,7 +2,10 @@
 // anchor by an inelastic tether, released on demand and removed some seconds later.
 #include <algorithm>
 #include <cmath>
+#include <unordered_set>
+#include <vector>
 
+#include "bullet_broadphase.hpp"
 #include "bullet_convert.hpp"
 #include "bullet_scene.hpp"
 #include "forces.hpp"
@@ -59,14 +62,25 @@ void add_balloon(Scene& s, const BalloonInit& init) {
     t.setRotation(shortestArcQuat(btVector3(0, 1, 0), along.normalized()));
   b->body->setWorldTransform(t);
   b->body->setLinearVelocity(to_bt(init.velocity));
-  b->body->setActivationState(DISABLE_DEACTIVATION);
+  if (s.tuning.sleeping) {
+    b->body->setSleepingThresholds(static_cast<btScalar>(s.tuning.sleep_linear),
+                                   static_cast<btScalar>(s.tuning.sleep_angular));
+  } else {
+    b->body->setActivationState(DISABLE_DEACTIVATION);
+  }
   b->body->setUserIndex(kBalloonKind);
   b->body->setUserPointer(b.get());
-  s.world->addRigidBody(b->body.get(), kBalloonGroup, kGroundGroup | kHouseGroup | kBalloonGroup);
-
   b->rope = make_rope(s, *b);
-  s.world->addSoftBody(b->rope.get(), kClothGroup, 0);
+  if (s.tuning.ropes_collide) {
+    // Bullet's default filter: everything collides with everything.
+    s.world->addRigidBody(b->body.get());
+    s.world->addSoftBody(b->rope.get());
+  } else {
+    s.world->addRigidBody(b->body.get(), kBalloonGroup, kGroundGroup | kHouseGroup | kBalloonGroup);
+    s.world->addSoftBody(b->rope.get(), kClothGroup, 0);
+  }
   s.balloons.push_back(std::move(b));
+  s.wake_request = true;
 }
 
 void remove_balloon(Scene& s, size_t index) {
@@ -83,17 +97,45 @@ void release_last_attached(Scene& s) {
     b.attached = false;
     b.released_at = s.time;
     free_rope_start(s, b);
+    s.wake_request = true;
     return;
   }
 }
 
+void remove_balloons(Scene& s, const std::vector<size_t>& doomed) {
+  if (doomed.empty()) return;
+  if (s.pair_cache && (s.tuning.batch_removal || doomed.size() == s.balloons.size())) {
+    // One pass over the pairs for the whole batch; Bullet then skips its two scans per object.
+    std::unordered_set<const btBroadphaseProxy*> proxies;
+    for (size_t i : doomed) {
+      proxies.insert(s.balloons[i]->body->getBroadphaseHandle());
+      proxies.insert(s.balloons[i]->rope->getBroadphaseHandle());
+    }
+    proxies.erase(nullptr);
+    s.pair_cache->sweep(proxies, s.dispatcher.get());
+  }
+  std::vector<bool> gone(s.balloons.size(), false);
+  for (size_t i : doomed) {
+    Balloon& b = *s.balloons[i];
+    if (b.rope) s.world->removeSoftBody(b.rope.get());
+    s.world->removeRigidBody(b.body.get());
+    gone[i] = true;
+  }
+  size_t k = 0;
+  for (size_t i = 0; i < s.balloons.size(); ++i)
+    if (!gone[i]) s.balloons[k++] = std::move(s.balloons[i]);
+  s.balloons.resize(k);
+}
+
 void remove_expired_balloons(Scene& s) {
-  for (size_t i = s.balloons.size(); i-- > 0;) {
+  std::vector<size_t> doomed;
+  for (size_t i = 0; i < s.balloons.size(); ++i) {
     const Balloon& b = *s.balloons[i];
     // A hair of tolerance so that "5 s later" in steps of dt is not one step late by rounding.
     if (!b.attached && s.time - b.released_at >= s.spec.balloons.free_lifetime - 1e-9)
-      remove_balloon(s, i);
+      doomed.push_back(i);
   }
+  remove_balloons(s, doomed);
 }
 
 void apply_balloon_forces(Scene& s) {

@@ -18,6 +18,8 @@ namespace lahaut::bullet {
 
 namespace {
 
+int rope_iterations(const Scene& s) { return std::max(1, s.tuning.rope_iterations); }
+
 // A path of exactly `length` from a to b: straight when taut, else a V hanging below the chord.
 std::vector<Vec3> rope_path(const Vec3& a, const Vec3& b, double length, int n) {
   const Vec3 chord = b - a;
@@ -54,7 +56,7 @@ std::vector<Vec3> rope_path(const Vec3& a, const Vec3& b, double length, int n) 
 void apply_rope_material(const Scene& s, btSoftBody& rope) {
   const StringSpec& st = s.spec.strings;
   rope.m_materials[0]->m_kLST =
-      static_cast<btScalar>(pbd_stiffness(st.stiffness, st.particle_mass, s.h, kRopeIterations));
+      static_cast<btScalar>(pbd_stiffness(st.stiffness, st.particle_mass, s.h, rope_iterations(s)));
   rope.m_cfg.kDP = static_cast<btScalar>(pbd_damping(st.damping, s.h));
   rope.updateLinkConstants();  // not updateConstants: that would reset the rest lengths
 }
@@ -76,10 +78,12 @@ std::unique_ptr<btSoftBody> make_rope(Scene& s, const Balloon& b) {
   for (int i = 0; i < n; ++i) rope->m_nodes[i].m_im = im;
   rope->m_nodes[0].m_im = 0;
   rope->m_nodes[n - 1].m_im = 0;
-  rope->m_cfg.piterations = kRopeIterations;
+  rope->m_cfg.piterations = rope_iterations(s);
   rope->m_cfg.viterations = 0;
   rope->m_cfg.diterations = 0;
-  rope->m_cfg.collisions = 0;  // no contacts, no self collision (and an empty filter mask)
+  // No contacts, no self collision (and an empty filter mask). The plain reference keeps
+  // Bullet's default: nodes against rigid bodies.
+  if (!s.tuning.ropes_collide) rope->m_cfg.collisions = 0;
   rope->m_materials[0]->m_kLST = 1;
   rope->updateConstants();
   rope->m_bUpdateRtCst = false;
@@ -94,7 +98,9 @@ std::unique_ptr<btSoftBody> make_rope(Scene& s, const Balloon& b) {
     node.m_v = i == 0 ? to_bt(house_velocity(s)) : v * (static_cast<btScalar>(i) / (n - 1));
     node.m_f.setZero();
   }
-  rope->setActivationState(DISABLE_DEACTIVATION);
+  // With sleeping, update_sleep sends a rope to sleep with its balloon (Bullet never does: it
+  // only puts to sleep islands in which nothing is ACTIVE_TAG).
+  rope->setActivationState(s.tuning.sleeping ? ACTIVE_TAG : DISABLE_DEACTIVATION);
   return rope;
 }
 

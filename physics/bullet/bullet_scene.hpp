@@ -13,6 +13,8 @@
 
 #include "backend.hpp"
 #include "balloon_factory.hpp"
+#include "bullet_broadphase.hpp"
+#include "bullet_tuning.hpp"
 
 namespace lahaut::bullet {
 
@@ -48,11 +50,14 @@ struct Curtain {
 
 struct Scene {
   SceneSpec spec;
+  Tuning tuning;
   std::unique_ptr<BalloonFactory> factory;  // refers to spec
 
   std::unique_ptr<btSoftBodyRigidBodyCollisionConfiguration> config;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
-  std::unique_ptr<btDbvtBroadphase> broadphase;
+  std::unique_ptr<btCollisionAlgorithmCreateFunc> pair_create;  // balloon-balloon, when tuned
+  std::unique_ptr<PairCache> pair_cache;                         // when tuned; else the broadphase's
+  std::unique_ptr<btBroadphaseInterface> broadphase;
   std::unique_ptr<btSequentialImpulseConstraintSolver> solver;
   std::unique_ptr<btDefaultSoftBodySolver> soft_solver;
   std::unique_ptr<btSoftRigidDynamicsWorld> world;
@@ -65,6 +70,10 @@ struct Scene {
 
   Vec3 thrust{0.0};
   double time = 0.0;
+  // Sleeping (tuning.sleeping): whether the balloons were put to sleep, and where the house was.
+  bool asleep = false;
+  Vec3 asleep_at{0.0};
+  bool wake_request = false;  // a control or an added / released balloon this step
   double h = 1.0 / 60.0;  // the tick length the soft-body materials were mapped for
   StepStats stats;
 
@@ -84,6 +93,7 @@ void clamp_house_to_ground(Scene& s);
 // bullet_balloons.cpp
 void add_balloon(Scene& s, const BalloonInit& init);
 void remove_balloon(Scene& s, size_t index);
+void remove_balloons(Scene& s, const std::vector<size_t>& indices);  // one sweep of the pairs
 void release_last_attached(Scene& s);
 void remove_expired_balloons(Scene& s);
 void apply_balloon_forces(Scene& s);
@@ -104,6 +114,9 @@ void create_curtains(Scene& s);
 void apply_curtain_forces(Scene& s);
 void pin_curtains(Scene& s);
 void apply_curtain_materials(Scene& s);
+
+// bullet_sleep.cpp
+void update_sleep(Scene& s);  // after a step: wake everything if the house moved, sync the ropes
 
 // bullet_stats.cpp
 bool check_divergence(Scene& s);  // fills stats.diverged / divergence

@@ -14,6 +14,9 @@ namespace {
 
 // Empty when fine, else why.
 std::string bad_state(const btVector3& x, const btVector3& v) {
+  // Squared lengths first: this runs over every body and node every tick.
+  if (x.length2() <= kMaxDistance * kMaxDistance && v.length2() <= kMaxSpeed * kMaxSpeed)
+    return {};  // NaN compares false: falls through to the checks below
   if (!finite(x)) return "non-finite position";
   if (!finite(v)) return "non-finite velocity";
   if (x.length() > kMaxDistance) return "position beyond " + std::to_string(kMaxDistance);

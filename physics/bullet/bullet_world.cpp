@@ -1,8 +1,12 @@
 // The Bullet world itself: collision configuration, broadphase, solvers, the ground slab and the
 // house, and their orderly teardown.
+#include <BulletCollision/BroadphaseCollision/btAxisSweep3.h>
+
 #include <algorithm>
 
+#include "bullet_broadphase.hpp"
 #include "bullet_convert.hpp"
+#include "bullet_pair_algorithm.hpp"
 #include "bullet_scene.hpp"
 #include "forces.hpp"
 
@@ -30,7 +34,9 @@ std::unique_ptr<btRigidBody> make_static_box(btBoxShape* shape, const btVector3&
 Scene::~Scene() {
   // Everything leaves the world before it is deleted; the world goes before its helpers.
   if (world) {
-    while (!balloons.empty()) remove_balloon(*this, balloons.size() - 1);
+    std::vector<size_t> all(balloons.size());
+    for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+    remove_balloons(*this, all);
     for (auto& c : curtains) world->removeSoftBody(c.cloth.get());
     if (house) world->removeRigidBody(house.get());
     if (ground) world->removeRigidBody(ground.get());
@@ -45,19 +51,69 @@ Scene::~Scene() {
   soft_solver.reset();
   solver.reset();
   broadphase.reset();
+  pair_cache.reset();  // after the broadphase that used it
   dispatcher.reset();
+  pair_create.reset();
   config.reset();
 }
 
+namespace {
+
+// Pools sized for the scene: Bullet's default of 4,096 manifolds and algorithms would overflow to
+// one heap allocation each beyond a few hundred balloons.
+btDefaultCollisionConstructionInfo collision_info(const Scene& s) {
+  btDefaultCollisionConstructionInfo info;
+  if (s.tuning.balloon_pair_algorithm) {
+    const int pairs = std::clamp(4 * s.spec.balloon_capacity(), 4096, 1 << 18);
+    info.m_defaultMaxPersistentManifoldPoolSize = pairs;
+    info.m_defaultMaxCollisionAlgorithmPoolSize = pairs;
+    info.m_customCollisionAlgorithmMaxElementSize = sizeof(BalloonPairAlgorithm);
+  }
+  return info;
+}
+
+std::unique_ptr<btBroadphaseInterface> make_broadphase(Scene& s) {
+  const Tuning& t = s.tuning;
+  // Bullet's hashed pair cache, plus the sweep that makes removals cheap (used by the plain
+  // reference only for its teardown, which is not measured).
+  s.pair_cache = std::make_unique<PairCache>();
+  btOverlappingPairCache* cache = s.pair_cache.get();
+  std::unique_ptr<btBroadphaseInterface> inner;
+  if (t.broadphase == BroadphaseKind::kAxisSweep) {
+    // The house flies and released balloons rise for a few seconds: a generous box, 32-bit axes.
+    const btScalar r = 2000;
+    const unsigned handles = static_cast<unsigned>(s.spec.balloon_capacity()) * 2u + 64u;
+    inner = std::make_unique<bt32BitAxisSweep3>(btVector3(-r, -r, -r), btVector3(r, r, r), handles,
+                                                cache);
+  } else {
+    inner = std::make_unique<btDbvtBroadphase>(cache);
+  }
+  if (!t.park_unfiltered) return inner;
+  return std::make_unique<ParkingBroadphase>(std::move(inner));
+}
+
+}  // namespace
+
 void create_world(Scene& s) {
   const SceneSpec& spec = s.spec;
-  s.config = std::make_unique<btSoftBodyRigidBodyCollisionConfiguration>();
+  s.config = std::make_unique<btSoftBodyRigidBodyCollisionConfiguration>(collision_info(s));
   s.dispatcher = std::make_unique<btCollisionDispatcher>(s.config.get());
-  s.broadphase = std::make_unique<btDbvtBroadphase>();
+  if (s.tuning.balloon_pair_algorithm) {
+    s.pair_create = std::make_unique<BalloonPairAlgorithm::CreateFunc>(
+        s.config->getCollisionAlgorithmCreateFunc(COMPOUND_SHAPE_PROXYTYPE, COMPOUND_SHAPE_PROXYTYPE),
+        static_cast<btScalar>(s.tuning.speculative_margin));
+    s.dispatcher->registerCollisionCreateFunc(COMPOUND_SHAPE_PROXYTYPE, COMPOUND_SHAPE_PROXYTYPE,
+                                              s.pair_create.get());
+  }
+  s.broadphase = make_broadphase(s);
   s.solver = std::make_unique<btSequentialImpulseConstraintSolver>();
   s.soft_solver = std::make_unique<btDefaultSoftBodySolver>();
   s.world = std::make_unique<btSoftRigidDynamicsWorld>(
       s.dispatcher.get(), s.broadphase.get(), s.solver.get(), s.config.get(), s.soft_solver.get());
+  s.world->getSolverInfo().m_numIterations = std::max(1, s.tuning.solver_iterations);
+  // Sleeping bodies do not move (everything wakes when the house moves): their boxes need no
+  // refresh.
+  if (s.tuning.sleeping) s.world->setForceUpdateAllAabbs(false);
   s.world->setGravity(to_bt(spec.gravity));
   btSoftBodyWorldInfo& rope_info = s.world->getWorldInfo();
   rope_info.m_gravity = to_bt(spec.gravity);
@@ -78,7 +134,10 @@ void create_world(Scene& s) {
       btVector3(0, static_cast<btScalar>(spec.ground.height - kGroundThickness * 0.5), 0),
       spec.ground.friction);
   s.ground->setUserIndex(kGroundKind);
-  s.world->addRigidBody(s.ground.get(), kGroundGroup, kHouseGroup | kBalloonGroup);
+  if (s.tuning.ropes_collide)
+    s.world->addRigidBody(s.ground.get());  // Bullet's default filter: static against all
+  else
+    s.world->addRigidBody(s.ground.get(), kGroundGroup, kHouseGroup | kBalloonGroup);
 
   // House: a box that only translates; its body centre is half its height above the base.
   s.house_shape = std::make_unique<btBoxShape>(to_bt(spec.house.size * 0.5));
@@ -99,7 +158,10 @@ void create_world(Scene& s) {
     s.house->setActivationState(DISABLE_DEACTIVATION);
   }
   s.house->setUserIndex(kHouseKind);
-  s.world->addRigidBody(s.house.get(), kHouseGroup, kGroundGroup | kBalloonGroup);
+  if (s.tuning.ropes_collide)
+    s.world->addRigidBody(s.house.get());
+  else
+    s.world->addRigidBody(s.house.get(), kHouseGroup, kGroundGroup | kBalloonGroup);
 
   install_tick_callbacks(s);
 }

@@ -77,27 +77,45 @@ void solve_world_velocities(BalloonSet& b, const HouseFrame& house) {
   }
 }
 
-void project_world_positions(BalloonSet& b, const HouseFrame& house) {
+void project_world_positions(BalloonSet& b, const HouseFrame& house, double h) {
   const int n = b.size();
+  const double inv_h = h > 0.0 ? 1.0 / h : 0.0;
   for (int i = 0; i < n; ++i) {
+    // Each projection also takes away the approach that caused it, up to the approach itself
+    // (inelastic at most), as the contacts do: see contacts.hpp.
+    const Vec3 ls = -b.u[i] * b.offset[i];
     for (int s = 0; s < 2; ++s) {
-      const Vec3 c = s == 0 ? b.p[i] : b.small_centre(i);
+      const double cy = s == 0 ? b.p[i].y : b.p[i].y + ls.y;
       const double r = s == 0 ? b.radius[i] : b.small_radius[i];
-      const double below = house.ground + r - c.y;
-      if (below > 0.0) b.p[i].y += below;
+      const double below = house.ground + r - cy;
+      if (below > 0.0) {
+        b.p[i].y += below;
+        if (b.v[i].y < 0.0) b.v[i].y += std::min(below * inv_h, -b.v[i].y);
+      }
     }
     for (int s = 0; s < 2; ++s) {
-      const Vec3 c = s == 0 ? b.p[i] : b.small_centre(i);
+      const Vec3 c = s == 0 ? b.p[i] : b.p[i] + ls;
       const double r = s == 0 ? b.radius[i] : b.small_radius[i];
       Vec3 nrm;
       const double gap = box_gap(c, r, house, nrm);
-      if (gap < 0.0) b.p[i] -= gap * nrm;
+      if (gap < 0.0) {
+        b.p[i] -= gap * nrm;
+        const double vn = dot(b.v[i] - house.velocity, nrm);
+        if (vn < 0.0) b.v[i] += std::min(-gap * inv_h, -vn) * nrm;
+      }
     }
     if (b.attached[i]) {
       const Vec3 a = house.position + b.anchor[i];
       const Vec3 d = b.p[i] - a;
-      const double dist = std::sqrt(dot(d, d));
-      if (dist > b.reach[i]) b.p[i] = a + d * (b.reach[i] / dist);
+      const double dist2 = dot(d, d);
+      const double reach = b.reach[i];
+      if (dist2 > reach * reach) {
+        const double dist = std::sqrt(dist2);
+        const Vec3 u = d / dist;
+        b.p[i] = a + u * reach;
+        const double vr = dot(b.v[i] - house.velocity, u);
+        if (vr > 0.0) b.v[i] -= std::min((dist - reach) * inv_h, vr) * u;
+      }
     }
   }
 }

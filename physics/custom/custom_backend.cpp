@@ -38,7 +38,8 @@ void CustomBackend::build(const SceneSpec& spec) {
   }
   curtains_.build(spec_.curtains, house_.p);
   stats_ = StepStats{};
-  contacts_.prepare(balloons_, 0.0);
+  contacts_.invalidate();
+  contacts_.prepare(balloons_, house_.p, 0.0);
   measure(0.0);
 }
 
@@ -69,6 +70,7 @@ void CustomBackend::add_balloon() {
   if (balloons_.size() >= balloons_.capacity()) return;  // full: "add" does nothing
   const BalloonInit b = factory_->spawn(house_.p);
   balloons_.add(b, house_.p);
+  contacts_.invalidate();
   const int i = balloons_.size() - 1;
   strings_.add(balloons_.anchor_world(i, house_.p), balloons_.knot(i), house_.v, balloons_.v[i]);
 }
@@ -93,6 +95,7 @@ void CustomBackend::remove_expired() {
   if (!any) return;
   balloons_.compact(keep_);
   strings_.compact(keep_);
+  contacts_.invalidate();
 }
 
 void CustomBackend::substep(double h, const Vec3& thrust) {
@@ -101,15 +104,8 @@ void CustomBackend::substep(double h, const Vec3& thrust) {
   custom::house_update_velocity(house_, spec_, balloons_.attached_count(), thrust, h);
   balloons_.apply_forces(spec_, h);
 
-  // Broad phase once per substep, with a margin covering how far two balloons can close in.
-  double v_max2 = 0.0, r_max = 0.0;
-  for (int i = 0; i < balloons_.size(); ++i) {
-    const Vec3& v = balloons_.v[i];
-    v_max2 = std::max(v_max2, v.x * v.x + v.y * v.y + v.z * v.z);
-    r_max = std::max(r_max, balloons_.radius[i]);
-  }
-  const double margin = std::min(2.0 * std::sqrt(v_max2) * h + 0.05 * r_max, 2.0 * r_max);
-  contacts_.prepare(balloons_, margin);
+  // The candidate pairs: kept from the last substep unless the balloons moved too far.
+  contacts_.prepare(balloons_, house_.p, h);
 
   const custom::HouseFrame before = house_frame();
   for (int it = 0; it < kVelocityIterations; ++it) {
@@ -123,8 +119,8 @@ void CustomBackend::substep(double h, const Vec3& thrust) {
   // Whatever overlap is left is projected away without touching velocities.
   const custom::HouseFrame after = house_frame();
   for (int it = 0; it < kPositionIterations; ++it) {
-    contacts_.project_positions(balloons_);
-    custom::project_world_positions(balloons_, after);
+    contacts_.project_positions(balloons_, h);
+    custom::project_world_positions(balloons_, after, h);
   }
   balloons_.update_axes(house_.p);
 

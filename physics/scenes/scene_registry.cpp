@@ -10,6 +10,8 @@ const std::vector<SceneEntry>& scene_registry() {
       {"seed", "the original project's scene: its numbers and units, 5 balloons, 2 curtains", &seed_scene},
       {"balloon", "one balloon tethered to a fixed house", &balloon_scene},
       {"curtain", "one curtain on a fixed rod in a steady wind", &curtain_scene},
+      {"film", "the film's flying house: 10,297 balloons, flying at a stable height", &film_scene},
+      {"liftoff", "the film's lift-off: 20,622 balloons lift the house off its lawn", &liftoff_scene},
   };
   return table;
 }

@@ -9,5 +9,7 @@ SceneSpec seed_scene();
 SceneSpec balloon_scene();
 SceneSpec curtain_scene();
 SceneSpec up_scene();
+SceneSpec film_scene();
+SceneSpec liftoff_scene();
 
 }  // namespace lahaut

@@ -72,6 +72,8 @@ struct BadInput {
   std::string expect_in_message;
 };
 
+void PrintTo(const BadInput& b, std::ostream* os) { *os << b.args; }
+
 class StepBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(StepBadInput, OneLineAndExitCodeTwo) {
@@ -91,6 +93,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"--seconds -1", "seconds"},
                       BadInput{"--dt 0", "dt"},
                       BadInput{"--scene " LAHAUT_TEST_DATA "/scenes/negative_mass.toml", "house.mass"},
-                      BadInput{"--balloons 99999999", "needs about"}));
+                      BadInput{"--balloons 99999999", "needs about"}),
+    [](const ::testing::TestParamInfo<BadInput>& info) { return "case" + std::to_string(info.index); });
 
 }  // namespace

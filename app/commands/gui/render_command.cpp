@@ -3,6 +3,7 @@
 // .mp4 (ffmpeg). --frames N draws N more frames after the stepping; --json adds the timings.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -62,6 +63,12 @@ void validate(const RenderOptions& o) {
     throw RenderError("unknown camera '" + o.camera + "' (expected " + join(names) + ")");
 }
 
+double process_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
 class Renderer {
  public:
   Renderer(const RenderOptions& o, const SceneSpec& spec)
@@ -75,16 +82,21 @@ class Renderer {
   // Draws the snapshot and reads it back; returns the pixels. Times draw + resolve + readback.
   const std::vector<uint8_t>& frame(const WorldSnapshot& snapshot) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = process_cpu_ms();
     const float aspect = static_cast<float>(o_.width) / static_cast<float>(o_.height);
     const render::Camera camera = *render::camera_preset(o_.camera, snapshot, aspect);
     target_.bind();
     scene_.draw(snapshot, camera, {0, 0, o_.width, o_.height});
     target_.read_rgb(pixels_);
     ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    cpu_ms_.push_back(process_cpu_ms() - cpu0);
     return pixels_;
   }
 
   const std::vector<double>& frame_ms() const { return ms_; }
+  // CPU time of all the process's threads (llvmpipe's rasteriser threads included): on a
+  // shared machine it says what a frame costs when wall time says how busy the machine is.
+  const std::vector<double>& frame_cpu_ms() const { return cpu_ms_; }
   const render::FrameStats& stats() const { return scene_.stats(); }
   std::string gl_renderer() const { return context_.renderer_name(); }
 
@@ -94,7 +106,7 @@ class Renderer {
   render::OffscreenTarget target_;
   render::SceneRenderer scene_;
   std::vector<uint8_t> pixels_;
-  std::vector<double> ms_;
+  std::vector<double> ms_, cpu_ms_;
 };
 
 int run_render(const RenderOptions& o) {
@@ -151,9 +163,11 @@ int run_render(const RenderOptions& o) {
     j["frames"] = frames;
     j["ms_per_frame_median"] = ms;
     j["ms_per_frame_p95"] = percentile(renderer.frame_ms(), 0.95);
+    j["cpu_ms_per_frame_median"] = median(renderer.frame_cpu_ms());
     j["draw_calls"] = st.draw_calls;
     j["shadow_draw_calls"] = st.shadow_draw_calls;
     j["balloons_drawn"] = st.balloons_drawn;
+    j["balloons_detailed"] = st.balloons_detailed;
     j["triangles"] = st.triangles;
     j["width"] = o.width;
     j["height"] = o.height;

@@ -21,6 +21,7 @@ struct RunOptions {
   std::string screenshot_on_exit;
   std::string stats_on_exit;
   int fps_cap = 120;
+  int samples = 4;
   bool no_vsync = false;
   std::string house_mesh, balloon_mesh;
 };
@@ -41,6 +42,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--fps-cap", opts->fps_cap, "most frames per second, 0 for none")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
+  cmd->add_option("--samples", opts->samples, "MSAA samples of the window")->check(CLI::Range(0, 16))->capture_default_str();
   cmd->add_flag("--no-vsync", opts->no_vsync, "do not wait for the display's refresh");
   cmd->add_option("--house-mesh", opts->house_mesh, "draw this mesh as the house (scaled to the house's size)");
   cmd->add_option("--balloon-mesh", opts->balloon_mesh, "draw this mesh as the balloon (big sphere of radius 1)");
@@ -55,6 +57,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     o.screenshot_on_exit = opts->screenshot_on_exit;
     o.stats_on_exit = opts->stats_on_exit;
     o.fps_cap = opts->fps_cap;
+    o.samples = opts->samples;
     o.vsync = !opts->no_vsync;
     o.house_mesh = opts->house_mesh;
     o.balloon_mesh = opts->balloon_mesh;

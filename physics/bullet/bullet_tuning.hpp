@@ -1,0 +1,63 @@
+// How BulletBackend uses Bullet: the choices that make a canopy of thousands of balloons cheap
+// without changing what is simulated. The tuned defaults are what `bullet` runs; plain() is a
+// straightforward use of Bullet (every default kept) that `bullet-plain` runs as the reference
+// the tuned backend is measured against.
+#pragma once
+
+namespace lahaut::bullet {
+
+enum class BroadphaseKind { kDbvt, kAxisSweep };
+
+struct Tuning {
+  // Objects that collide with nothing (strings, curtains: an empty filter mask) are kept out of the
+  // broadphase's tree. Bullet would otherwise test every moving string's long box against the
+  // whole tree each tick, only to have the filter reject every pair it finds.
+  bool park_unfiltered = true;
+  // Balloon-balloon pairs go to a dedicated two-sphere algorithm (4 sphere-sphere tests, one
+  // manifold, contacts kept from tick to tick for warm starting) instead of Bullet's general
+  // compound-compound algorithm (a tree per compound, one child algorithm and manifold per child
+  // pair, all of them allocated when the pair appears).
+  bool balloon_pair_algorithm = true;
+  // Contacts between balloon spheres are created this far apart (fraction of the smaller radius)
+  // so the solver stops an approach before it becomes an overlap (speculative contacts).
+  double speculative_margin = 0.1;
+  // Sequential-impulse iterations per tick (Bullet's default: 10).
+  int solver_iterations = 10;
+  BroadphaseKind broadphase = BroadphaseKind::kDbvt;
+  // Bullet sorts every tick's manifolds by island so as to solve islands apart and skip sleeping
+  // ones; a canopy in contact is one island, so while nothing sleeps the sort (a tenth of the
+  // step at 2,000 balloons) buys nothing and everything goes to the solver as one group.
+  bool one_group_while_awake = true;
+  // Balloons may fall asleep (Bullet's islands) while the house hovers; the house moving, a
+  // control or an added or released balloon wakes them, and the ropes of sleeping balloons are
+  // not stepped.
+  bool sleeping = true;
+  double sleep_linear = 0.12;   // below these speeds for Bullet's 2 s a balloon may sleep
+  double sleep_angular = 0.2;
+  double wake_house_speed = 0.02;  // the house faster than this wakes every balloon...
+  double wake_house_drift = 0.01;  // ... as does its drifting this far from where they fell asleep
+  // Balloon removals (released balloons leaving) are batched: the pair cache is swept once for
+  // the whole batch instead of twice per removed object.
+  bool batch_removal = true;
+  // Strings: ropes pinned at both ends, link solved by position iterations.
+  int rope_iterations = 4;
+  // The plain reference also lets strings collide with everything (Bullet's default filter and
+  // soft-body collision flags).
+  bool ropes_collide = false;
+
+  static Tuning plain() {
+    Tuning t;
+    t.park_unfiltered = false;
+    t.balloon_pair_algorithm = false;
+    t.speculative_margin = 0.0;
+    t.solver_iterations = 10;
+    t.broadphase = BroadphaseKind::kDbvt;
+    t.one_group_while_awake = false;
+    t.sleeping = false;
+    t.batch_removal = false;
+    t.ropes_collide = true;
+    return t;
+  }
+};
+
+}  // namespace lahaut::bullet

@@ -1,0 +1,17 @@
+// `liftoff`: the film's lift-off: 20,622 balloons (its count at lift-off) burst out above the
+// house standing on its lawn; with twice the flying shots' lift it rises to about
+// y* + H ln 2 (see assets/scenes/liftoff.toml).
+#include "scenes.hpp"
+
+namespace lahaut {
+
+SceneSpec liftoff_scene() {
+  SceneSpec s = film_scene();
+  s.name = "liftoff";
+  s.description = "The film's lift-off: 20,622 balloons lift the house off its lawn";
+  s.house.position = {0.0, 0.0, 0.0};
+  s.balloons.count = 20622;
+  return s;
+}
+
+}  // namespace lahaut

@@ -1,0 +1,134 @@
+// The real sandbox under Xvfb (Mesa's llvmpipe): ten presses of A through xdotool must leave ten
+// more balloons attached in --stats-on-exit, and --screenshot-on-exit must be a 1280x720 picture
+// of a scene (many colours, blue sky above the house). Skipped without xvfb-run or xdotool.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "app/cli_runner.hpp"
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wall"
+#pragma GCC diagnostic ignored "-Wextra"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#include <stb/stb_image.h>
+#pragma GCC diagnostic pop
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool have(const char* tool) { return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0; }
+
+struct Image {
+  int w = 0, h = 0;
+  std::vector<unsigned char> rgb;
+  const unsigned char* at(int x, int y) const { return rgb.data() + (static_cast<size_t>(y) * w + x) * 3; }
+};
+
+Image load_png(const fs::path& file) {
+  Image img;
+  int n = 0;
+  unsigned char* p = stbi_load(file.string().c_str(), &img.w, &img.h, &n, 3);
+  if (p == nullptr) return img;
+  img.rgb.assign(p, p + static_cast<size_t>(img.w) * img.h * 3);
+  stbi_image_free(p);
+  return img;
+}
+
+class SandboxGui : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!have("xvfb-run") || !have("xdotool")) GTEST_SKIP() << "needs xvfb-run and xdotool";
+    dir_ = fs::temp_directory_path() / ("lahaut_sandbox_gui_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!dir_.empty()) fs::remove_all(dir_);
+  }
+  // Runs `body` (bash, in dir_) under xvfb-run; returns its exit status, -1 if killed.
+  int xvfb(const std::string& body) {
+    const fs::path script = dir_ / "drive.sh";
+    std::ofstream(script) << "cd '" << dir_.string() << "'\n" << body;
+    // -n from the pid: tests run in parallel by ctest do not race for the same display number.
+    const std::string cmd = "timeout 600 xvfb-run -a -n " + std::to_string(100 + ::getpid() % 800) +
+                            " -s '-screen 0 1280x800x24' bash '" + script.string() + "' >'" +
+                            (dir_ / "xvfb.log").string() + "' 2>&1";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  std::string logs() const { return slurp(dir_ / "run.err") + slurp(dir_ / "xvfb.log"); }
+  fs::path dir_;
+};
+
+TEST_F(SandboxGui, TenKeyPressesAddTenBalloonsAndTheScreenshotShowsTheScene) {
+  const CliResult initial = run_lahaut("step --scene seed --seconds 0 --json");
+  ASSERT_EQ(initial.exit_code, 0) << initial.err;
+  const int before = nlohmann::json::parse(initial.out)["balloons_attached"].get<int>();
+
+  // The window must be mapped before it can take the focus (no window manager under Xvfb);
+  // --quit-after counts simulated seconds, so a slow software renderer only makes it longer.
+  const int rc = xvfb(std::string("'") + LAHAUT_EXE +
+                      "' run --scene seed --quit-after 8 --stats-on-exit S.json --screenshot-on-exit P.png"
+                      " >run.out 2>run.err & pid=$!\n"
+                      "wid=$(timeout 120 xdotool search --sync --onlyvisible --name Lahaut | head -1)\n"
+                      "xdotool windowfocus --sync \"$wid\"\n"
+                      "for i in $(seq 10); do xdotool key a; sleep 0.1; done\n"
+                      "wait $pid\n");
+  ASSERT_EQ(rc, 0) << logs();
+
+  const auto stats = nlohmann::json::parse(slurp(dir_ / "S.json"));
+  EXPECT_EQ(stats["balloons_attached"].get<int>(), before + 10);
+  EXPECT_EQ(stats["scene"], "seed");
+  EXPECT_FALSE(stats["diverged"].get<bool>());
+  EXPECT_GE(stats["sim_seconds"].get<double>(), 8.0 - 1e-6);
+  // The same keys as `lahaut step --json`.
+  const auto step = nlohmann::json::parse(initial.out);
+  for (const auto& [key, value] : step.items()) EXPECT_TRUE(stats.contains(key)) << key;
+  EXPECT_EQ(stats.size(), step.size());
+
+  const Image img = load_png(dir_ / "P.png");
+  ASSERT_GT(img.w, 0) << "P.png did not load";
+  EXPECT_NEAR(img.w, 1280, 16);
+  EXPECT_NEAR(img.h, 720, 16);
+  std::set<int> colours;
+  for (int y = 0; y < img.h; y += 4)
+    for (int x = 0; x < img.w; x += 4) {
+      const unsigned char* p = img.at(x, y);
+      colours.insert((p[0] >> 3) << 10 | (p[1] >> 3) << 5 | (p[2] >> 3));
+    }
+  EXPECT_GT(colours.size(), 200u) << "a nearly blank picture";
+  // Sky: the top band of the scene view (right of the side panel), mostly blue.
+  int blue = 0, total = 0;
+  for (int y = img.h / 20; y < img.h / 6; y += 2)
+    for (int x = img.w * 3 / 10; x < img.w * 7 / 10; x += 2) {
+      const unsigned char* p = img.at(x, y);
+      blue += p[2] > p[0] + 25 && p[2] >= p[1];
+      ++total;
+    }
+  EXPECT_GT(blue, total / 3) << blue << " of " << total << " sky pixels are blue";
+}
+
+// A diverging scene: the sandbox pauses (so --quit-after counts wall seconds and still ends),
+// the stats say why, and the exit code is 3 as for `lahaut step`.
+TEST_F(SandboxGui, DivergencePausesAndExitsThree) {
+  std::ofstream(dir_ / "diverge.toml") << "extends = \"seed\"\n[curtains]\nstiffness = 1e6\nmax_substep = 0.05\n";
+  const int rc = xvfb(std::string("'") + LAHAUT_EXE +
+                      "' run --scene diverge.toml --quit-after 2 --stats-on-exit S.json >run.out 2>run.err\n");
+  ASSERT_EQ(rc, 3) << logs();
+  const auto stats = nlohmann::json::parse(slurp(dir_ / "S.json"));
+  EXPECT_TRUE(stats["diverged"].get<bool>());
+  EXPECT_NE(stats["divergence"].get<std::string>().find("curtain"), std::string::npos) << stats["divergence"];
+}
+
+}  // namespace

@@ -1,0 +1,157 @@
+// The sandbox's GL-free parts, included straight from app/sandbox: the motor's key-event rule,
+// the slider table (every row moves the scene key it names, and its whole range is a valid
+// scene), the per-panel reset, and the plots' ring buffers.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "app/sandbox/param_table.hpp"
+#include "app/sandbox/stats_history.hpp"
+#include "app/sandbox/thrust_control.hpp"
+#include "physics/scene_error.hpp"
+#include "physics/scene_keys.hpp"
+#include "physics/scene_toml.hpp"
+
+namespace {
+
+using namespace lahaut;
+using namespace lahaut::sandbox;
+
+TEST(SandboxThrust, EachKeyEventAddsPerEventUpToTheCap) {
+  ThrustSpec t;  // 0.4 per event, 1.2 at most
+  ThrustControl c;
+  c.press(Arrow::kRight, t);
+  EXPECT_DOUBLE_EQ(c.thrust().x, 0.4);
+  c.press(Arrow::kRight, t);  // a key repeat
+  c.press(Arrow::kRight, t);
+  c.press(Arrow::kRight, t);
+  EXPECT_DOUBLE_EQ(c.thrust().x, 1.2);
+  EXPECT_DOUBLE_EQ(c.thrust().z, 0.0);
+  c.press(Arrow::kUp, t);
+  EXPECT_DOUBLE_EQ(c.thrust().z, -0.4);
+  c.press(Arrow::kDown, t);  // the opposite arrow takes it back
+  EXPECT_DOUBLE_EQ(c.thrust().z, 0.0);
+  c.press(Arrow::kDown, t);
+  EXPECT_DOUBLE_EQ(c.thrust().z, 0.4);
+  EXPECT_TRUE(c.firing());
+}
+
+TEST(SandboxThrust, AnAxisDropsToZeroWhenNoneOfItsArrowsIsHeld) {
+  ThrustSpec t;
+  ThrustControl c;
+  c.press(Arrow::kLeft, t);
+  c.press(Arrow::kRight, t);
+  c.press(Arrow::kRight, t);
+  c.press(Arrow::kDown, t);
+  c.release(Arrow::kLeft);
+  EXPECT_DOUBLE_EQ(c.thrust().x, 0.4);  // right still held
+  c.release(Arrow::kRight);
+  EXPECT_DOUBLE_EQ(c.thrust().x, 0.0);
+  EXPECT_DOUBLE_EQ(c.thrust().z, 0.4);  // the other axis is untouched
+  c.release(Arrow::kDown);
+  EXPECT_FALSE(c.firing());
+  c.press(Arrow::kUp, t);
+  c.clear();
+  EXPECT_FALSE(c.firing());
+  EXPECT_FALSE(c.held(Arrow::kUp));
+}
+
+TEST(SandboxParams, EveryPanelHasRowsAndEveryRowAPanel) {
+  std::set<std::string_view> panels(param_panels().begin(), param_panels().end());
+  for (std::string_view p : {"House", "Balloons", "Strings", "Air", "Curtains", "Thrust", "Time"})
+    EXPECT_TRUE(panels.count(p)) << p;
+  std::set<std::string_view> used;
+  for (const ParamRow& r : param_rows()) {
+    EXPECT_TRUE(panels.count(r.panel)) << r.label;
+    EXPECT_LT(r.min, r.max) << r.label;
+    EXPECT_NE(std::string(r.tooltip), "") << r.label;
+    used.insert(r.panel);
+  }
+  EXPECT_EQ(used, panels);
+}
+
+// The row's accessor and the scene key it names reach the same SceneSpec member.
+TEST(SandboxParams, EveryRowMovesTheSceneKeyItNames) {
+  for (const ParamRow& r : param_rows()) {
+    if (r.key.empty()) continue;
+    const size_t dot = r.key.find('.');
+    ASSERT_NE(dot, std::string_view::npos) << r.key;
+    const scene_keys::Key* key = scene_keys::find(r.key.substr(0, dot), r.key.substr(dot + 1));
+    ASSERT_NE(key, nullptr) << r.key;
+    Tunables t;
+    r.ref(t) = 0.123456;
+    bool seen = false;
+    key->visit(t.scene, [&](auto& v) {
+      using T = std::decay_t<decltype(v)>;
+      if constexpr (std::is_same_v<T, double>) seen = v == 0.123456;
+      if constexpr (std::is_same_v<T, Vec3>) seen = v.x == 0.123456 || v.y == 0.123456 || v.z == 0.123456;
+    });
+    EXPECT_TRUE(seen) << r.label << " does not move " << r.key;
+  }
+}
+
+TEST(SandboxParams, EverySliderEndIsAValidScene) {
+  for (const char* scene : {"seed", "up"}) {
+    const SceneSpec base = resolve_scene(scene);
+    for (const ParamRow& r : param_rows()) {
+      for (double v : {r.min, r.max}) {
+        Tunables t;
+        t.scene = base;
+        r.ref(t) = v;
+        EXPECT_NO_THROW(validate_scene(t.scene, "test")) << scene << ": " << r.label << " = " << v;
+      }
+    }
+  }
+}
+
+TEST(SandboxParams, ResetPanelRestoresOnlyThatPanel) {
+  Tunables defaults;
+  defaults.scene = resolve_scene("seed");
+  Tunables t = defaults;
+  t.scene.balloons.lift = 3.0;
+  t.scene.air.wind.x = 2.0;
+  t.time_scale = 2.0;
+  EXPECT_TRUE(panel_changed("Balloons", t, defaults));
+  EXPECT_TRUE(panel_changed("Air", t, defaults));
+  EXPECT_FALSE(panel_changed("House", t, defaults));
+  reset_panel("Balloons", t, defaults);
+  EXPECT_DOUBLE_EQ(t.scene.balloons.lift, defaults.scene.balloons.lift);
+  EXPECT_DOUBLE_EQ(t.scene.air.wind.x, 2.0);
+  reset_panel("Time", t, defaults);
+  EXPECT_DOUBLE_EQ(t.time_scale, 1.0);
+  EXPECT_FALSE(panel_changed("Balloons", t, defaults));
+}
+
+TEST(SandboxStats, SeriesKeepsTheLastSamplesOldestFirst) {
+  Series s(4);
+  EXPECT_EQ(s.plot_count(), 0);
+  s.push(1);
+  s.push(2);
+  EXPECT_EQ(s.plot_count(), 2);
+  EXPECT_EQ(s.plot_offset(), 0);
+  for (float v : {3.0f, 4.0f, 5.0f, 6.0f}) s.push(v);
+  EXPECT_EQ(s.plot_count(), 4);
+  // Oldest first from the offset: 3, 4, 5, 6.
+  for (int i = 0; i < 4; ++i) EXPECT_FLOAT_EQ(s.data()[(s.plot_offset() + i) % 4], 3.0f + i);
+  EXPECT_FLOAT_EQ(s.latest(), 6.0f);
+  EXPECT_FLOAT_EQ(s.min(), 3.0f);
+  EXPECT_FLOAT_EQ(s.max(), 6.0f);
+}
+
+TEST(SandboxStats, HistorySamplesAtItsPeriodWhateverTheFrameRate) {
+  for (double fps : {20.0, 60.0, 240.0}) {
+    StatsHistory h;
+    std::array<float, StatsHistory::kCount> now{};
+    for (int i = 0; i < static_cast<int>(5.0 * fps); ++i) h.tick(1.0 / fps, now);  // 5 s of frames
+    const double expected = 5.0 / StatsHistory::kPeriod;
+    // At 20 fps a frame is longer than the period: one sample a frame, no catching up.
+    const double got = h.series[0].size();
+    if (fps >= 1.0 / StatsHistory::kPeriod)
+      EXPECT_NEAR(got, expected, 2.0) << fps;
+    else
+      EXPECT_NEAR(got, 5.0 * fps, 1.0) << fps;
+  }
+}
+
+}  // namespace
