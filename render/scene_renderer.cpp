@@ -73,6 +73,12 @@ MeshData default_pipe() { return make_pipe(); }
 
 }  // namespace
 
+// What every pass of one frame shares.
+struct FrameState {
+  glm::mat4 view, projection, view_proj, house_model;
+  glm::vec3 eye, towards_sun, fog;
+};
+
 struct SceneRenderer::Impl {
   RendererOptions options;
   Stage stage;
@@ -87,7 +93,7 @@ struct SceneRenderer::Impl {
   Texture ground_texture;
   PipeProfile profiles[2];
   std::string house_source, balloon_source;
-  glm::vec3 ground_built{-1.0f};  // (height, size, -) the ground mesh was built for
+  glm::vec2 ground_built{-1.0f};  // (height, size) the ground mesh was built for
 
   glm::mat4 house_model(const WorldSnapshot& s) const {
     const glm::vec3 p = finite(s.house_position) ? s.house_position : glm::vec3(0.0f);
@@ -99,6 +105,137 @@ struct SceneRenderer::Impl {
     const float k = std::min(size.x / ext.x, size.z / ext.z);
     m = glm::scale(m, glm::vec3(k));
     return glm::translate(m, glm::vec3(-(lo.x + hi.x) * 0.5f, -lo.y, -(lo.z + hi.z) * 0.5f));
+  }
+
+  void ensure_ground() {
+    const glm::vec2 want{stage.ground_height, stage.ground_size};
+    if (ground && want == ground_built) return;
+    // The lawn runs on past the physics' slab towards the horizon (fog hides its edge).
+    ground.emplace(make_ground(std::max(stage.ground_size, 1200.0f), stage.ground_height, 7.0f));
+    ground_built = want;
+  }
+
+  // The house and every balloon instance, from the sun, into the depth map.
+  void shadow_pass(FrameStats& st, const FrameState& f) {
+    shadow_map->begin();
+    glDisable(GL_CULL_FACE);
+    shadow.use();
+    shadow.set("u_light_matrix", shadow_map->light_matrix());
+    shadow.set("u_model", f.house_model);
+    house->bind();
+    for (size_t i = 0; i < house->parts().size(); ++i)
+      if (!house->parts()[i].material.glass) house->draw_part(st, i);
+    shadow_instanced.use();
+    shadow_instanced.set("u_light_matrix", shadow_map->light_matrix());
+    balloons->draw_shadow(st);
+    shadow_map->end();
+    st.shadow_draw_calls = st.draw_calls;
+  }
+
+  void use_with_frame(const ShaderProgram& p, const FrameState& f, const Lighting& L) const {
+    p.use();
+    p.set("u_view_proj", f.view_proj);
+    p.set("u_camera_pos", f.eye);
+    p.set("u_towards_sun", f.towards_sun);
+    p.set("u_sun_color", L.sun_color);
+    p.set("u_sky_ambient", L.sky_ambient);
+    p.set("u_ground_ambient", L.ground_ambient);
+    p.set("u_light_matrix", shadow_map->light_matrix());
+    p.set("u_shadow_map", kShadowUnit);
+    p.set("u_shadows_on", options.shadows ? 1 : 0);
+    p.set("u_shadow_texel", 1.0f / static_cast<float>(shadow_map->size()));
+    p.set("u_shadow_world_texel", shadow_map->world_texel());
+    p.set("u_shadow_softness", std::max(1.5f, L.shadow_softness / shadow_map->world_texel()));
+    p.set("u_fog_color", f.fog);
+    p.set("u_fog_density", L.fog_density);
+    p.set("u_exposure", L.exposure);
+  }
+
+  // mode: 0 opaque, 1 glass, 2 curtain cloth, 3 ground (see lit.frag).
+  static void set_material(const ShaderProgram& p, const Material& m, const Texture* tex, int mode) {
+    p.set("u_color", m.color);
+    p.set("u_specular", m.specular);
+    p.set("u_shininess", std::max(1.0f, m.shininess));
+    p.set("u_opacity", m.opacity);
+    p.set("u_mode", mode);
+    p.set("u_texture", kTextureUnit);
+    p.set("u_sky", kSkyUnit);
+    p.set("u_use_texture", tex != nullptr ? 1 : 0);
+    // Where a material has a texture, the texture carries the colour (the generated .mtl's rule).
+    if (tex != nullptr) {
+      p.set("u_color", glm::vec3(1.0f));
+      tex->bind(kTextureUnit);
+    }
+  }
+
+  void draw_ground(FrameStats& st, const FrameState& f, const Lighting& L) {
+    use_with_frame(lit, f, L);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    lit.set("u_model", glm::mat4(1.0f));
+    lit.set("u_two_sided", 0);
+    set_material(lit, ground->parts()[0].material, &ground_texture, 3);
+    ground->bind();
+    ground->draw_all(st);
+  }
+
+  // The opaque parts, or the glass ones (blended over the curtains behind them). Two-sided:
+  // generated and user meshes may be open.
+  void draw_house(FrameStats& st, const FrameState& f, const Lighting& L, bool glass) {
+    glDisable(GL_CULL_FACE);
+    use_with_frame(lit, f, L);
+    lit.set("u_model", f.house_model);
+    lit.set("u_two_sided", glass ? 1 : 0);
+    house->bind();
+    for (size_t i = 0; i < house->parts().size(); ++i) {
+      const MeshPart& part = house->parts()[i];
+      if (part.material.glass != glass) continue;
+      set_material(lit, part.material, house->texture(i), glass ? 1 : 0);
+      house->draw_part(st, i);
+    }
+  }
+
+  // Unit cylinders turned from +y to -z at the back wall, scaled per ring by their profiles.
+  void draw_pipes(FrameStats& st, const FrameState& f, const Lighting& L) {
+    glDisable(GL_CULL_FACE);
+    use_with_frame(pipe, f, L);
+    pipe.set("u_two_sided", 1);
+    set_material(pipe, pipe_mesh->parts()[0].material, pipe_mesh->texture(0), 0);
+    pipe_mesh->bind();
+    for (int k = 0; k < 2; ++k) {
+      glm::mat4 m = glm::translate(f.house_model, kPipeBase[k]);
+      m = glm::rotate(m, glm::radians(-90.0f), glm::vec3(1, 0, 0));
+      m = glm::scale(m, glm::vec3(kPipeRadius, kPipeLength, kPipeRadius));
+      pipe.set("u_model", m);
+      pipe.set_array("u_radius_profile[0]", profiles[k].data(), kPipeRings);
+      pipe_mesh->draw_all(st);
+    }
+  }
+
+  void draw_balloons(FrameStats& st, const FrameState& f, const Lighting& L) {
+    glEnable(GL_CULL_FACE);
+    use_with_frame(balloon, f, L);
+    balloons->draw(st);
+  }
+
+  void draw_curtains(FrameStats& st, const FrameState& f, const Lighting& L) {
+    glDisable(GL_CULL_FACE);
+    use_with_frame(lit, f, L);
+    lit.set("u_model", glm::mat4(1.0f));
+    lit.set("u_two_sided", 1);
+    Material cloth;
+    cloth.color = {0.85f, 0.42f, 0.38f};
+    cloth.specular = 0.02f;
+    set_material(lit, cloth, nullptr, 2);
+    curtains.draw(st);
+  }
+
+  // Thin and pale, a little transparent; drawn over the sky so they blend with it.
+  void draw_strings(FrameStats& st, const FrameState& f, const Lighting& L) {
+    use_with_frame(line, f, L);
+    line.set("u_color", glm::vec3(0.70f, 0.68f, 0.62f));
+    line.set("u_alpha", 0.45f);
+    strings.draw(st);
   }
 };
 
@@ -153,181 +290,66 @@ void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, co
   const auto t0 = std::chrono::steady_clock::now();
   Impl& r = *impl_;
   stats_ = FrameStats{};
-  const Lighting& L = lighting_;
-  const glm::vec3 sun = glm::normalize(L.towards_sun);
-
   GLint target_fbo = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_fbo);
 
-  const glm::vec3 built{r.stage.ground_height, r.stage.ground_size, 0.0f};
-  if (!r.ground || built != r.ground_built) {
-    // The lawn runs on past the physics' slab towards the horizon (fog hides its edge).
-    r.ground.emplace(make_ground(std::max(r.stage.ground_size, 1200.0f), r.stage.ground_height, 7.0f));
-    r.ground_built = built;
-  }
+  const float aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(1, vp.height));
+  FrameState f;
+  f.view = camera.view();
+  f.projection = camera.projection(aspect);
+  f.view_proj = f.projection * f.view;
+  f.house_model = r.house_model(snapshot);
+  f.eye = camera.eye;
+  f.towards_sun = glm::normalize(lighting_.towards_sun);
+  f.fog = r.sky->horizon_color();
 
+  r.ensure_ground();
   const float pixels_per_unit =
       static_cast<float>(vp.height) / (2.0f * std::tan(glm::radians(camera.fov_y_deg) * 0.5f));
   r.balloons->upload(snapshot, stats_, camera.eye, pixels_per_unit, r.options.balloon_lod_pixels);
   r.strings.upload(snapshot, stats_);
   r.curtains.upload(snapshot, stats_);
-  const glm::mat4 house_model = r.house_model(snapshot);
 
-  // --- Shadow pass: the house and every balloon instance, from the sun.
   Bounds casters = house_bounds(snapshot);
   casters.add(canopy_bounds(snapshot));
-  r.shadow_map->fit(casters, sun, r.stage.ground_height);
+  r.shadow_map->fit(casters, f.towards_sun, r.stage.ground_height);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
-  if (r.options.shadows) {
-    r.shadow_map->begin();
-    glDisable(GL_CULL_FACE);
-    r.shadow.use();
-    r.shadow.set("u_light_matrix", r.shadow_map->light_matrix());
-    r.shadow.set("u_model", house_model);
-    r.house->bind();
-    for (size_t i = 0; i < r.house->parts().size(); ++i)
-      if (!r.house->parts()[i].material.glass) r.house->draw_part(stats_, i);
-    r.shadow_instanced.use();
-    r.shadow_instanced.set("u_light_matrix", r.shadow_map->light_matrix());
-    r.balloons->draw_shadow(stats_);
-    r.shadow_map->end();
-    stats_.shadow_draw_calls = stats_.draw_calls;
-  }
+  if (r.options.shadows) r.shadow_pass(stats_, f);
 
-  // --- Colour pass.
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target_fbo));
   glViewport(vp.x, vp.y, vp.width, vp.height);
   glEnable(GL_SCISSOR_TEST);
   glScissor(vp.x, vp.y, vp.width, vp.height);
-  const glm::vec3 fog = r.sky->horizon_color();
-  glClearColor(std::pow(fog.r, 1 / 2.2f), std::pow(fog.g, 1 / 2.2f), std::pow(fog.b, 1 / 2.2f), 1.0f);
+  glClearColor(std::pow(f.fog.r, 1 / 2.2f), std::pow(f.fog.g, 1 / 2.2f), std::pow(f.fog.b, 1 / 2.2f), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glDisable(GL_SCISSOR_TEST);
-
-  const float aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(1, vp.height));
-  const glm::mat4 view = camera.view(), proj = camera.projection(aspect), view_proj = proj * view;
   r.shadow_map->bind_texture(kShadowUnit);
   r.sky->bind_cubemap(kSkyUnit);
-  // A tone-mapped horizon: the fog colour in the same (display-linear) space as finish()'s.
-  const auto common = [&](const ShaderProgram& p) {
-    p.use();
-    p.set("u_view_proj", view_proj);
-    p.set("u_camera_pos", camera.eye);
-    p.set("u_towards_sun", sun);
-    p.set("u_sun_color", L.sun_color);
-    p.set("u_sky_ambient", L.sky_ambient);
-    p.set("u_ground_ambient", L.ground_ambient);
-    p.set("u_light_matrix", r.shadow_map->light_matrix());
-    p.set("u_shadow_map", kShadowUnit);
-    p.set("u_shadows_on", r.options.shadows ? 1 : 0);
-    p.set("u_shadow_texel", 1.0f / static_cast<float>(r.shadow_map->size()));
-    p.set("u_shadow_world_texel", r.shadow_map->world_texel());
-    p.set("u_shadow_softness", std::max(1.5f, L.shadow_softness / r.shadow_map->world_texel()));
-    p.set("u_fog_color", fog);
-    p.set("u_fog_density", L.fog_density);
-    p.set("u_exposure", L.exposure);
-  };
-  const auto material = [&](const ShaderProgram& p, const Material& m, const Texture* tex, int mode) {
-    p.set("u_color", m.color);
-    p.set("u_specular", m.specular);
-    p.set("u_shininess", std::max(1.0f, m.shininess));
-    p.set("u_opacity", m.opacity);
-    p.set("u_mode", mode);
-    p.set("u_texture", kTextureUnit);
-    p.set("u_sky", kSkyUnit);
-    p.set("u_use_texture", tex != nullptr ? 1 : 0);
-    // Where a material has a texture, the texture carries the colour (the generated .mtl's rule).
-    if (tex != nullptr) {
-      p.set("u_color", glm::vec3(1.0f));
-      tex->bind(kTextureUnit);
-    }
-  };
 
-  // Ground.
-  common(r.lit);
-  glEnable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
-  r.lit.set("u_model", glm::mat4(1.0f));
-  r.lit.set("u_two_sided", 0);
-  material(r.lit, r.ground->parts()[0].material, &r.ground_texture, 3);
-  r.ground->bind();
-  r.ground->draw_all(stats_);
+  r.draw_ground(stats_, f, lighting_);
+  r.draw_house(stats_, f, lighting_, false);
+  r.draw_pipes(stats_, f, lighting_);
+  r.draw_balloons(stats_, f, lighting_);
+  r.draw_curtains(stats_, f, lighting_);
 
-  // House, opaque parts (drawn two-sided: generated and user meshes may be open).
-  glDisable(GL_CULL_FACE);
-  r.lit.set("u_model", house_model);
-  r.house->bind();
-  for (size_t i = 0; i < r.house->parts().size(); ++i) {
-    const MeshPart& part = r.house->parts()[i];
-    if (part.material.glass) continue;
-    material(r.lit, part.material, r.house->texture(i), 0);
-    r.house->draw_part(stats_, i);
-  }
-
-  // Exhaust pipes: unit cylinders turned from +y to -z, scaled per ring by their profiles.
-  common(r.pipe);
-  r.pipe.set("u_two_sided", 1);
-  material(r.pipe, r.pipe_mesh->parts()[0].material, r.pipe_mesh->texture(0), 0);
-  r.pipe_mesh->bind();
-  for (int k = 0; k < 2; ++k) {
-    glm::mat4 m = glm::translate(house_model, kPipeBase[k]);
-    m = glm::rotate(m, glm::radians(-90.0f), glm::vec3(1, 0, 0));
-    m = glm::scale(m, glm::vec3(kPipeRadius, kPipeLength, kPipeRadius));
-    r.pipe.set("u_model", m);
-    r.pipe.set_array("u_radius_profile[0]", r.profiles[k].data(), kPipeRings);
-    r.pipe_mesh->draw_all(stats_);
-  }
-
-  // Balloons: one instanced draw.
-  glEnable(GL_CULL_FACE);
-  common(r.balloon);
-  r.balloons->draw(stats_);
-
-  // Curtains: one deforming mesh, both sides lit.
-  glDisable(GL_CULL_FACE);
-  common(r.lit);
-  r.lit.set("u_model", glm::mat4(1.0f));
-  r.lit.set("u_two_sided", 1);
-  Material cloth;
-  cloth.color = {0.85f, 0.42f, 0.38f};
-  cloth.specular = 0.02f;
-  material(r.lit, cloth, nullptr, 2);
-  r.curtains.draw(stats_);
-
-  // Sky where nothing was drawn.
+  // The sky where nothing was drawn, then what blends over things: strings, window glass.
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
-  r.sky->draw(stats_, view, proj, sun);
+  r.sky->draw(stats_, f.view, f.projection, f.towards_sun);
   glDepthFunc(GL_LESS);
-
-  // Strings: one batch of lines, a little transparent (thin, pale), over the sky.
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  common(r.line);
-  r.line.set("u_color", glm::vec3(0.70f, 0.68f, 0.62f));
-  r.line.set("u_alpha", 0.45f);
-  r.strings.draw(stats_);
+  r.draw_strings(stats_, f, lighting_);
+  r.draw_house(stats_, f, lighting_, true);
 
-  // Window glass, blended over what is behind it (curtains).
-  common(r.lit);
-  r.lit.set("u_model", house_model);
-  r.lit.set("u_two_sided", 1);
-  r.house->bind();
-  for (size_t i = 0; i < r.house->parts().size(); ++i) {
-    const MeshPart& part = r.house->parts()[i];
-    if (!part.material.glass) continue;
-    material(r.lit, part.material, r.house->texture(i), 1);
-    r.house->draw_part(stats_, i);
-  }
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
   glBindVertexArray(0);
   glUseProgram(0);
   glActiveTexture(GL_TEXTURE0);
-
   stats_.cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 

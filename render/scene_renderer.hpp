@@ -2,6 +2,15 @@
 // shadow pass (house + balloon instances), then ground, house, exhaust pipes, balloons (one
 // instanced draw), curtains, strings (one GL_LINES batch), sky, and the blended window glass.
 // It owns GL resources only; the snapshot is read each frame and never kept.
+//
+// Use (the sandbox's loop, or an offscreen render):
+//   GlContext gl({.width = 1280, .height = 720, .visible = true, .samples = 4});
+//   SceneRenderer renderer;                        // after the context: loads shaders, meshes
+//   renderer.set_stage(stage_from_spec(spec));     // on every scene switch
+//   Camera cam = *camera_preset("default", snapshot, aspect);   // or orbit_camera(...)
+//   glBindFramebuffer(GL_FRAMEBUFFER, 0);          // window; or OffscreenTarget::bind()
+//   renderer.draw(snapshot, cam, {0, 0, fb_width, fb_height});
+//   renderer.stats().draw_calls ...                // FrameStats of that frame
 #pragma once
 
 #include <array>

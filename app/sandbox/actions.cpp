@@ -20,9 +20,12 @@ void after_rebuild(SandboxState& s) {
 
 }  // namespace
 
-std::string other_backend(const std::string& name) { return name == "bullet" ? "custom" : "bullet"; }
+std::string other_backend(const std::string& name) {
+  return name == "bullet" ? "custom" : "bullet";
+}
 
-void init_state(SandboxState& s, SceneSpec spec, const std::string& backend, const std::string& source) {
+void init_state(SandboxState& s, SceneSpec spec, const std::string& backend,
+                const std::string& source) {
   s.sim = std::make_unique<Simulation>(spec, backend);
   s.tunables.scene = spec;
   s.defaults = s.tunables;
@@ -50,10 +53,18 @@ void switch_backend(SandboxState& s, const std::string& name) {
 void perform(SandboxState& s, Action a) {
   Simulation& sim = *s.sim;
   switch (a) {
-    case Action::kAddBalloon: sim.add_balloons(1); break;
-    case Action::kReleaseBalloon: sim.release_balloons(1); break;
-    case Action::kAddTen: sim.add_balloons(10); break;
-    case Action::kReleaseTen: sim.release_balloons(10); break;
+    case Action::kAddBalloon:
+      sim.add_balloons(1);
+      break;
+    case Action::kReleaseBalloon:
+      sim.release_balloons(1);
+      break;
+    case Action::kAddTen:
+      sim.add_balloons(10);
+      break;
+    case Action::kReleaseTen:
+      sim.release_balloons(10);
+      break;
     case Action::kTogglePause:
       s.paused = !s.paused;
       s.paused_by_divergence = false;
@@ -67,14 +78,22 @@ void perform(SandboxState& s, Action a) {
       after_rebuild(s);
       s.status = "reset " + sim.spec().name + " on " + sim.backend_name();
       break;
-    case Action::kSwitchBackend: switch_backend(s, other_backend(sim.backend_name())); break;
-    case Action::kScreenshot: s.screenshot_requested = true; break;
+    case Action::kSwitchBackend:
+      switch_backend(s, other_backend(sim.backend_name()));
+      break;
+    case Action::kScreenshot:
+      s.screenshot_requested = true;
+      break;
     case Action::kToggleFollow:
       s.follow = !s.follow;
       s.status = s.follow ? "camera follows the house" : "camera stays put";
       break;
-    case Action::kFrameCamera: s.frame_requested = true; break;
-    case Action::kTogglePanels: s.show_panels = !s.show_panels; break;
+    case Action::kFrameCamera:
+      s.frame_requested = true;
+      break;
+    case Action::kTogglePanels:
+      s.show_panels = !s.show_panels;
+      break;
   }
 }
 

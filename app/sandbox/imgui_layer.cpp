@@ -62,9 +62,12 @@ void ImGuiLayer::end_frame() {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
-bool ImGuiLayer::wants_mouse() { return ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantCaptureMouse; }
+bool ImGuiLayer::wants_mouse() {
+  return ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantCaptureMouse;
+}
 bool ImGuiLayer::wants_keyboard() {
-  return ImGui::GetCurrentContext() != nullptr && (ImGui::GetIO().WantCaptureKeyboard || ImGui::GetIO().WantTextInput);
+  return ImGui::GetCurrentContext() != nullptr &&
+         (ImGui::GetIO().WantCaptureKeyboard || ImGui::GetIO().WantTextInput);
 }
 
 }  // namespace lahaut::sandbox

@@ -12,15 +12,22 @@ namespace lahaut::sandbox {
 
 namespace {
 
-InputTargets& targets(GLFWwindow* w) { return *static_cast<InputTargets*>(glfwGetWindowUserPointer(w)); }
+InputTargets& targets(GLFWwindow* w) {
+  return *static_cast<InputTargets*>(glfwGetWindowUserPointer(w));
+}
 
 std::optional<Arrow> arrow_of(int key) {
   switch (key) {
-    case GLFW_KEY_LEFT: return Arrow::kLeft;
-    case GLFW_KEY_RIGHT: return Arrow::kRight;
-    case GLFW_KEY_UP: return Arrow::kUp;
-    case GLFW_KEY_DOWN: return Arrow::kDown;
-    default: return std::nullopt;
+    case GLFW_KEY_LEFT:
+      return Arrow::kLeft;
+    case GLFW_KEY_RIGHT:
+      return Arrow::kRight;
+    case GLFW_KEY_UP:
+      return Arrow::kUp;
+    case GLFW_KEY_DOWN:
+      return Arrow::kDown;
+    default:
+      return std::nullopt;
   }
 }
 

@@ -13,7 +13,8 @@ const std::vector<KeyBinding>& key_bindings() {
       {GLFW_KEY_SPACE, false, Action::kTogglePause, "Space", "pause / run"},
       {GLFW_KEY_N, false, Action::kStepOnce, "N", "one step (when paused)"},
       {GLFW_KEY_BACKSPACE, false, Action::kReset, "Backspace", "reset the scene"},
-      {GLFW_KEY_TAB, false, Action::kSwitchBackend, "Tab", "switch backend (custom / bullet), same scene"},
+      {GLFW_KEY_TAB, false, Action::kSwitchBackend, "Tab",
+       "switch backend (custom / bullet), same scene"},
       {GLFW_KEY_F12, false, Action::kScreenshot, "F12", "screenshot to lahaut_YYYYmmdd_HHMMSS.png"},
       {GLFW_KEY_F, false, Action::kToggleFollow, "F", "camera follows the house (on / off)"},
       {GLFW_KEY_C, false, Action::kFrameCamera, "C", "frame the house and canopy"},
@@ -23,7 +24,8 @@ const std::vector<KeyBinding>& key_bindings() {
 }
 
 std::optional<Action> action_for_key(int key, int mods) {
-  if ((mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER)) != 0) return std::nullopt;  // not ours
+  if ((mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER)) != 0)
+    return std::nullopt;  // not ours
   const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
   // An exact Shift match first (Shift+A is not A); then a binding that ignores Shift.
   for (const KeyBinding& b : key_bindings())

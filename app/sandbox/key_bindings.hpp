@@ -23,8 +23,8 @@ enum class Action {
 };
 
 struct KeyBinding {
-  int key;         // GLFW_KEY_*
-  bool shift;      // needs Shift; a key with no Shift binding of its own also fires with Shift
+  int key;     // GLFW_KEY_*
+  bool shift;  // needs Shift; a key with no Shift binding of its own also fires with Shift
   Action action;
   const char* keys;  // as the help shows it
   const char* what;

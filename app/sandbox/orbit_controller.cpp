@@ -9,7 +9,9 @@ namespace lahaut::sandbox {
 
 namespace {
 
-bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const glm::vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 }  // namespace
 
@@ -61,7 +63,8 @@ void OrbitController::move_to(double x, double y, int viewport_height) {
     glm::vec3 right = glm::cross(forward, glm::vec3(0.0f, 1.0f, 0.0f));
     right = glm::length(right) > 1e-4f ? glm::normalize(right) : glm::vec3(1.0f, 0.0f, 0.0f);
     const glm::vec3 up = glm::cross(right, forward);
-    const glm::vec3 shift = (-static_cast<float>(dx) * right + static_cast<float>(dy) * up) * units_per_px;
+    const glm::vec3 shift =
+        (-static_cast<float>(dx) * right + static_cast<float>(dy) * up) * units_per_px;
     target_ += shift;
     pan_ += shift;
   }

@@ -34,7 +34,8 @@ class OrbitController {
  private:
   static glm::vec3 follow_point(const WorldSnapshot& snapshot);
   float yaw_ = 32.0f, pitch_ = 4.0f, distance_ = 20.0f;
-  glm::vec3 target_{0.0f, 3.0f, 0.0f};  // what the camera looks at (follow point + pan_ in follow mode)
+  glm::vec3 target_{0.0f, 3.0f,
+                    0.0f};  // what the camera looks at (follow point + pan_ in follow mode)
   glm::vec3 followed_{0.0f, 3.0f, 0.0f};  // the smoothed follow point
   glm::vec3 pan_{0.0f};
   bool follow_ = true, framed_ = false;

@@ -11,17 +11,20 @@ namespace lahaut::sandbox {
 
 namespace {
 
-// One of `per_row` equal buttons across the section: "label [key]", or "label" if that does not fit.
+// One of `per_row` equal buttons across the section: "label [key]", or "label" if that does not
+// fit.
 bool key_button(const char* label, const char* key, int per_row, const char* tip) {
   const float gap = ImGui::GetStyle().ItemSpacing.x;
   const float row = ImGui::GetWindowContentRegionMax().x - ImGui::GetWindowContentRegionMin().x;
   const float w = (row - (per_row - 1) * gap) / per_row;
   std::string text = std::string(label) + " [" + key + "]";
-  if (ImGui::CalcTextSize(text.c_str()).x + 2.0f * ImGui::GetStyle().FramePadding.x > w) text = label;
+  if (ImGui::CalcTextSize(text.c_str()).x + 2.0f * ImGui::GetStyle().FramePadding.x > w)
+    text = label;
   text += "###";
   text += label;
   const bool pressed = ImGui::Button(text.c_str(), {w, 0.0f});
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s (%s)", tip, key);
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("%s (%s)", tip, key);
   return pressed;
 }
 
@@ -39,19 +42,23 @@ void motor_button(SandboxState& s, const char* id, ImGuiDir dir, Arrow arrow, co
 void draw_controls(SandboxState& s) {
   const StepStats st = s.sim->stats();
   ImGui::Text("Balloons: %d attached, %d free", st.balloons_attached, st.balloons_free);
-  if (key_button("Add 1", "A", 2, "Spawn one balloon at the chimney, tethered")) s.request(Action::kAddBalloon);
+  if (key_button("Add 1", "A", 2, "Spawn one balloon at the chimney, tethered"))
+    s.request(Action::kAddBalloon);
   ImGui::SameLine();
   if (key_button("Release 1", "R", 2, "Cut the string of the most recently attached balloon"))
     s.request(Action::kReleaseBalloon);
-  if (key_button("Add 10", "Shift+A", 2, "Spawn ten balloons at the chimney")) s.request(Action::kAddTen);
+  if (key_button("Add 10", "Shift+A", 2, "Spawn ten balloons at the chimney"))
+    s.request(Action::kAddTen);
   ImGui::SameLine();
-  if (key_button("Release 10", "Shift+R", 2, "Release ten balloons")) s.request(Action::kReleaseTen);
+  if (key_button("Release 10", "Shift+R", 2, "Release ten balloons"))
+    s.request(Action::kReleaseTen);
 
   if (key_button(s.paused ? "Run" : "Pause", "Space", 3, "Pause or resume the simulation"))
     s.request(Action::kTogglePause);
   ImGui::SameLine();
   ImGui::BeginDisabled(!s.paused);
-  if (key_button("Step", "N", 3, "Advance one fixed step of the scene's dt while paused")) s.request(Action::kStepOnce);
+  if (key_button("Step", "N", 3, "Advance one fixed step of the scene's dt while paused"))
+    s.request(Action::kStepOnce);
   ImGui::EndDisabled();
   ImGui::SameLine();
   if (key_button("Reset", "Bksp", 3, "Rebuild the scene from its start, keeping the slider values"))
@@ -84,7 +91,8 @@ void draw_controls(SandboxState& s) {
   else
     ImGui::TextDisabled("off (arrow keys)");
 
-  if (key_button("Screenshot", "F12", 1, "Save the window to lahaut_YYYYmmdd_HHMMSS.png in the current directory"))
+  if (key_button("Screenshot", "F12", 1,
+                 "Save the window to lahaut_YYYYmmdd_HHMMSS.png in the current directory"))
     s.request(Action::kScreenshot);
 }
 

@@ -6,7 +6,8 @@
 namespace lahaut::sandbox {
 
 void draw_key_help() {
-  if (!ImGui::BeginTable("##keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) return;
+  if (!ImGui::BeginTable("##keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit))
+    return;
   const auto row = [](const char* keys, const char* what) {
     ImGui::TableNextRow();
     ImGui::TableNextColumn();

@@ -30,7 +30,8 @@ void draw_panels(SandboxState& s, const Layout& l) {
     if (ImGui::Begin("Lahaut sandbox", nullptr, side)) {
       if (ImGui::CollapsingHeader("Controls", ImGuiTreeNodeFlags_DefaultOpen)) draw_controls(s);
       if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) draw_view_toggles(s);
-      if (ImGui::CollapsingHeader("Scene")) draw_scene_loader(s);
+      if (ImGui::CollapsingHeader("Scene"))
+        draw_scene_loader(s);
       else if (!s.load_error.empty())
         ImGui::TextColored({1.0f, 0.45f, 0.4f, 1.0f}, "scene error (open Scene)");
       ImGui::Spacing();
@@ -42,12 +43,14 @@ void draw_panels(SandboxState& s, const Layout& l) {
     ImGui::End();
 
     // Bottom right, over the lawn: the default view puts the canopy in the top half.
-    const float stats_width = std::min(270.0f, std::max(210.0f, (l.width - l.side_width) * 0.3f));
-    ImGui::SetNextWindowPos({l.width - 8.0f, l.height - l.status_height - 8.0f}, ImGuiCond_Always, {1.0f, 1.0f});
+    const float stats_width = std::min(250.0f, std::max(200.0f, (l.width - l.side_width) * 0.27f));
+    ImGui::SetNextWindowPos({l.width - 8.0f, l.height - l.status_height - 8.0f}, ImGuiCond_Always,
+                            {1.0f, 1.0f});
     ImGui::SetNextWindowSize({stats_width, 0.0f}, ImGuiCond_Always);
     ImGui::SetNextWindowBgAlpha(0.62f);
     const ImGuiWindowFlags corner = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing;
+                                    ImGuiWindowFlags_NoSavedSettings |
+                                    ImGuiWindowFlags_NoFocusOnAppearing;
     if (ImGui::Begin("Stats", nullptr, corner)) draw_stats(s);
     ImGui::End();
   }

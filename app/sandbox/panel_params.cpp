@@ -20,10 +20,13 @@ bool slider(const ParamRow& r, Tunables& t, Tunables& d) {
   ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp;
   if (r.logarithmic) flags |= ImGuiSliderFlags_Logarithmic;
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
-  const bool changed = ImGui::SliderScalar(r.label, ImGuiDataType_Double, &v, &lo, &hi, r.format, flags);
+  const bool changed =
+      ImGui::SliderScalar(r.label, ImGuiDataType_Double, &v, &lo, &hi, r.format, flags);
   if (ImGui::IsItemHovered()) {
-    std::string where = r.key.empty() ? std::string("sandbox setting") : "scene key " + std::string(r.key);
-    ImGui::SetTooltip("%s\n\n%s, scene value %g. Ctrl+click to type a value.", r.tooltip, where.c_str(), def);
+    std::string where =
+        r.key.empty() ? std::string("sandbox setting") : "scene key " + std::string(r.key);
+    ImGui::SetTooltip("%s\n\n%s, scene value %g. Ctrl+click to type a value.", r.tooltip,
+                      where.c_str(), def);
   }
   return changed;
 }

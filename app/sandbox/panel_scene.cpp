@@ -10,7 +10,8 @@ namespace lahaut::sandbox {
 
 void draw_scene_loader(SandboxState& s) {
   const SceneSpec& spec = s.sim->spec();
-  ImGui::TextWrapped("%s: %s", spec.name.c_str(), spec.description.empty() ? "(no description)" : spec.description.c_str());
+  ImGui::TextWrapped("%s: %s", spec.name.c_str(),
+                     spec.description.empty() ? "(no description)" : spec.description.c_str());
   ImGui::TextDisabled("dt %.4g s, %d substeps, seed %llu", spec.dt, spec.substeps,
                       static_cast<unsigned long long>(spec.seed));
 

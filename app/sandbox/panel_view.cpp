@@ -40,7 +40,8 @@ void draw_view_toggles(SandboxState& s) {
     item_tooltip("Sun shadows of the house and the canopy (rebuilds the renderer)");
     ImGui::EndTable();
   }
-  if (ImGui::Checkbox("follow the house [F]", &s.follow)) s.status = s.follow ? "camera follows the house" : "camera stays put";
+  if (ImGui::Checkbox("follow the house [F]", &s.follow))
+    s.status = s.follow ? "camera follows the house" : "camera stays put";
   item_tooltip("Keep the camera's orbit target on the house and its canopy (F)");
   ImGui::SameLine();
   if (ImGui::Button("Frame [C]", {-1.0f, 0.0f})) s.request(Action::kFrameCamera);

@@ -1,5 +1,5 @@
 // The sandbox's ImGui panels. A side window on the left holds the collapsing sections
-// (controls, scene, view, one per part of the scene, keys); the stats sit in the top-right
+// (controls, scene, view, one per part of the scene, keys); the stats sit in the bottom-right
 // corner; a status bar runs along the bottom. Each draw_* is one file's job.
 #pragma once
 
@@ -17,12 +17,12 @@ Layout compute_layout(float window_width, float window_height, bool show_panels)
 
 void draw_panels(SandboxState& state, const Layout& layout);  // all of the below, placed
 
-void draw_controls(SandboxState& state);        // balloons, pause/step/reset, backend, motor, screenshot
-void draw_scene_loader(SandboxState& state);    // "Load scene..." field and the named scenes
-void draw_view_toggles(SandboxState& state);    // show/hide per part, camera follow
-void draw_param_panels(SandboxState& state);    // House, Balloons, ..., Time: from param_table
+void draw_controls(SandboxState& state);  // balloons, pause/step/reset, backend, motor, screenshot
+void draw_scene_loader(SandboxState& state);  // "Load scene..." field and the named scenes
+void draw_view_toggles(SandboxState& state);  // show/hide per part, camera follow
+void draw_param_panels(SandboxState& state);  // House, Balloons, ..., Time: from param_table
 void draw_key_help();
-void draw_stats(SandboxState& state);           // numbers and plots of the last ~10 s
+void draw_stats(SandboxState& state);  // numbers and plots of the last ~10 s
 void draw_status_bar(SandboxState& state, const Layout& layout);
 void draw_divergence_dialog(SandboxState& state);
 

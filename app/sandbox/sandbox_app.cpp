@@ -85,7 +85,8 @@ class SandboxApp {
 
       perform_pending(state_);
       step_physics(wall_dt);
-      const bool last_frame = glfwWindowShouldClose(window) || g_stop_signal != 0 || quit_time_reached();
+      const bool last_frame =
+          glfwWindowShouldClose(window) || g_stop_signal != 0 || quit_time_reached();
       draw_frame(wall_dt, last_frame);
       glfwSwapBuffers(window);
       if (last_frame) break;
@@ -126,7 +127,8 @@ class SandboxApp {
       simulated_seconds_ += static_cast<double>(taken) * sim.spec().dt;
       const auto& ms = sim.step_ms();
       const size_t k = std::min<size_t>(ms.size(), static_cast<size_t>(taken));
-      s.physics_ms = k == 0 ? 0.0 : std::accumulate(ms.end() - static_cast<long>(k), ms.end(), 0.0) / k;
+      s.physics_ms =
+          k == 0 ? 0.0 : std::accumulate(ms.end() - static_cast<long>(k), ms.end(), 0.0) / k;
     }
     if (sim.diverged() && !s.paused_by_divergence) {
       s.paused = s.paused_by_divergence = s.divergence_popup = true;
@@ -135,11 +137,12 @@ class SandboxApp {
     const StepStats st = sim.stats();
     const WorldSnapshot& w = sim.snapshot();
     const glm::vec3 v = w.house_velocity;
-    s.history.tick(wall_dt, {static_cast<float>(s.fps), static_cast<float>(s.physics_ms),
-                             static_cast<float>(st.balloons_attached), static_cast<float>(st.balloons_free),
-                             w.house_position.y, std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z),
-                             static_cast<float>(100.0 * st.max_string_stretch),
-                             static_cast<float>(st.max_penetration)});
+    s.history.tick(wall_dt,
+                   {static_cast<float>(s.fps), static_cast<float>(s.physics_ms),
+                    static_cast<float>(st.balloons_attached), static_cast<float>(st.balloons_free),
+                    w.house_position.y, std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z),
+                    static_cast<float>(100.0 * st.max_string_stretch),
+                    static_cast<float>(st.max_penetration)});
   }
 
   // Frames counted over half a second: a steady number, right from the first frames.
@@ -157,7 +160,8 @@ class SandboxApp {
   }
 
   bool quit_time_reached() const {
-    return options_.quit_after >= 0.0 && simulated_seconds_ + paused_seconds_ >= options_.quit_after;
+    return options_.quit_after >= 0.0 &&
+           simulated_seconds_ + paused_seconds_ >= options_.quit_after;
   }
 
   void update_renderer() {
@@ -187,7 +191,8 @@ class SandboxApp {
     const float scale = static_cast<float>(fb_w) / static_cast<float>(win_w);
 
     imgui_->begin_frame();
-    const Layout layout = compute_layout(static_cast<float>(win_w), static_cast<float>(win_h), state_.show_panels);
+    const Layout layout =
+        compute_layout(static_cast<float>(win_w), static_cast<float>(win_h), state_.show_panels);
     draw_panels(state_, layout);
 
     update_renderer();

@@ -31,7 +31,7 @@ struct SandboxState {
   int steps_requested = 0;        // single steps asked while paused
   bool show_panels = true;
   bool follow = true;
-  bool frame_requested = true;   // refit the camera on the next frame
+  bool frame_requested = true;  // refit the camera on the next frame
   bool screenshot_requested = false;
   bool shadows_changed = false;  // the renderer must be rebuilt
   bool stage_changed = true;     // the renderer's stage (ground) must be set again
@@ -40,7 +40,7 @@ struct SandboxState {
   std::string load_error;  // the last SceneError of a load, shown under the field
   std::string status;      // the status line's message (last action, screenshot file, ...)
 
-  RunSummary summary;      // since the last rebuild, for --stats-on-exit
+  RunSummary summary;  // since the last rebuild, for --stats-on-exit
   StatsHistory history;
   double fps = 0.0;
   double physics_ms = 0.0;  // mean wall ms per step over the last frame's steps
@@ -52,7 +52,8 @@ struct SandboxState {
 };
 
 // Builds the state around a scene already validated.
-void init_state(SandboxState& state, SceneSpec spec, const std::string& backend, const std::string& source);
+void init_state(SandboxState& state, SceneSpec spec, const std::string& backend,
+                const std::string& source);
 void perform(SandboxState& state, Action action);
 void perform_pending(SandboxState& state);
 // After a slider moved: hands tunables.scene to the simulation (no rebuild).

@@ -33,7 +33,8 @@ std::vector<uint8_t> read_back_buffer(int width, int height) {
   return rgb;
 }
 
-void write_png(const std::filesystem::path& file, int width, int height, const std::vector<uint8_t>& rgb) {
+void write_png(const std::filesystem::path& file, int width, int height,
+               const std::vector<uint8_t>& rgb) {
   if (width <= 0 || height <= 0 || rgb.size() < static_cast<size_t>(width) * height * 3)
     throw std::runtime_error(file.string() + ": nothing to write (empty window)");
   if (stbi_write_png(file.string().c_str(), width, height, 3, rgb.data(), width * 3) == 0)

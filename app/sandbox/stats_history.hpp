@@ -25,14 +25,24 @@ class Series {
   std::size_t capacity() const { return values_.size(); }
   // For PlotLines(values, count, offset): the buffer, its length and where the oldest sits.
   const float* data() const { return values_.data(); }
-  int plot_count() const { return static_cast<int>(size_ < values_.size() ? size_ : values_.size()); }
+  int plot_count() const {
+    return static_cast<int>(size_ < values_.size() ? size_ : values_.size());
+  }
   int plot_offset() const { return size_ < values_.size() ? 0 : static_cast<int>(next_); }
-  float latest() const { return size_ == 0 ? 0.0f : values_[(next_ + values_.size() - 1) % values_.size()]; }
-  float min() const { return size_ == 0 ? 0.0f : *std::min_element(values_.begin(), values_.begin() + extent()); }
-  float max() const { return size_ == 0 ? 0.0f : *std::max_element(values_.begin(), values_.begin() + extent()); }
+  float latest() const {
+    return size_ == 0 ? 0.0f : values_[(next_ + values_.size() - 1) % values_.size()];
+  }
+  float min() const {
+    return size_ == 0 ? 0.0f : *std::min_element(values_.begin(), values_.begin() + extent());
+  }
+  float max() const {
+    return size_ == 0 ? 0.0f : *std::max_element(values_.begin(), values_.begin() + extent());
+  }
 
  private:
-  std::ptrdiff_t extent() const { return static_cast<std::ptrdiff_t>(size_ < values_.size() ? size_ : values_.size()); }
+  std::ptrdiff_t extent() const {
+    return static_cast<std::ptrdiff_t>(size_ < values_.size() ? size_ : values_.size());
+  }
   std::vector<float> values_;
   std::size_t next_ = 0, size_ = 0;
 };
@@ -43,8 +53,9 @@ struct StatsHistory {
   static constexpr std::size_t kSamples = 300;  // 10 s at kPeriod
 
   enum Stat { kFps, kStepMs, kAttached, kFree, kAltitude, kSpeed, kStretch, kPenetration, kCount };
-  std::array<Series, kCount> series{Series(kSamples), Series(kSamples), Series(kSamples), Series(kSamples),
-                                    Series(kSamples), Series(kSamples), Series(kSamples), Series(kSamples)};
+  std::array<Series, kCount> series{Series(kSamples), Series(kSamples), Series(kSamples),
+                                    Series(kSamples), Series(kSamples), Series(kSamples),
+                                    Series(kSamples), Series(kSamples)};
   double since_sample = 0.0;
 
   // Returns true when this call took a sample.

@@ -11,9 +11,9 @@ void draw_status_bar(SandboxState& s, const Layout& l) {
   ImGui::SetNextWindowSize({l.width, l.status_height}, ImGuiCond_Always);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {8.0f, 3.0f});
   ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
-                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
-                                 ImGuiWindowFlags_NoBringToFrontOnFocus;
+  const ImGuiWindowFlags flags =
+      ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+      ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoBringToFrontOnFocus;
   if (ImGui::Begin("##status", nullptr, flags)) {
     const Simulation& sim = *s.sim;
     const char* state = sim.diverged() ? "DIVERGED" : s.paused ? "paused" : "running";
@@ -21,7 +21,8 @@ void draw_status_bar(SandboxState& s, const Layout& l) {
                           : s.paused     ? ImVec4{1.0f, 0.8f, 0.3f, 1.0f}
                                          : ImVec4{0.55f, 0.9f, 0.55f, 1.0f};
     ImGui::AlignTextToFramePadding();
-    ImGui::Text("%s on %s  |  t = %.2f s  |", sim.spec().name.c_str(), sim.backend_name().c_str(), sim.time());
+    ImGui::Text("%s on %s  |  t = %.2f s  |", sim.spec().name.c_str(), sim.backend_name().c_str(),
+                sim.time());
     ImGui::SameLine();
     ImGui::TextColored(colour, "%s", state);
     if (s.tunables.time_scale != 1.0) {
@@ -46,11 +47,13 @@ void draw_divergence_dialog(SandboxState& s) {
   }
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos({display.x * 0.5f, display.y * 0.5f}, ImGuiCond_Appearing, {0.5f, 0.5f});
-  if (ImGui::BeginPopupModal("The simulation diverged", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (ImGui::BeginPopupModal("The simulation diverged", nullptr,
+                             ImGuiWindowFlags_AlwaysAutoResize)) {
     const StepStats st = s.sim->stats();
     ImGui::TextUnformatted("The backend stopped: its state is no longer finite or sane.");
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.0f);
-    ImGui::TextColored({1.0f, 0.5f, 0.4f, 1.0f}, "%s", st.divergence.empty() ? "(no detail)" : st.divergence.c_str());
+    ImGui::TextColored({1.0f, 0.5f, 0.4f, 1.0f}, "%s",
+                       st.divergence.empty() ? "(no detail)" : st.divergence.c_str());
     ImGui::PopTextWrapPos();
     ImGui::TextDisabled("Try a smaller dt, softer springs, or fewer balloons.");
     if (ImGui::Button("Reset the scene", {160.0f, 0.0f})) {

@@ -1,4 +1,4 @@
-// ThrustControl: the motor as the arrow keys (and the Thrust panel's arrow buttons) drive it.
+// ThrustControl: the motor as the arrow keys (and the Controls' arrow buttons) drive it.
 // Each press or key repeat of an arrow adds +-thrust.per_event along its axis (left/right: x,
 // up/down: z), capped at +-thrust.max per axis; an axis drops back to zero as soon as neither
 // of its two arrows is held. Header-only and GL-free, so tests include it directly.
@@ -40,7 +40,9 @@ class ThrustControl {
   static int index(Arrow a) { return static_cast<int>(a); }
   // Up pushes away from the default camera (which looks down -z), down towards it.
   static double sign(Arrow a) { return (a == Arrow::kRight || a == Arrow::kDown) ? 1.0 : -1.0; }
-  double& component(Arrow a) { return (a == Arrow::kLeft || a == Arrow::kRight) ? thrust_.x : thrust_.z; }
+  double& component(Arrow a) {
+    return (a == Arrow::kLeft || a == Arrow::kRight) ? thrust_.x : thrust_.z;
+  }
 
   std::array<bool, 4> held_{};
   Vec3 thrust_{0.0};

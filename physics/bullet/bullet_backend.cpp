@@ -8,6 +8,8 @@
 #include <cstring>
 #include <string>
 
+#include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
+
 #include "bullet_convert.hpp"
 #include "bullet_scene.hpp"
 #include "forces.hpp"

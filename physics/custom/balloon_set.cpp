@@ -1,9 +1,8 @@
-// The balloons' arrays and the force half of their step.
+// The balloons' arrays: adding, releasing, compacting.
 #include "custom/balloon_set.hpp"
 
 #include <cmath>
 
-#include "forces.hpp"
 
 namespace lahaut::custom {
 namespace {
@@ -72,39 +71,6 @@ int BalloonSet::last_attached() const {
   for (int i = size() - 1; i >= 0; --i)
     if (attached[i]) return i;
   return -1;
-}
-
-void BalloonSet::apply_forces(const SceneSpec& spec, double h) {
-  const double m = spec.balloons.mass;
-  const double c = spec.balloons.drag;
-  const Vec3 wind = spec.air.wind;
-  const Vec3 weight = forces::weight(spec, m);
-  // Drag is taken implicitly (v' = (v + h (f + c w) / m) / (1 + h c / m)): the same terminal
-  // velocity (f - c (v - w) = 0) as forces::linear_drag, stable at any drag.
-  const double damp = 1.0 / (1.0 + h * c / m);
-  const int n = size();
-  for (int i = 0; i < n; ++i) {
-    const Vec3 f = forces::balloon_buoyancy(spec, p[i].y) + weight + c * wind;
-    v[i] = (v[i] + (h / m) * f) * damp;
-  }
-}
-
-void BalloonSet::move(double h) {
-  const int n = size();
-  for (int i = 0; i < n; ++i) p[i] += h * v[i];
-}
-
-void BalloonSet::update_axes(const Vec3& house_p) {
-  const int n = size();
-  for (int i = 0; i < n; ++i) {
-    if (!attached[i]) {
-      u[i] = Vec3{0.0, 1.0, 0.0};
-      continue;
-    }
-    const Vec3 d = p[i] - (house_p + anchor[i]);
-    const double l = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-    u[i] = l > 1e-12 ? d / l : Vec3{0.0, 1.0, 0.0};
-  }
 }
 
 }  // namespace lahaut::custom

@@ -1,7 +1,8 @@
 // BalloonSet: the live balloons as parallel arrays (structure of arrays), kept in the order they
 // were attached, so "release the most recent" is the last attached one and nothing depends on
 // memory addresses. Each balloon is a big sphere (centre p) and a smaller one `offset` below it
-// along the axis u; the string is tied at the knot, below the small sphere.
+// along the axis u (attached balloons lean along their string, free ones float upright); the
+// string is tied at the knot, below the small sphere. BalloonSolver steps them.
 #pragma once
 
 #include <cstdint>
@@ -26,13 +27,6 @@ class BalloonSet {
   int capacity() const { return capacity_; }
   int attached_count() const;
   int last_attached() const;  // -1 when none is attached
-
-  // Velocity half of the step: buoyancy (thinner air higher up), weight, linear drag.
-  void apply_forces(const SceneSpec& spec, double h);
-  void move(double h);
-  // Attached balloons lean along their string (u from the anchor to the centre); free ones
-  // float upright.
-  void update_axes(const Vec3& house_p);
 
   Vec3 anchor_world(int i, const Vec3& house_p) const { return house_p + anchor[i]; }
   Vec3 small_centre(int i) const { return p[i] - u[i] * offset[i]; }

@@ -1,5 +1,5 @@
-// Balloon-balloon contacts: the Verlet list, velocity impulses, position projection, overlap
-// measurement.
+// Balloon-balloon contacts: the candidate list, velocity impulses with friction, position
+// projection, overlap measurement.
 #include "custom/contacts.hpp"
 
 #include <algorithm>
@@ -10,95 +10,65 @@ namespace {
 
 inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
+// The change of v_b (v_a takes its opposite) for a normal impulse jn >= 0 along n on a pair
+// whose relative velocity is dv (normal part vn = dv . n), with the sliding it may stop:
+// at most kFriction jn, and never more than stops it. Both the normal and the tangential
+// relative speeds shrink, so the pair's kinetic energy cannot grow.
+inline Vec3 impulse(const Vec3& n, double jn, const Vec3& dv, double vn) {
+  Vec3 j = jn * n;
+  const Vec3 vt = dv - vn * n;
+  const double vt2 = dot(vt, vt);
+  if (vt2 > 1e-30) {
+    const double lt = std::sqrt(vt2);
+    const double jt = std::min(0.5 * lt, ContactList::kFriction * jn);
+    j -= (jt / lt) * vt;
+  }
+  return j;
+}
+
 }  // namespace
 
-void ContactSolver::prepare(const BalloonSet& b, const Vec3& house_p, double h) {
-  const int n = b.size();
-  const size_t ns = 2 * static_cast<size_t>(n);
-  local_.resize(ns);
-  radius_.resize(ns);
-  double r_max = 0.0, v_max2 = 0.0, worst = 0.0;
-  const bool check = valid_ && built_.size() == ns;
-  for (int i = 0; i < n; ++i) {
-    local_[2 * i] = Vec3{0.0};
-    local_[2 * i + 1] = -b.u[i] * b.offset[i];
-    radius_[2 * i] = b.radius[i];
-    radius_[2 * i + 1] = b.small_radius[i];
-    r_max = std::max(r_max, b.radius[i]);
-    const double v2 = dot(b.v[i], b.v[i]);
-    v_max2 = std::max(v_max2, v2);
-    if (check) {
-      // How far each sphere may have come from where the list saw it, by the end of this substep.
-      const Vec3 rel = b.p[i] - house_p;
-      const Vec3 d0 = rel - built_[2 * i];
-      const Vec3 d1 = rel + local_[2 * i + 1] - built_[2 * i + 1];
-      const double moved = std::sqrt(std::max(dot(d0, d0), dot(d1, d1))) + h * std::sqrt(v2);
-      // Written so that a NaN makes the list stale.
-      if (!(moved <= worst)) worst = moved;
-    }
-  }
-  if (check && worst <= allowed_) return;
-
-  // Wide enough for the skin, and for the fastest balloon to cover this substep twice over.
-  const double tol = kTouchTolerance * r_max;
-  double margin = std::max(kSkin * r_max, 2.4 * h * std::sqrt(v_max2) + tol);
-  margin = std::min(margin, 2.0 * r_max);
-  if (!std::isfinite(margin)) margin = kSkin * r_max;
-  rebuild(b, house_p, margin);
-  // A pair left out was margin beyond touching: both spheres together must not close that gap,
-  // with some room for what projection moves them.
-  allowed_ = 0.45 * (margin - tol);
-}
-
-void ContactSolver::rebuild(const BalloonSet& b, const Vec3& house_p, double margin) {
-  const size_t ns = local_.size();
-  centre_.resize(ns);
-  built_.resize(ns);
-  for (size_t s = 0; s < ns; ++s) {
-    centre_[s] = b.p[s >> 1] + local_[s];
-    built_[s] = centre_[s] - house_p;
-  }
-  grid_.find_pairs(centre_, radius_, margin, found_);
-  pairs_.clear();
+void ContactList::build(const std::vector<Vec3>& centres, const std::vector<double>& radii,
+                        double margin) {
+  grid_.find_pairs(centres, radii, margin, found_);
+  // Counting sort by the first sphere: a sweep then walks the slots in their (spatial) order.
+  const size_t ns = centres.size();
+  count_.assign(ns + 1, 0);
+  size_t kept = 0;
+  for (const SpherePair& q : found_)
+    if ((q.a >> 1) != (q.b >> 1)) ++count_[q.a + 1], ++kept;
+  for (size_t s = 0; s < ns; ++s) count_[s + 1] += count_[s];
+  pairs_.resize(kept);
   for (const SpherePair& q : found_) {
-    // The two spheres of one balloon overlap by design.
-    if ((q.a >> 1) == (q.b >> 1)) continue;
-    pairs_.push_back({q.a, q.b, radius_[q.a] + radius_[q.b]});
+    if ((q.a >> 1) == (q.b >> 1)) continue;  // the two spheres of one balloon overlap by design
+    const double ra = radii[q.a], rb = radii[q.b];
+    pairs_[count_[q.a]++] = {q.a, q.b, ra + rb, ra + rb + kTouchTolerance * std::min(ra, rb)};
   }
-  valid_ = true;
-  ++rebuilds_;
 }
 
-void ContactSolver::solve_velocities(BalloonSet& b, double restitution) const {
-  Vec3* p = b.p.data();
-  Vec3* v = b.v.data();
-  const Vec3* local = local_.data();
-  const double* radius = radius_.data();
+void ContactList::solve_velocities(Vec3* p, Vec3* v, const Vec3* loc, double restitution) const {
   for (const Pair& q : pairs_) {
     const int ia = q.a >> 1, ib = q.b >> 1;
-    const Vec3 d = (p[ib] + local[q.b]) - (p[ia] + local[q.a]);
-    const double touch = q.rr + kTouchTolerance * std::min(radius[q.a], radius[q.b]);
+    const Vec3 d = (p[ib] + loc[q.b]) - (p[ia] + loc[q.a]);
     const double d2 = dot(d, d);
-    if (d2 >= touch * touch || d2 < 1e-24) continue;
+    if (d2 >= q.touch * q.touch || d2 < 1e-24) continue;
     const Vec3 nrm = d / std::sqrt(d2);
-    const double vn = dot(v[ib] - v[ia], nrm);
+    const Vec3 dv = v[ib] - v[ia];
+    const double vn = dot(dv, nrm);
     if (vn >= 0.0) continue;  // separating
     // Equal masses: each gets half of -(1 + e) vn. The normal relative speed goes from -|vn| to
     // e |vn|, so kinetic energy cannot grow for e <= 1, and the impulses cancel (momentum kept).
-    const Vec3 j = (0.5 * (1.0 + restitution) * vn) * nrm;
-    v[ia] += j;
-    v[ib] -= j;
+    const Vec3 j = impulse(nrm, -0.5 * (1.0 + restitution) * vn, dv, vn);
+    v[ia] -= j;
+    v[ib] += j;
   }
 }
 
-void ContactSolver::project_positions(BalloonSet& b, double h) const {
-  Vec3* p = b.p.data();
-  Vec3* v = b.v.data();
-  const Vec3* local = local_.data();
+void ContactList::project_positions(Vec3* p, Vec3* v, const Vec3* loc, double h) const {
   const double inv_h = h > 0.0 ? 1.0 / h : 0.0;
   for (const Pair& q : pairs_) {
     const int ia = q.a >> 1, ib = q.b >> 1;
-    const Vec3 d = (p[ib] + local[q.b]) - (p[ia] + local[q.a]);
+    const Vec3 d = (p[ib] + loc[q.b]) - (p[ia] + loc[q.a]);
     const double rr = q.rr;
     const double d2 = dot(d, d);
     if (d2 >= rr * rr) continue;
@@ -110,32 +80,27 @@ void ContactSolver::project_positions(BalloonSet& b, double h) const {
     p[ia] -= half;
     p[ib] += half;
     // Inelastic at most: the normal relative speed goes from -|vn| toward 0, never past it.
-    const double vn = dot(v[ib] - v[ia], nrm);
+    const Vec3 dv = v[ib] - v[ia];
+    const double vn = dot(dv, nrm);
     if (vn < 0.0) {
-      const Vec3 j = (0.5 * std::min(depth * inv_h, -vn)) * nrm;
+      const Vec3 j = impulse(nrm, 0.5 * std::min(depth * inv_h, -vn), dv, vn);
       v[ia] -= j;
       v[ib] += j;
     }
   }
 }
 
-ContactMeasure ContactSolver::measure(const BalloonSet& b) const {
+ContactMeasure ContactList::measure(const Vec3* p, const Vec3* loc, const double* radii) const {
   ContactMeasure m;
   for (const Pair& q : pairs_) {
-    const int ia = q.a >> 1, ib = q.b >> 1;
-    // Fresh centres: the axes may have turned since prepare().
-    const Vec3 ca = (q.a & 1) ? b.small_centre(ia) : b.p[ia];
-    const Vec3 cb = (q.b & 1) ? b.small_centre(ib) : b.p[ib];
-    const double ra = radius_[q.a], rb = radius_[q.b];
-    const double rmin = std::min(ra, rb);
-    const Vec3 d = cb - ca;
-    const double touch = ra + rb + kTouchTolerance * rmin;
+    const Vec3 d = (p[q.b >> 1] + loc[q.b]) - (p[q.a >> 1] + loc[q.a]);
     const double d2 = dot(d, d);
-    if (d2 > touch * touch) continue;
-    const double gap = std::sqrt(d2) - ra - rb;
+    if (d2 > q.touch * q.touch) continue;
+    const double gap = std::sqrt(d2) - q.rr;
     ++m.contacts;
     if (-gap > m.max_penetration) m.max_penetration = -gap;
-    if (-gap / rmin > m.max_penetration_ratio) m.max_penetration_ratio = -gap / rmin;
+    const double ratio = -gap / std::min(radii[q.a], radii[q.b]);
+    if (ratio > m.max_penetration_ratio) m.max_penetration_ratio = ratio;
   }
   return m;
 }

@@ -1,26 +1,32 @@
-// ContactSolver: balloon-balloon contacts between the two spheres of every balloon and those of
-// the others.
+// Balloon-balloon contacts: the Verlet list of candidate sphere pairs and the Gauss-Seidel
+// kernels that run over it. They work on the solver's slot arrays (see balloon_solver.hpp):
+// balloon slots in spatial order, two spheres per slot (2s the big one, 2s + 1 the small one,
+// centred at p[s] + loc[2s + k]).
 //
 // Broad phase: a Verlet list. SpatialHash finds every sphere pair closer than touching plus a
-// skin; the list is kept across substeps until some sphere has moved, relative to the house,
-// far enough that a pair left out could touch (the canopy rides with the house, so a flying
-// canopy at rest never rebuilds it). Between rebuilds a substep costs O(pairs), not a hash.
+// skin; the list is kept across substeps and steps until some sphere has moved, relative to the
+// house, far enough that a pair left out could touch (the canopy rides with the house, so a
+// canopy at rest never rebuilds it). Pairs are kept sorted by their first slot, so that a sweep
+// walks the slots in order.
 //
-// Narrow phase, Gauss-Seidel over the candidate pairs:
+// Narrow phase:
 //  - velocities: an equal and opposite impulse per touching pair removes the approaching normal
-//    velocity, with restitution (momentum kept, kinetic energy never increased);
+//    velocity, with restitution (momentum kept, kinetic energy never increased), and Coulomb
+//    friction takes away relative sliding up to kFriction times that impulse (latex grips);
 //  - positions: each overlap split half and half. The projection also takes away the approach
 //    that made the overlap, up to the pair's own approaching speed (an inelastic impulse, never
-//    more), so that a resting pile keeps velocities that match how it really moves: without it
-//    a buoyant pile creeps into itself at terminal speed while projection hides the overlap.
-//    Pairs that were not approaching get no velocity, so initial overlaps never become energy.
+//    more, with its friction), so that a resting pile keeps velocities that match how it really
+//    moves: without it a buoyant pile creeps into itself at terminal speed while projection
+//    hides the overlap. Pairs that were not approaching get no velocity, so initial overlaps
+//    never become energy.
 #pragma once
 
 #include <cstdint>
+#include <cstdlib>
 #include <vector>
 
-#include "custom/balloon_set.hpp"
 #include "custom/spatial_hash.hpp"
+#include "scene_spec.hpp"
 
 namespace lahaut::custom {
 
@@ -30,49 +36,42 @@ struct ContactMeasure {
   int contacts = 0;                    // sphere pairs touching or overlapping
 };
 
-class ContactSolver {
+class ContactList {
  public:
-  // Refreshes the spheres' offsets from the balloons' axes and makes sure the candidate list
-  // holds every pair of spheres (of different balloons) that can touch during a substep of
-  // length h: rebuilt when the balloons changed (invalidate) or moved too far since the last
-  // build, relative to house_p.
-  void prepare(const BalloonSet& b, const Vec3& house_p, double h);
-  // The balloon set changed (added, released, removed, teleported by a tool): rebuild next time.
-  void invalidate() { valid_ = false; }
-  // One Gauss-Seidel sweep over touching pairs: removes the approaching normal velocity, with
-  // restitution e in [0, 1] (equal masses: the impulse is split equally).
-  void solve_velocities(BalloonSet& b, double restitution) const;
-  // One Gauss-Seidel sweep of position projection: each overlap split half and half, and the
-  // pair's approach removed up to overlap / h (see the header comment).
-  void project_positions(BalloonSet& b, double h) const;
-  // Overlaps of the candidate pairs at the balloons' current positions and axes.
-  ContactMeasure measure(const BalloonSet& b) const;
+  struct Pair {
+    int32_t a, b;  // spheres, a < b, of different slots
+    double rr;     // sum of the radii
+    double touch;  // closer than this counts as touching (rr plus kTouchTolerance of the smaller)
+  };
 
-  int candidates() const { return static_cast<int>(pairs_.size()); }
-  int64_t rebuilds() const { return rebuilds_; }
+  // Every pair of spheres of different slots closer than r_a + r_b + margin. centres and radii
+  // are per sphere (2 per slot).
+  void build(const std::vector<Vec3>& centres, const std::vector<double>& radii, double margin);
+  void clear() { pairs_.clear(); }
+
+  // One Gauss-Seidel sweep over touching pairs: removes the approaching normal velocity with
+  // restitution e in [0, 1], and sliding up to the friction bound.
+  void solve_velocities(Vec3* p, Vec3* v, const Vec3* loc, double restitution) const;
+  // One Gauss-Seidel sweep of position projection (overlap split half and half), removing the
+  // approach up to depth / h (see the header comment).
+  void project_positions(Vec3* p, Vec3* v, const Vec3* loc, double h) const;
+  // Overlaps at the given centres offsets.
+  ContactMeasure measure(const Vec3* p, const Vec3* loc, const double* radii) const;
+
+  const std::vector<Pair>& pairs() const { return pairs_; }
+  int size() const { return static_cast<int>(pairs_.size()); }
 
   // Pairs closer than this fraction of the smaller radius count as touching.
   static constexpr double kTouchTolerance = 0.01;
-  // The Verlet skin, in radii of the largest balloon: wider keeps the list longer but longer.
-  static constexpr double kSkin = 0.3;
+  // Coulomb friction between balloons (latex on latex grips; it also stops the slow sliding of
+  // balloons jammed in a pile, which would otherwise keep them from ever coming to rest).
+  static inline double kFriction = getenv("FRIC") ? atof(getenv("FRIC")) : 0.5;
 
  private:
-  struct Pair {
-    int32_t a, b;  // spheres, a < b; sphere 2i is balloon i's big one, 2i + 1 its small one
-    double rr;     // sum of the radii
-  };
-  void rebuild(const BalloonSet& b, const Vec3& house_p, double margin);
-
   SpatialHash grid_;
-  std::vector<Vec3> centre_;  // sphere centres, for the broad phase
-  std::vector<Vec3> local_;   // sphere centre minus its balloon's p, fixed during a substep
-  std::vector<double> radius_;
   std::vector<SpherePair> found_;
+  std::vector<uint32_t> count_;
   std::vector<Pair> pairs_;
-  std::vector<Vec3> built_;  // sphere centres relative to the house when the list was built
-  double allowed_ = 0.0;     // how far a sphere may move from built_ before the list is stale
-  bool valid_ = false;
-  int64_t rebuilds_ = 0;
 };
 
 }  // namespace lahaut::custom

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 
-#include "custom/balloon_constraints.hpp"
 
 namespace lahaut {
 
@@ -38,8 +37,8 @@ void CustomBackend::build(const SceneSpec& spec) {
   }
   curtains_.build(spec_.curtains, house_.p);
   stats_ = StepStats{};
-  contacts_.invalidate();
-  contacts_.prepare(balloons_, house_.p, 0.0);
+  solver_.invalidate();
+  solver_.begin_step(balloons_);
   measure(0.0);
 }
 
@@ -70,7 +69,7 @@ void CustomBackend::add_balloon() {
   if (balloons_.size() >= balloons_.capacity()) return;  // full: "add" does nothing
   const BalloonInit b = factory_->spawn(house_.p);
   balloons_.add(b, house_.p);
-  contacts_.invalidate();
+  solver_.invalidate();
   const int i = balloons_.size() - 1;
   strings_.add(balloons_.anchor_world(i, house_.p), balloons_.knot(i), house_.v, balloons_.v[i]);
 }
@@ -95,36 +94,23 @@ void CustomBackend::remove_expired() {
   if (!any) return;
   balloons_.compact(keep_);
   strings_.compact(keep_);
-  contacts_.invalidate();
+  solver_.invalidate();
+}
+
+int CustomBackend::substeps(double dt) const {
+  const int asked = std::max(1, spec_.substeps);
+  const int needed = static_cast<int>(std::ceil(dt / (asked * kMaxSubstep) - 1e-9));
+  return asked * std::clamp(needed, 1, 1000);
 }
 
 void CustomBackend::substep(double h, const Vec3& thrust) {
   // Velocities first, everything at its old position: the house, then the balloons' forces,
   // then their constraints against each other and the world (the house's new velocity).
-  custom::house_update_velocity(house_, spec_, balloons_.attached_count(), thrust, h);
-  balloons_.apply_forces(spec_, h);
-
-  // The candidate pairs: kept from the last substep unless the balloons moved too far.
-  contacts_.prepare(balloons_, house_.p, h);
-
-  const custom::HouseFrame before = house_frame();
-  for (int it = 0; it < kVelocityIterations; ++it) {
-    contacts_.solve_velocities(balloons_, spec_.balloons.restitution);
-    custom::solve_world_velocities(balloons_, before);
-  }
-
+  custom::house_update_velocity(house_, spec_, n_attached_, thrust, h);
+  solver_.solve_velocities(spec_, house_frame(), h);
   custom::house_move(house_, spec_, h);
-  balloons_.move(h);
-
-  // Whatever overlap is left is projected away without touching velocities.
-  const custom::HouseFrame after = house_frame();
-  for (int it = 0; it < kPositionIterations; ++it) {
-    contacts_.project_positions(balloons_, h);
-    custom::project_world_positions(balloons_, after, h);
-  }
-  balloons_.update_axes(house_.p);
-
-  strings_.step(h, spec_.gravity, house_, balloons_);
+  // Whatever overlap is left is projected away; the velocity loses the approach that made it.
+  solver_.project_positions(house_frame(), h);
 }
 
 void CustomBackend::step(double dt, const Controls& controls) {
@@ -141,9 +127,15 @@ void CustomBackend::step(double dt, const Controls& controls) {
 
   if (dt > 0.0) {
     const Vec3 house_p0 = house_.p;
-    const int n = std::max(1, spec_.substeps);
+    const int n = substeps(dt);
     const double h = dt / n;
+    n_attached_ = balloons_.attached_count();
+    solver_.begin_step(balloons_);
     for (int s = 0; s < n; ++s) substep(h, controls.thrust);
+    solver_.end_step(balloons_);
+    // Strings do not push back on their balloons, and backward Euler is stable at any step:
+    // once per step, after the balloons.
+    strings_.step(dt, spec_.gravity, house_, balloons_);
     curtains_.step(dt, house_p0, house_.p, spec_.air.wind);
     for (int i = 0; i < balloons_.size(); ++i)
       if (!balloons_.attached[i]) balloons_.free_age[i] += dt;

@@ -1,8 +1,9 @@
 // CustomBackend: the hand-written solver, the original project's methods made sound and fast.
-// Each step: the house (semi-implicit Euler, the original's lift model), the balloons (forces,
-// hashed-grid contacts, tether, ground and house box; velocity pass then position projection),
-// the strings (backward Euler, one constant tridiagonal solve per string) in the scene's
-// substeps; then the curtains in their own substeps. Parts live in physics/custom/*, one role each.
+// Each step: the house (semi-implicit Euler, the original's lift model) and the balloons (forces,
+// Verlet-listed contacts, tether, ground and house box; velocity pass then position projection)
+// in substeps of at most kMaxSubstep; then the strings (backward Euler, one constant tridiagonal
+// solve per awake string, stable at any step) and the curtains in their own substeps. Parts live
+// in physics/custom/*, one role each.
 #pragma once
 
 #include <cstdint>
@@ -13,9 +14,8 @@
 
 #include "backend.hpp"
 #include "balloon_factory.hpp"
-#include "custom/balloon_constraints.hpp"
 #include "custom/balloon_set.hpp"
-#include "custom/contacts.hpp"
+#include "custom/balloon_solver.hpp"
 #include "custom/curtains.hpp"
 #include "custom/house.hpp"
 #include "custom/strings.hpp"
@@ -52,9 +52,13 @@ class CustomBackend : public Backend {
   const custom::CurtainSet& curtains() const { return curtains_; }
   int64_t steps() const { return steps_; }
 
-  // Gauss-Seidel sweeps per substep: velocities (impulses) then positions (projection).
-  static constexpr int kVelocityIterations = 2;
-  static constexpr int kPositionIterations = 4;
+  const custom::BalloonSolver& solver() const { return solver_; }
+  // The house and balloons substep at most this long (the scene's substeps may ask for more):
+  // a buoyant pile's overlaps shrink as the square of the substep, so small substeps with few
+  // sweeps each keep a film-sized canopy within 5% of a radius where more sweeps would not.
+  static inline double kMaxSubstep = getenv("SUB") ? 1.0 / atof(getenv("SUB")) : 1.0 / 240.0;
+  // Substeps per step of dt for this scene.
+  int substeps(double dt) const;
   // A speed beyond this (scene units per second) or a position beyond kMaxDistance is divergence.
   static constexpr double kMaxSpeed = 1e4;
   static constexpr double kMaxDistance = 1e7;
@@ -72,13 +76,14 @@ class CustomBackend : public Backend {
   std::optional<BalloonFactory> factory_;  // reads spec_, so it lives beside it
   custom::HouseState house_;
   custom::BalloonSet balloons_;
-  custom::ContactSolver contacts_;
+  custom::BalloonSolver solver_;
   custom::StringSet strings_;
   custom::CurtainSet curtains_;
   std::vector<uint8_t> keep_;
   Vec3 thrust_{0.0};
   double time_ = 0.0;
   int64_t steps_ = 0;
+  int n_attached_ = 0;  // during a step
   StepStats stats_;
 };
 

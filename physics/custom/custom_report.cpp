@@ -78,38 +78,54 @@ void CustomBackend::measure(double step_ms) {
   st.balloons_free = nb - st.balloons_attached;
   st.strings_awake = strings_.awake_count();
 
-  st.max_string_stretch = 0.0;
-  for (int i = 0; i < nb; ++i) {
-    if (!balloons_.attached[i]) continue;
-    const Vec3 d = balloons_.knot(i) - balloons_.anchor_world(i, house_.p);
-    st.max_string_stretch =
-        std::max(st.max_string_stretch, std::sqrt(norm2(d)) / balloons_.length[i] - 1.0);
-  }
+  // The balloons from the solver's slots (the same state as balloons_ after the step).
+  const custom::BalloonMeasure bm =
+      solver_.measure(house_.p, spec_.balloons.mass, kMaxSpeed, kMaxDistance);
+  st.max_string_stretch = bm.max_string_stretch;
+  st.max_penetration = bm.contacts.max_penetration;
+  st.max_penetration_ratio = bm.contacts.max_penetration_ratio;
+  st.contacts = bm.contacts.contacts;
 
-  const custom::ContactMeasure cm = contacts_.measure(balloons_);
-  st.max_penetration = cm.max_penetration;
-  st.max_penetration_ratio = cm.max_penetration_ratio;
-  st.contacts = cm.contacts;
-
+  // Kinetic energy and soundness in one pass over what moves; the slow search that names the
+  // culprit runs only when something is wrong. Sums carry a NaN along where max() drops it.
   double ke = spec_.house.fixed ? 0.0 : 0.5 * spec_.house.mass * norm2(house_.v);
-  for (int i = 0; i < nb; ++i) ke += 0.5 * spec_.balloons.mass * norm2(balloons_.v[i]);
+  ke += bm.kinetic_energy;
+  bool sound = bm.sound && finite(house_.p) && finite(house_.v) &&
+               norm2(house_.v) <= kMaxSpeed * kMaxSpeed && norm2(house_.p) <= kMaxDistance * kMaxDistance;
+  double v2_sum = 0.0, v2_max = 0.0, p2_sum = 0.0, p2_max = 0.0;
+  auto visit = [&](const Vec3& p, const Vec3& v) {
+    const double v2 = norm2(v), p2 = norm2(p);
+    v2_sum += v2, p2_sum += p2;
+    v2_max = std::max(v2_max, v2), p2_max = std::max(p2_max, p2);
+  };
   const int n = strings_.particles();
   const double ms = spec_.strings.particle_mass;
+  int asleep = 0;
   for (int s = 0; s < strings_.size(); ++s) {
+    const Vec3* p = strings_.points(s);
+    const Vec3* v = strings_.velocities(s);
     if (!strings_.awake[s]) {
-      // Collapsed: its particles ride with the anchor.
-      ke += 0.5 * ms * n * norm2(house_.v);
+      // Collapsed: its particles ride with the anchor; only the ends are current.
+      ++asleep;
+      visit(p[0], v[0]);
+      visit(p[n - 1], v[n - 1]);
       continue;
     }
-    for (int k = 0; k < n; ++k) ke += 0.5 * ms * norm2(strings_.velocities(s)[k]);
+    const double before = v2_sum;
+    for (int k = 0; k < n; ++k) visit(p[k], v[k]);
+    ke += 0.5 * ms * (v2_sum - before);
   }
-  const double mc = curtains_.particle_mass();
-  for (const Vec3& v : curtains_.v) ke += 0.5 * mc * norm2(v);
+  ke += 0.5 * ms * n * norm2(house_.v) * asleep;
+  const double before = v2_sum;
+  for (size_t k = 0; k < curtains_.x.size(); ++k) visit(curtains_.x[k], curtains_.v[k]);
+  ke += 0.5 * curtains_.particle_mass() * (v2_sum - before);
   st.kinetic_energy = ke;
+  sound = sound && std::isfinite(v2_sum) && std::isfinite(p2_sum) && v2_max <= kMaxSpeed * kMaxSpeed &&
+          p2_max <= kMaxDistance * kMaxDistance;
 
-  std::string why = find_divergence();
-  if (!std::isfinite(ke) && why.empty()) why = "kinetic energy non-finite";
-  if (!why.empty()) {
+  if (!sound || !std::isfinite(ke)) {
+    std::string why = find_divergence();
+    if (why.empty()) why = "kinetic energy non-finite";
     st.diverged = true;
     st.divergence = std::move(why);
   }

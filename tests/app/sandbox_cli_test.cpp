@@ -17,7 +17,8 @@ CliResult run_lahaut_env(const std::string& env, const std::string& args) {
   const auto dir = std::filesystem::temp_directory_path();
   const std::string stem = "lahaut_sandbox_cli_" + std::to_string(::getpid());
   const auto out = dir / (stem + ".out"), err = dir / (stem + ".err");
-  const std::string cmd = env + " " + LAHAUT_EXE + " " + args + " >" + out.string() + " 2>" + err.string();
+  const std::string cmd =
+      env + " " + LAHAUT_EXE + " " + args + " >" + out.string() + " 2>" + err.string();
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -43,7 +44,8 @@ TEST(SandboxCli, UnknownSceneExitsTwoWithOneLine) {
 }
 
 TEST(SandboxCli, BadSceneFileExitsTwoWithOneLine) {
-  const CliResult r = run_lahaut(std::string("run --scene ") + LAHAUT_TEST_DATA + "/scenes/syntax_error.toml");
+  const CliResult r =
+      run_lahaut(std::string("run --scene ") + LAHAUT_TEST_DATA + "/scenes/syntax_error.toml");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("syntax_error.toml"), std::string::npos) << r.err;
@@ -58,12 +60,14 @@ TEST(SandboxCli, UnknownBackendExitsTwo) {
 TEST(SandboxCli, HelpListsTheAutomationOptions) {
   const CliResult r = run_lahaut("run --help");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* opt : {"--scene", "--backend", "--quit-after", "--screenshot-on-exit", "--stats-on-exit"})
+  for (const char* opt :
+       {"--scene", "--backend", "--quit-after", "--screenshot-on-exit", "--stats-on-exit"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }
 
 TEST(SandboxCli, NoDisplayIsOneLine) {
-  const CliResult r = run_lahaut_env("env -u DISPLAY -u WAYLAND_DISPLAY", "run --scene seed --quit-after 0");
+  const CliResult r =
+      run_lahaut_env("env -u DISPLAY -u WAYLAND_DISPLAY", "run --scene seed --quit-after 0");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("OpenGL"), std::string::npos) << r.err;

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -28,12 +29,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool have(const char* tool) { return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0; }
+bool have(const char* tool) {
+  return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0;
+}
 
 struct Image {
   int w = 0, h = 0;
   std::vector<unsigned char> rgb;
-  const unsigned char* at(int x, int y) const { return rgb.data() + (static_cast<size_t>(y) * w + x) * 3; }
+  const unsigned char* at(int x, int y) const {
+    return rgb.data() + (static_cast<size_t>(y) * w + x) * 3;
+  }
 };
 
 Image load_png(const fs::path& file) {
@@ -78,13 +83,14 @@ TEST_F(SandboxGui, TenKeyPressesAddTenBalloonsAndTheScreenshotShowsTheScene) {
 
   // The window must be mapped before it can take the focus (no window manager under Xvfb);
   // --quit-after counts simulated seconds, so a slow software renderer only makes it longer.
-  const int rc = xvfb(std::string("'") + LAHAUT_EXE +
-                      "' run --scene seed --quit-after 8 --stats-on-exit S.json --screenshot-on-exit P.png"
-                      " >run.out 2>run.err & pid=$!\n"
-                      "wid=$(timeout 120 xdotool search --sync --onlyvisible --name Lahaut | head -1)\n"
-                      "xdotool windowfocus --sync \"$wid\"\n"
-                      "for i in $(seq 10); do xdotool key a; sleep 0.1; done\n"
-                      "wait $pid\n");
+  const int rc =
+      xvfb(std::string("'") + LAHAUT_EXE +
+           "' run --scene seed --quit-after 8 --stats-on-exit S.json --screenshot-on-exit P.png"
+           " >run.out 2>run.err & pid=$!\n"
+           "wid=$(timeout 120 xdotool search --sync --onlyvisible --name Lahaut | head -1)\n"
+           "xdotool windowfocus --sync \"$wid\"\n"
+           "for i in $(seq 10); do xdotool key a; sleep 0.1; done\n"
+           "wait $pid\n");
   ASSERT_EQ(rc, 0) << logs();
 
   const auto stats = nlohmann::json::parse(slurp(dir_ / "S.json"));
@@ -122,13 +128,36 @@ TEST_F(SandboxGui, TenKeyPressesAddTenBalloonsAndTheScreenshotShowsTheScene) {
 // A diverging scene: the sandbox pauses (so --quit-after counts wall seconds and still ends),
 // the stats say why, and the exit code is 3 as for `lahaut step`.
 TEST_F(SandboxGui, DivergencePausesAndExitsThree) {
-  std::ofstream(dir_ / "diverge.toml") << "extends = \"seed\"\n[curtains]\nstiffness = 1e6\nmax_substep = 0.05\n";
-  const int rc = xvfb(std::string("'") + LAHAUT_EXE +
-                      "' run --scene diverge.toml --quit-after 2 --stats-on-exit S.json >run.out 2>run.err\n");
+  std::ofstream(dir_ / "diverge.toml")
+      << "extends = \"seed\"\n[curtains]\nstiffness = 1e6\nmax_substep = 0.05\n";
+  const int rc =
+      xvfb(std::string("'") + LAHAUT_EXE +
+           "' run --scene diverge.toml --quit-after 2 --stats-on-exit S.json >run.out 2>run.err\n");
   ASSERT_EQ(rc, 3) << logs();
   const auto stats = nlohmann::json::parse(slurp(dir_ / "S.json"));
   EXPECT_TRUE(stats["diverged"].get<bool>());
-  EXPECT_NE(stats["divergence"].get<std::string>().find("curtain"), std::string::npos) << stats["divergence"];
+  EXPECT_NE(stats["divergence"].get<std::string>().find("curtain"), std::string::npos)
+      << stats["divergence"];
+}
+
+// Left alone, the sandbox is the headless simulation grouped into frames: after the same number
+// of fixed steps it reaches the state `lahaut step` reaches, whatever its frame rate.
+TEST_F(SandboxGui, SameStateAsStepAfterTheSameSteps) {
+  const int rc = xvfb(
+      std::string("'") + LAHAUT_EXE +
+      "' run --scene seed --quit-after 2 --fps-cap 20 --stats-on-exit S.json >run.out 2>run.err\n");
+  ASSERT_EQ(rc, 0) << logs();
+  const auto stats = nlohmann::json::parse(slurp(dir_ / "S.json"));
+  const long steps = stats["steps"].get<long>();
+  ASSERT_GE(steps, 120);
+  const double seconds = static_cast<double>(steps) * stats["dt"].get<double>();
+  char arg[64];
+  std::snprintf(arg, sizeof arg, "%.9f", seconds);
+  const CliResult step = run_lahaut(std::string("step --scene seed --json --seconds ") + arg);
+  ASSERT_EQ(step.exit_code, 0) << step.err;
+  const auto j = nlohmann::json::parse(step.out);
+  EXPECT_EQ(j["steps"].get<long>(), steps);
+  EXPECT_EQ(j["state_hash"], stats["state_hash"]);
 }
 
 }  // namespace

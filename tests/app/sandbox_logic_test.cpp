@@ -85,7 +85,8 @@ TEST(SandboxParams, EveryRowMovesTheSceneKeyItNames) {
     key->visit(t.scene, [&](auto& v) {
       using T = std::decay_t<decltype(v)>;
       if constexpr (std::is_same_v<T, double>) seen = v == 0.123456;
-      if constexpr (std::is_same_v<T, Vec3>) seen = v.x == 0.123456 || v.y == 0.123456 || v.z == 0.123456;
+      if constexpr (std::is_same_v<T, Vec3>)
+        seen = v.x == 0.123456 || v.y == 0.123456 || v.z == 0.123456;
     });
     EXPECT_TRUE(seen) << r.label << " does not move " << r.key;
   }

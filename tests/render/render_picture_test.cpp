@@ -207,6 +207,28 @@ TEST_F(Pictures, CurtainsShowThroughTheWindow) {
   EXPECT_GT(ca.r, ca.b);  // the cloth is warm
 }
 
+TEST_F(Pictures, APipeProfileWidensThatPipe) {
+  const WorldSnapshot s = hand_made_snapshot({0.0f, 0.0f, 0.0f}, {}, test_palette());
+  // From the right, level with the right-hand pipe (house frame (0.9, 0.4, -1.5), along -z).
+  Camera cam;
+  cam.eye = {6.0f, 0.4f, -1.7f};
+  cam.target = {0.9f, 0.4f, -1.7f};
+  cam.fov_y_deg = 12.0f;
+  const auto above = project_to_pixel(cam, kW, kH, {0.9f, 0.4f + 0.15f, -1.7f});
+  ASSERT_TRUE(above);
+  const Picture thin = draw(renderer(), s, cam, kW, kH);
+  PipeProfile wide;
+  wide.fill(4.0f);  // radius 0.06 -> 0.24
+  renderer().set_pipe_profile(1, wide);
+  const Picture fat = draw(renderer(), s, cam, kW, kH);
+  PipeProfile one;
+  one.fill(1.0f);
+  renderer().set_pipe_profile(1, one);
+  const int x = static_cast<int>(above->x), y = static_cast<int>(above->y);
+  EXPECT_GT(glm::length(thin.mean(x, y, 1) - fat.mean(x, y, 1)), 0.1f)
+      << describe(thin.mean(x, y, 1)) << " vs " << describe(fat.mean(x, y, 1));
+}
+
 TEST_F(Pictures, DrawCallsDoNotGrowWithTheBalloons) {
   const glm::vec3 house{0.0f};
   const WorldSnapshot ten = hand_made_snapshot(house, balloon_grid(house, 5, 2, 0.8f, 7.0f), test_palette());

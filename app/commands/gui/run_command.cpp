@@ -30,22 +30,33 @@ struct RunOptions {
 
 void add_run_command(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<RunOptions>();
-  CLI::App* cmd = app.add_subcommand("run", "open the interactive sandbox (the default when no subcommand is given)");
+  CLI::App* cmd = app.add_subcommand(
+      "run", "open the interactive sandbox (the default when no subcommand is given)");
   add_scene_options(*cmd, opts->scene, "up");
-  cmd->add_option("--width", opts->width, "window width")->check(CLI::Range(200, 8192))->capture_default_str();
-  cmd->add_option("--height", opts->height, "window height")->check(CLI::Range(150, 8192))->capture_default_str();
+  cmd->add_option("--width", opts->width, "window width")
+      ->check(CLI::Range(200, 8192))
+      ->capture_default_str();
+  cmd->add_option("--height", opts->height, "window height")
+      ->check(CLI::Range(150, 8192))
+      ->capture_default_str();
   cmd->add_option("--quit-after", opts->quit_after,
                   "quit after this many simulated seconds (wall seconds while paused)")
       ->check(CLI::Range(0.0, 1e7));
-  cmd->add_option("--screenshot-on-exit", opts->screenshot_on_exit, "save the last frame (panels included) to FILE.png");
-  cmd->add_option("--stats-on-exit", opts->stats_on_exit, "write the run's summary to FILE.json (the keys of step --json)");
+  cmd->add_option("--screenshot-on-exit", opts->screenshot_on_exit,
+                  "save the last frame (panels included) to FILE.png");
+  cmd->add_option("--stats-on-exit", opts->stats_on_exit,
+                  "write the run's summary to FILE.json (the keys of step --json)");
   cmd->add_option("--fps-cap", opts->fps_cap, "most frames per second, 0 for none")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
-  cmd->add_option("--samples", opts->samples, "MSAA samples of the window")->check(CLI::Range(0, 16))->capture_default_str();
+  cmd->add_option("--samples", opts->samples, "MSAA samples of the window")
+      ->check(CLI::Range(0, 16))
+      ->capture_default_str();
   cmd->add_flag("--no-vsync", opts->no_vsync, "do not wait for the display's refresh");
-  cmd->add_option("--house-mesh", opts->house_mesh, "draw this mesh as the house (scaled to the house's size)");
-  cmd->add_option("--balloon-mesh", opts->balloon_mesh, "draw this mesh as the balloon (big sphere of radius 1)");
+  cmd->add_option("--house-mesh", opts->house_mesh,
+                  "draw this mesh as the house (scaled to the house's size)");
+  cmd->add_option("--balloon-mesh", opts->balloon_mesh,
+                  "draw this mesh as the balloon (big sphere of radius 1)");
   cmd->callback([opts, &exit_code] {
     sandbox::SandboxOptions o;
     o.spec = load_scene(opts->scene);  // a bad scene throws SceneError: main prints it, exit 2

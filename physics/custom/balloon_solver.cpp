@@ -1,0 +1,327 @@
+// The balloons' substeps over spatially sorted slots: forces, contacts, tether, ground, house box.
+#include "custom/balloon_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/common.hpp>
+
+#include "forces.hpp"
+
+namespace lahaut::custom {
+namespace {
+
+constexpr double kTouch = 0.01;        // of a radius: closer than this counts as touching
+constexpr double kTetherTouch = 1e-4;  // of the reach: taut within this
+
+inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+// The house box, and a bound around it beyond which no sphere can touch it.
+struct Box {
+  Vec3 lo, hi, far_lo, far_hi;
+  Box(const HouseFrame& h, double reach) {
+    lo = {h.position.x - 0.5 * h.size.x, h.position.y, h.position.z - 0.5 * h.size.z};
+    hi = {h.position.x + 0.5 * h.size.x, h.position.y + h.size.y, h.position.z + 0.5 * h.size.z};
+    far_lo = lo - Vec3{reach};
+    far_hi = hi + Vec3{reach};
+  }
+  bool far(const Vec3& c) const {
+    return c.x < far_lo.x || c.y < far_lo.y || c.z < far_lo.z || c.x > far_hi.x || c.y > far_hi.y ||
+           c.z > far_hi.z;
+  }
+};
+
+// Signed distance from the surface of sphere (c, r) to the house box, and the outward normal.
+double box_gap(const Vec3& c, double r, const Box& b, double ground, Vec3& n) {
+  const Vec3 q = glm::clamp(c, b.lo, b.hi);
+  const Vec3 d = c - q;
+  const double d2 = dot(d, d);
+  if (d2 > 0.0) {
+    const double dist = std::sqrt(d2);
+    n = d / dist;
+    return dist - r;
+  }
+  // Centre inside: leave through the nearest face, but not through the floor of a house that
+  // stands on the ground (the ground would only push it back in).
+  const double f[6] = {c.x - b.lo.x, b.hi.x - c.x, c.y - b.lo.y, b.hi.y - c.y, c.z - b.lo.z, b.hi.z - c.z};
+  const Vec3 fn[6] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+  const bool grounded = b.lo.y <= ground + r;
+  int k = 0;
+  for (int i = 1; i < 6; ++i)
+    if (f[i] < f[k] && !(i == 2 && grounded)) k = i;
+  n = fn[k];
+  return -f[k] - r;
+}
+
+// Interleaves the low 21 bits of x with two zero bits between each.
+inline uint64_t spread3(uint64_t x) {
+  x &= 0x1FFFFF;
+  x = (x | x << 32) & 0x1F00000000FFFFull;
+  x = (x | x << 16) & 0x1F0000FF0000FFull;
+  x = (x | x << 8) & 0x100F00F00F00F00Full;
+  x = (x | x << 4) & 0x10C30C30C30C30C3ull;
+  x = (x | x << 2) & 0x1249249249249249ull;
+  return x;
+}
+
+template <class T>
+void permute(std::vector<T>& a, const std::vector<std::pair<uint64_t, int32_t>>& order,
+             std::vector<T>& tmp) {
+  tmp.resize(a.size());
+  for (size_t k = 0; k < order.size(); ++k) tmp[k] = a[order[k].second];
+  a.swap(tmp);
+}
+
+}  // namespace
+
+void BalloonSolver::gather_layout(const BalloonSet& b) {
+  n_ = b.size();
+  const size_t n = n_;
+  p_.resize(n), v_.resize(n), u_.resize(n), anchor_.resize(n);
+  reach_.resize(n), offset_.resize(n), length_.resize(n), knot_.resize(n);
+  attached_.resize(n), balloon_.resize(n);
+  loc_.resize(2 * n), rad_.resize(2 * n);
+  r_max_ = 0.0;
+  for (int s = 0; s < n_; ++s) {
+    balloon_[s] = s;
+    anchor_[s] = b.anchor[s];
+    reach_[s] = b.reach[s];
+    offset_[s] = b.offset[s];
+    length_[s] = b.length[s];
+    knot_[s] = b.offset[s] + b.small_radius[s];
+    rad_[2 * s] = b.radius[s];
+    rad_[2 * s + 1] = b.small_radius[s];
+    r_max_ = std::max(r_max_, b.radius[s]);
+  }
+  layout_valid_ = true;
+  list_valid_ = false;
+}
+
+void BalloonSolver::begin_step(const BalloonSet& b) {
+  if (!layout_valid_ || b.size() != n_) gather_layout(b);
+  for (int s = 0; s < n_; ++s) {
+    const int i = balloon_[s];
+    p_[s] = b.p[i];
+    v_[s] = b.v[i];
+    u_[s] = b.u[i];
+    attached_[s] = b.attached[i];
+  }
+}
+
+void BalloonSolver::end_step(BalloonSet& b) const {
+  for (int s = 0; s < n_; ++s) {
+    const int i = balloon_[s];
+    b.p[i] = p_[s];
+    b.v[i] = v_[s];
+    b.u[i] = u_[s];
+  }
+}
+
+void BalloonSolver::reorder() {
+  // Morton order of the big spheres' cells: slots close in space end up close in memory.
+  const double cell = 2.0 * r_max_ > 0.0 ? 2.0 * r_max_ : 1.0;
+  Vec3 lo{1e300};
+  for (int s = 0; s < n_; ++s) lo = glm::min(lo, p_[s]);
+  keys_.resize(n_);
+  for (int s = 0; s < n_; ++s) {
+    auto c = [&](double x, double l) {
+      const double k = std::floor((x - l) / cell);
+      return static_cast<uint64_t>(k > 0.0 ? std::min(k, 2097151.0) : 0.0);  // NaN lands at 0
+    };
+    keys_[s] = {spread3(c(p_[s].x, lo.x)) | spread3(c(p_[s].y, lo.y)) << 1 | spread3(c(p_[s].z, lo.z)) << 2, s};
+  }
+  std::sort(keys_.begin(), keys_.end());
+  permute(p_, keys_, tmp3_), permute(v_, keys_, tmp3_), permute(u_, keys_, tmp3_);
+  permute(anchor_, keys_, tmp3_);
+  permute(reach_, keys_, tmp1_), permute(offset_, keys_, tmp1_), permute(length_, keys_, tmp1_);
+  permute(knot_, keys_, tmp1_);
+  permute(attached_, keys_, tmp8_), permute(balloon_, keys_, tmpi_);
+  tmp1_.resize(2 * static_cast<size_t>(n_));
+  for (int k = 0; k < n_; ++k) {
+    const int s = keys_[k].second;
+    tmp1_[2 * k] = rad_[2 * s];
+    tmp1_[2 * k + 1] = rad_[2 * s + 1];
+  }
+  rad_.swap(tmp1_);
+  for (int s = 0; s < n_; ++s) {
+    loc_[2 * s] = Vec3{0.0};
+    loc_[2 * s + 1] = -u_[s] * offset_[s];
+  }
+}
+
+void BalloonSolver::rebuild(const Vec3& house_p, double margin) {
+  reorder();
+  const size_t ns = 2 * static_cast<size_t>(n_);
+  centres_.resize(ns);
+  built_.resize(ns);
+  for (size_t k = 0; k < ns; ++k) {
+    centres_[k] = p_[k >> 1] + loc_[k];
+    built_[k] = centres_[k] - house_p;
+  }
+  contacts_.build(centres_, rad_, margin);
+  list_valid_ = true;
+  ++rebuilds_;
+}
+
+void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& house, double h) {
+  // Forces, the small spheres' offsets from the axes, and how far the spheres have come since
+  // the contact list was built (relative to the house: a canopy riding along changes nothing).
+  const double m = spec.balloons.mass;
+  const double c = spec.balloons.drag;
+  const Vec3 weight_wind = forces::weight(spec, m) + c * spec.air.wind;
+  // Drag is taken implicitly (v' = (v + h (f + c w) / m) / (1 + h c / m)): the same terminal
+  // velocity (f - c (v - w) = 0) as forces::linear_drag, stable at any drag.
+  const double damp = 1.0 / (1.0 + h * c / m);
+  const double hm = h / m;
+  double v_max2 = 0.0, worst = 0.0;
+  const bool check = list_valid_;
+  for (int s = 0; s < n_; ++s) {
+    const Vec3 f = forces::balloon_buoyancy(spec, p_[s].y) + weight_wind;
+    const Vec3 v = (v_[s] + hm * f) * damp;
+    v_[s] = v;
+    const Vec3 ls = -u_[s] * offset_[s];
+    loc_[2 * s] = Vec3{0.0};
+    loc_[2 * s + 1] = ls;
+    const double v2 = dot(v, v);
+    v_max2 = std::max(v_max2, v2);
+    if (check) {
+      const Vec3 rel = p_[s] - house.position;
+      const Vec3 d0 = rel - built_[2 * s];
+      const Vec3 d1 = rel + ls - built_[2 * s + 1];
+      const double moved = std::sqrt(std::max(dot(d0, d0), dot(d1, d1))) + h * std::sqrt(v2);
+      if (!(moved <= worst)) worst = moved;  // so that a NaN makes the list stale
+    }
+  }
+  if (!check || !(worst <= allowed_)) {
+    // Wide enough for the skin, and for the fastest balloon to cover this substep twice over.
+    const double tol = ContactList::kTouchTolerance * r_max_;
+    double margin = std::max(kSkin * r_max_, 2.4 * h * std::sqrt(v_max2) + tol);
+    margin = std::min(margin, 2.0 * r_max_);
+    if (!std::isfinite(margin)) margin = kSkin * r_max_;
+    rebuild(house.position, margin);
+    // A pair left out was margin beyond touching: its two spheres together must not close that
+    // gap, with room to spare for what projection moves them.
+    allowed_ = 0.45 * (margin - tol);
+  }
+
+  for (int it = 0; it < kVelocityIterations; ++it) {
+    contacts_.solve_velocities(p_.data(), v_.data(), loc_.data(), spec.balloons.restitution);
+    world_velocities(house, h, it + 1 == kVelocityIterations);
+  }
+}
+
+void BalloonSolver::project_positions(const HouseFrame& house, double h) {
+  for (int it = 0; it < kPositionIterations; ++it) {
+    contacts_.project_positions(p_.data(), v_.data(), loc_.data(), h);
+    world_positions(house, h, it + 1 == kPositionIterations);
+  }
+}
+
+void BalloonSolver::world_velocities(const HouseFrame& house, double h, bool move) {
+  const Box box(house, r_max_ + 1.0);
+  for (int s = 0; s < n_; ++s) {
+    Vec3 v = v_[s];
+    const Vec3 p = p_[s];
+    for (int k = 0; k < 2; ++k) {
+      const Vec3 c = p + loc_[2 * s + k];
+      const double r = rad_[2 * s + k];
+      if (c.y - r - house.ground <= kTouch * r && v.y < 0.0) v.y = 0.0;
+      if (box.far(c)) continue;
+      Vec3 nrm;
+      if (box_gap(c, r, box, house.ground, nrm) <= kTouch * r) {
+        const double vn = dot(v - house.velocity, nrm);
+        if (vn < 0.0) v -= vn * nrm;
+      }
+    }
+    if (attached_[s]) {
+      const Vec3 d = p - (house.position + anchor_[s]);
+      const double dist2 = dot(d, d);
+      const double taut = reach_[s] * (1.0 - kTetherTouch);
+      if (dist2 >= taut * taut && dist2 > 1e-24) {
+        // Taut: no outward speed relative to the anchor (the house carries the balloon along).
+        const Vec3 u = d / std::sqrt(dist2);
+        const double vr = dot(v - house.velocity, u);
+        if (vr > 0.0) v -= vr * u;
+      }
+    }
+    v_[s] = v;
+    if (move) p_[s] = p + h * v;
+  }
+}
+
+void BalloonSolver::world_positions(const HouseFrame& house, double h, bool axes) {
+  // Each correction also takes away the approach that caused it, up to the approach itself
+  // (inelastic at most), as the contacts do: see contacts.hpp.
+  const double inv_h = h > 0.0 ? 1.0 / h : 0.0;
+  const Box box(house, r_max_ + 1.0);
+  for (int s = 0; s < n_; ++s) {
+    Vec3 p = p_[s], v = v_[s];
+    for (int k = 0; k < 2; ++k) {
+      const double r = rad_[2 * s + k];
+      const double below = house.ground + r - (p.y + loc_[2 * s + k].y);
+      if (below > 0.0) {
+        p.y += below;
+        if (v.y < 0.0) v.y += std::min(below * inv_h, -v.y);
+      }
+    }
+    for (int k = 0; k < 2; ++k) {
+      const Vec3 c = p + loc_[2 * s + k];
+      if (box.far(c)) continue;
+      Vec3 nrm;
+      const double gap = box_gap(c, rad_[2 * s + k], box, house.ground, nrm);
+      if (gap < 0.0) {
+        p -= gap * nrm;
+        const double vn = dot(v - house.velocity, nrm);
+        if (vn < 0.0) v += std::min(-gap * inv_h, -vn) * nrm;
+      }
+    }
+    if (attached_[s]) {
+      const Vec3 a = house.position + anchor_[s];
+      const Vec3 d = p - a;
+      const double dist2 = dot(d, d);
+      const double reach = reach_[s];
+      if (dist2 > reach * reach) {
+        const double dist = std::sqrt(dist2);
+        const Vec3 u = d / dist;
+        p = a + u * reach;
+        const double vr = dot(v - house.velocity, u);
+        if (vr > 0.0) v -= std::min((dist - reach) * inv_h, vr) * u;
+      }
+    }
+    if (axes) {
+      // Attached balloons lean along their string (from the anchor to the centre); free ones
+      // float upright.
+      Vec3 u{0.0, 1.0, 0.0};
+      if (attached_[s]) {
+        const Vec3 d = p - (house.position + anchor_[s]);
+        const double l = std::sqrt(dot(d, d));
+        if (l > 1e-12) u = d / l;
+      }
+      u_[s] = u;
+      loc_[2 * s + 1] = -u * offset_[s];
+    }
+    p_[s] = p;
+    v_[s] = v;
+  }
+}
+
+BalloonMeasure BalloonSolver::measure(const Vec3& house_p, double mass, double max_speed,
+                                      double max_distance) const {
+  BalloonMeasure m;
+  m.contacts = contacts_.measure(p_.data(), loc_.data(), rad_.data());
+  double v2_sum = 0.0, v2_max = 0.0, p2_max = 0.0, p2_sum = 0.0;
+  for (int s = 0; s < n_; ++s) {
+    const double v2 = dot(v_[s], v_[s]), p2 = dot(p_[s], p_[s]);
+    v2_sum += v2, p2_sum += p2;
+    v2_max = std::max(v2_max, v2), p2_max = std::max(p2_max, p2);
+    if (!attached_[s]) continue;
+    const Vec3 d = p_[s] - u_[s] * knot_[s] - (house_p + anchor_[s]);
+    m.max_string_stretch = std::max(m.max_string_stretch, std::sqrt(dot(d, d)) / length_[s] - 1.0);
+  }
+  m.kinetic_energy = 0.5 * mass * v2_sum;
+  // Sums carry a NaN along, where max() would drop it.
+  m.sound = std::isfinite(v2_sum) && std::isfinite(p2_sum) && v2_max <= max_speed * max_speed &&
+            p2_max <= max_distance * max_distance;
+  return m;
+}
+
+}  // namespace lahaut::custom

@@ -1,0 +1,100 @@
+// BalloonSolver: the balloons' substeps. At the start of a step it copies what moves (position,
+// velocity, axis, attachment) out of the BalloonSet into its own slots, which it keeps sorted in
+// space (Morton order of their cells, redone whenever the contact list is rebuilt): neighbours
+// then sit next to each other in memory and the contact sweeps stay in cache. At the end of the
+// step it copies the result back, in the BalloonSet's order (the order balloons were attached,
+// which the rest of the solver, the snapshot and the state hash rely on).
+//
+// A substep: forces (buoyancy in thinner air higher up, weight, drag); the velocity pass over
+// contacts (ContactList) and the world constraints (tether, ground, house box: remove the
+// violating normal velocity relative to what the balloon leans on); the move; the position
+// pass (project overlaps, the ground, the box and last the tether, so it holds exactly; each
+// correction also takes away the approach that caused it, never more); the axes.
+#pragma once
+
+#include <cstdint>
+#include <cstdlib>
+#include <vector>
+
+#include "custom/balloon_set.hpp"
+#include "custom/contacts.hpp"
+#include "scene_spec.hpp"
+
+namespace lahaut::custom {
+
+struct HouseFrame {
+  Vec3 position;  // centre of the base
+  Vec3 velocity;
+  Vec3 size;
+  double ground;
+};
+
+// What measure() finds in the slots.
+struct BalloonMeasure {
+  ContactMeasure contacts;
+  double max_string_stretch = 0.0;  // attached only: |knot - anchor| / length - 1, >= 0
+  double kinetic_energy = 0.0;      // of the balloons
+  bool sound = true;                // every position and velocity finite and within the bounds
+};
+
+class BalloonSolver {
+ public:
+  // The set changed (balloons added or removed): everything is copied again at the next step.
+  void invalidate() { layout_valid_ = false; }
+  // Copies the balloons' state into the slots.
+  void begin_step(const BalloonSet& b);
+  // First half of a substep, with the house at its old position and its new velocity: forces,
+  // contact list, velocity constraints, then the move x += h v.
+  void solve_velocities(const SceneSpec& spec, const HouseFrame& house, double h);
+  // Second half, with the house moved: position projection with its velocity correction, axes.
+  void project_positions(const HouseFrame& house, double h);
+  // Copies positions, velocities and axes back to the balloons.
+  void end_step(BalloonSet& b) const;
+  // Contacts, stretch and energy of the slots as they are (after end_step: the balloons' state).
+  BalloonMeasure measure(const Vec3& house_p, double mass, double max_speed, double max_distance) const;
+
+  int candidates() const { return contacts_.size(); }
+  int64_t rebuilds() const { return rebuilds_; }
+
+  // Gauss-Seidel sweeps per substep: velocities (impulses) then positions (projection).
+  static inline int kVelocityIterations = getenv("VI") ? atoi(getenv("VI")) : 1;
+  static inline int kPositionIterations = getenv("PI") ? atoi(getenv("PI")) : 2;
+  // The Verlet skin, in radii of the largest balloon: wider keeps the list valid longer but
+  // makes it longer.
+  static inline double kSkin = getenv("SKIN") ? atof(getenv("SKIN")) : 0.3;
+
+ private:
+  void gather_layout(const BalloonSet& b);
+  void rebuild(const Vec3& house_p, double margin);
+  void reorder();
+  void world_velocities(const HouseFrame& house, double h, bool move);
+  void world_positions(const HouseFrame& house, double h, bool axes);
+
+  int n_ = 0;
+  bool layout_valid_ = false;
+  bool list_valid_ = false;
+  // Per slot.
+  std::vector<Vec3> p_, v_, u_;
+  std::vector<Vec3> anchor_;  // house frame
+  std::vector<double> reach_, offset_, length_, knot_;  // knot_: offset + small radius
+  std::vector<uint8_t> attached_;
+  std::vector<int32_t> balloon_;  // slot -> balloon
+  // Per sphere (2 per slot).
+  std::vector<Vec3> loc_;  // centre minus p: 0 for the big sphere, -u offset for the small one
+  std::vector<double> rad_;
+  // Contact list and what it was built from.
+  ContactList contacts_;
+  std::vector<Vec3> built_;  // sphere centres relative to the house at the last build
+  double allowed_ = 0.0;     // how far a sphere may move from built_ before the list is stale
+  double r_max_ = 0.0;
+  int64_t rebuilds_ = 0;
+  // Scratch.
+  std::vector<Vec3> centres_;
+  std::vector<std::pair<uint64_t, int32_t>> keys_;
+  std::vector<Vec3> tmp3_;
+  std::vector<double> tmp1_;
+  std::vector<uint8_t> tmp8_;
+  std::vector<int32_t> tmpi_;
+};
+
+}  // namespace lahaut::custom
