@@ -175,15 +175,50 @@ std::vector<BalloonInit> BalloonFactory::initial() {
       if (slot >= n) continue;  // no string left that reaches this far
       const int i = order[slot];
       BalloonInit& b = out[i];
-      const Vec3 p = chimney + Vec3{s.x, h, s.z};
-      const Vec3 d = p - (house + b.anchor);
-      const Vec3 u = d / std::sqrt(dot(d, d));
-      const Vec3 q = p - u * b.offset;
-      if (grid.hits(p, b.radius, clearance) || grid.hits(q, b.small_radius, clearance)) continue;
-      if (box_gap(p, b.radius, house, spec_.house.size) < clearance ||
-          box_gap(q, b.small_radius, house, spec_.house.size) < clearance)
-        continue;
-      if (q.y - b.small_radius < spec_.ground.height + clearance) continue;
+      // Free: the balloon's two spheres, axis along its string, clear the others, the house and
+      // the ground, and the string reaches.
+      auto fits = [&](const Vec3& p, Vec3& q) {
+        const Vec3 d = p - (house + b.anchor);
+        const double l2 = dot(d, d);
+        if (l2 > (b.reach() - 1e-9) * (b.reach() - 1e-9)) return false;
+        q = p - d * (b.offset / std::sqrt(l2));
+        return !grid.hits(p, b.radius, clearance) && !grid.hits(q, b.small_radius, clearance) &&
+               box_gap(p, b.radius, house, spec_.house.size) >= clearance &&
+               box_gap(q, b.small_radius, house, spec_.house.size) >= clearance &&
+               q.y - b.small_radius >= spec_.ground.height + clearance;
+      };
+      Vec3 p = chimney + Vec3{s.x, h, s.z}, q;
+      if (!fits(p, q)) continue;
+      // Then it floats up as a buoyant balloon would, against those above and along its string
+      // when taut, until it rests: straight up if it can, else slanting (toward the axis first),
+      // in shrinking steps. The lattice's coarseness would otherwise leave gaps that the canopy
+      // closes in its first seconds.
+      const Vec3 a_world = house + b.anchor;
+      Vec3 axis{-s.x, 0.0, -s.z};
+      const double al = std::sqrt(dot(axis, axis));
+      axis = al > 1e-12 ? axis / al : Vec3{1.0, 0.0, 0.0};
+      const Vec3 side{-axis.z, 0.0, axis.x};
+      const Vec3 dirs[5] = {{0.0, 1.0, 0.0}, (Vec3{0.0, 1.0, 0.0} + axis) * std::sqrt(0.5),
+                            (Vec3{0.0, 1.0, 0.0} + side) * std::sqrt(0.5),
+                            (Vec3{0.0, 1.0, 0.0} - side) * std::sqrt(0.5),
+                            (Vec3{0.0, 1.0, 0.0} - axis) * std::sqrt(0.5)};
+      int tries = 0;
+      for (double step = a; step > 0.03 * a && tries < kSettleTries;) {
+        bool moved = false;
+        for (const Vec3& dir : dirs) {
+          Vec3 t = p + step * dir;
+          const Vec3 d = t - a_world;
+          const double l = std::sqrt(dot(d, d)), reach = b.reach() - 1e-6;
+          if (l > reach) t = a_world + d * (reach / l);
+          ++tries;
+          Vec3 q1;
+          if (t.y > p.y + 1e-3 * step && fits(t, q1)) {
+            p = t, q = q1, moved = true;
+            break;
+          }
+        }
+        if (!moved) step *= 0.5;
+      }
       grid.add(p, b.radius);
       grid.add(q, b.small_radius);
       b.position = p;

@@ -34,6 +34,8 @@ class BalloonFactory {
 
   // Spacing of the layout's candidate lattice, in radii of the largest balloon.
   static constexpr double kLatticeStep = 0.6;
+  // Most moves a balloon tries while floating up to where it rests.
+  static constexpr int kSettleTries = 80;
 
  private:
   BalloonInit draw_balloon();

@@ -86,6 +86,8 @@ const std::vector<Key> kTable = {
     LAHAUT_KEY("ground", "height", ground.height, "L"),
     LAHAUT_KEY("ground", "friction", ground.friction, "-", kNonNegative),
     LAHAUT_KEY("ground", "size", ground.size, "L", kPositive),
+
+    LAHAUT_KEY("birds", "count", birds.count, "-", closed(0, 100000)),
 };
 
 #undef LAHAUT_KEY

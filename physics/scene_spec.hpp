@@ -90,6 +90,12 @@ struct ThrustSpec {
   double max = 1.2;        // cap per axis (the original: 3 events)
 };
 
+// The flock that follows the house (drawn by the animation layer, app/anim; no physics). Its
+// weights and radii are the animation layer's (anim::FlockSpec), live in the sandbox.
+struct BirdsSpec {
+  int count = 20;  // the original's 20 birds; 0: none
+};
+
 struct SceneSpec {
   std::string name = "custom";
   std::string description;
@@ -105,6 +111,7 @@ struct SceneSpec {
   AirSpec air;
   CurtainSpec curtains;
   ThrustSpec thrust;
+  BirdsSpec birds;
 
   int balloon_capacity() const { return balloons.capacity > 0 ? balloons.capacity : balloons.count + 64; }
 };

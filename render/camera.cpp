@@ -80,7 +80,7 @@ Bounds canopy_bounds(const WorldSnapshot& s) {
 }
 
 const std::vector<std::string>& camera_preset_names() {
-  static const std::vector<std::string> names{"default", "front", "side", "top", "follow"};
+  static const std::vector<std::string> names{"default", "front", "side", "top", "follow", "back"};
   return names;
 }
 
@@ -178,6 +178,12 @@ std::optional<Camera> camera_preset(std::string_view name, const WorldSnapshot& 
                         0.0f});
     framed.push_back({house.centre() + glm::vec3(0.0f, s.house_size.y * 2.0f, 0.0f), s.house_size.x * 0.5f});
     return fit_camera(framed, centre_of(framed), 215.0f, 10.0f, aspect, 0.08f);
+  }
+  if (name == "back") {
+    // Close on the back wall's exhaust pipes, from behind and a little to the right and above:
+    // their smoke and flames against the wall and the sky.
+    const glm::vec3 target = s.house_position + glm::vec3(0.0f, 0.7f, -0.5f * s.house_size.z - 1.0f);
+    return orbit_camera(target, 222.0f, 10.0f, 5.5f);
   }
   return std::nullopt;
 }

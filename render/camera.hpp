@@ -42,7 +42,7 @@ Bounds house_bounds(const WorldSnapshot& snapshot);
 // (the 2nd..98th percentile per axis) so one runaway balloon does not shrink the picture.
 Bounds canopy_bounds(const WorldSnapshot& snapshot);
 
-// "default", "front", "side", "top", "follow".
+// "default", "front", "side", "top", "follow", "back" (close on the exhaust pipes).
 const std::vector<std::string>& camera_preset_names();
 // nullopt for an unknown name. aspect = width / height.
 std::optional<Camera> camera_preset(std::string_view name, const WorldSnapshot& snapshot, float aspect);

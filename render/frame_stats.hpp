@@ -14,6 +14,8 @@ struct FrameStats {
   int balloons_skipped = 0;   // non-finite instances left out
   int string_segments = 0;
   int curtain_triangles = 0;
+  int birds_drawn = 0;        // bird instances (one instanced draw, another in the shadow pass)
+  int billboards_drawn = 0;   // smoke and flame quads (one instanced draw)
   long triangles = 0;         // submitted triangles, instances included, all passes
   double cpu_ms = 0.0;        // CPU time of draw() (GL may still be working)
 };
@@ -37,6 +39,13 @@ inline void draw_arrays(FrameStats& s, GLenum mode, GLint first, GLsizei count) 
   glDrawArrays(mode, first, count);
   ++s.draw_calls;
   if (mode == GL_TRIANGLES) s.triangles += count / 3;
+}
+
+inline void draw_arrays_instanced(FrameStats& s, GLenum mode, GLint first, GLsizei count, GLsizei instances) {
+  glDrawArraysInstanced(mode, first, count, instances);
+  ++s.draw_calls;
+  if (mode == GL_TRIANGLES) s.triangles += static_cast<long>(count / 3) * instances;
+  if (mode == GL_TRIANGLE_STRIP) s.triangles += static_cast<long>(count - 2) * instances;
 }
 
 }  // namespace gl

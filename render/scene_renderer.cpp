@@ -9,6 +9,8 @@
 
 #include "render/assets.hpp"
 #include "render/balloon_batch.hpp"
+#include "render/billboard_batch.hpp"
+#include "render/bird_batch.hpp"
 #include "render/curtain_mesh.hpp"
 #include "render/gpu_mesh.hpp"
 #include "render/procedural.hpp"
@@ -71,6 +73,30 @@ MeshData low_balloon() { return make_balloon(12, 8); }
 MeshData default_house() { return make_box_house(); }
 MeshData default_pipe() { return make_pipe(); }
 
+// An animation-layer pipe: the unit cylinder (+y, radius 1, length 1) turned onto its axis,
+// scaled to its rest radius and length, at its base (world).
+glm::mat4 pipe_matrix(const AnimPipe& p) {
+  const glm::vec3 base = finite(p.base) ? p.base : glm::vec3(0.0f);
+  glm::vec3 y = finite(p.axis) && glm::length(p.axis) > 1e-6f ? glm::normalize(p.axis) : glm::vec3(0, 0, -1);
+  const glm::vec3 helper = std::abs(y.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+  const glm::vec3 x = glm::normalize(glm::cross(helper, y)), z = glm::cross(x, y);
+  const float r = std::isfinite(p.radius) ? std::clamp(p.radius, 0.0f, 100.0f) : 0.0f;
+  const float len = std::isfinite(p.length) ? std::clamp(p.length, 0.0f, 100.0f) : 0.0f;
+  glm::mat4 m(1.0f);
+  m[0] = glm::vec4(x * r, 0.0f);
+  m[1] = glm::vec4(y * len, 0.0f);
+  m[2] = glm::vec4(z * r, 0.0f);
+  m[3] = glm::vec4(base, 1.0f);
+  return m;
+}
+
+std::array<float, kPipeRings> clamped_profile(const AnimPipe& p) {
+  std::array<float, kPipeRings> out;
+  for (int i = 0; i < kPipeRings; ++i)
+    out[i] = std::isfinite(p.profile[i]) ? std::clamp(p.profile[i], 0.0f, 20.0f) : 1.0f;
+  return out;
+}
+
 }  // namespace
 
 // What every pass of one frame shares.
@@ -83,6 +109,10 @@ struct SceneRenderer::Impl {
   RendererOptions options;
   Stage stage;
   ShaderProgram lit, pipe, balloon, shadow, shadow_instanced, line;
+  ShaderProgram bird, bird_shadow, billboard;  // the animation layer (bird_batch, billboard_batch)
+  std::optional<BirdBatch> birds;
+  std::optional<BillboardBatch> billboards;
+  const AnimSnapshot* anim = nullptr;  // this frame's, or null
   std::optional<GpuMesh> house, pipe_mesh, ground;
   bool user_house = false;
   std::optional<BalloonBatch> balloons;
@@ -128,6 +158,11 @@ struct SceneRenderer::Impl {
     shadow_instanced.use();
     shadow_instanced.set("u_light_matrix", shadow_map->light_matrix());
     balloons->draw_shadow(st);
+    if (birds->count() > 0) {
+      bird_shadow.use();
+      bird_shadow.set("u_light_matrix", shadow_map->light_matrix());
+      birds->draw_shadow(st);
+    }
     shadow_map->end();
     st.shadow_draw_calls = st.draw_calls;
   }
@@ -202,6 +237,14 @@ struct SceneRenderer::Impl {
     pipe.set("u_two_sided", 1);
     set_material(pipe, pipe_mesh->parts()[0].material, pipe_mesh->texture(0), 0);
     pipe_mesh->bind();
+    if (anim != nullptr) {  // the animation layer's pipes: placed, sized and deformed by it
+      for (const AnimPipe& p : anim->pipes) {
+        pipe.set("u_model", pipe_matrix(p));
+        pipe.set_array("u_radius_profile[0]", clamped_profile(p).data(), kPipeRings);
+        pipe_mesh->draw_all(st);
+      }
+      return;
+    }
     for (int k = 0; k < 2; ++k) {
       glm::mat4 m = glm::translate(f.house_model, kPipeBase[k]);
       m = glm::rotate(m, glm::radians(-90.0f), glm::vec3(1, 0, 0));
@@ -210,6 +253,25 @@ struct SceneRenderer::Impl {
       pipe.set_array("u_radius_profile[0]", profiles[k].data(), kPipeRings);
       pipe_mesh->draw_all(st);
     }
+  }
+
+  // The birds (opaque, one instanced draw) and the smoke and flames (blended, one instanced draw).
+  void draw_birds(FrameStats& st, const FrameState& f, const Lighting& L) {
+    if (birds->count() == 0) return;
+    glDisable(GL_CULL_FACE);
+    use_with_frame(bird, f, L);
+    bird.set("u_color", birds->material().color);
+    birds->draw(st);
+  }
+  void draw_billboards(FrameStats& st, const FrameState& f, const Lighting& L) {
+    if (billboards->count() == 0) return;
+    glDisable(GL_CULL_FACE);
+    use_with_frame(billboard, f, L);
+    billboard.set("u_camera_right", glm::vec3(f.view[0][0], f.view[1][0], f.view[2][0]));
+    billboard.set("u_camera_up", glm::vec3(f.view[0][1], f.view[1][1], f.view[2][1]));
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied
+    billboards->draw(st);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   }
 
   void draw_balloons(FrameStats& st, const FrameState& f, const Lighting& L) {
@@ -248,6 +310,11 @@ SceneRenderer::SceneRenderer(const RendererOptions& options) : impl_(std::make_u
   r.shadow = ShaderProgram::from_assets("shadow", "shadow");
   r.shadow_instanced = ShaderProgram::from_assets("shadow_instanced", "shadow");
   r.line = ShaderProgram::from_assets("line", "line");
+  r.bird = ShaderProgram::from_assets("bird", "bird");
+  r.bird_shadow = ShaderProgram::from_assets("bird_shadow", "shadow");
+  r.billboard = ShaderProgram::from_assets("billboard", "billboard");
+  r.birds.emplace(load_bird_meshes());
+  r.billboards.emplace();
 
   MeshData house = options.house_mesh.empty() ? generated_mesh("meshes/house.obj", "house", default_house)
                                               : load_mesh(options.house_mesh);
@@ -286,9 +353,11 @@ void SceneRenderer::set_pipe_profile(int pipe, const PipeProfile& radius_scale) 
 const std::string& SceneRenderer::house_source() const { return impl_->house_source; }
 const std::string& SceneRenderer::balloon_source() const { return impl_->balloon_source; }
 
-void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, const Viewport& vp) {
+void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, const Viewport& vp,
+                         const AnimSnapshot* anim) {
   const auto t0 = std::chrono::steady_clock::now();
   Impl& r = *impl_;
+  r.anim = anim;
   stats_ = FrameStats{};
   GLint target_fbo = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_fbo);
@@ -309,6 +378,8 @@ void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, co
   r.balloons->upload(snapshot, stats_, camera.eye, pixels_per_unit, r.options.balloon_lod_pixels);
   r.strings.upload(snapshot, stats_);
   r.curtains.upload(snapshot, stats_);
+  r.birds->upload(anim, stats_);
+  r.billboards->upload(anim, camera.eye, stats_);
 
   Bounds casters = house_bounds(snapshot);
   casters.add(canopy_bounds(snapshot));
@@ -333,6 +404,7 @@ void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, co
   r.draw_house(stats_, f, lighting_, false);
   r.draw_pipes(stats_, f, lighting_);
   r.draw_balloons(stats_, f, lighting_);
+  r.draw_birds(stats_, f, lighting_);
   r.draw_curtains(stats_, f, lighting_);
 
   // The sky where nothing was drawn, then what blends over things: strings, window glass.
@@ -344,8 +416,10 @@ void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, co
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   r.draw_strings(stats_, f, lighting_);
   r.draw_house(stats_, f, lighting_, true);
+  r.draw_billboards(stats_, f, lighting_);
 
   glDisable(GL_BLEND);
+  r.anim = nullptr;
   glDepthMask(GL_TRUE);
   glBindVertexArray(0);
   glUseProgram(0);

@@ -18,6 +18,7 @@
 #include <memory>
 #include <string>
 
+#include "app/anim/anim_snapshot.hpp"
 #include "physics/scene_spec.hpp"
 #include "physics/snapshot.hpp"
 #include "render/camera.hpp"
@@ -52,6 +53,7 @@ struct Viewport {
 
 inline constexpr int kPipeRings = 32;
 using PipeProfile = std::array<float, kPipeRings>;  // radius scale per ring, from the house outwards
+static_assert(kPipeRings == kAnimPipeRings, "the anim layer's pipe profile feeds pipe.vert's rings");
 
 class SceneRenderer {
  public:
@@ -71,7 +73,12 @@ class SceneRenderer {
 
   // Draws into the framebuffer bound now (0 for a window, OffscreenTarget::fbo() offscreen),
   // clearing the viewport; leaves that framebuffer bound. Fills stats().
-  void draw(const WorldSnapshot& snapshot, const Camera& camera, const Viewport& viewport);
+  // anim (optional, plain data): the birds (one instanced draw, and one in the shadow pass),
+  // the exhaust pipes as it places and deforms them (replacing the fixed placeholder pipes and
+  // set_pipe_profile; no pipes in it: none drawn), and the smoke and flame billboards (one
+  // instanced draw, blended last). Without it: the placeholder pipes, no birds, no particles.
+  void draw(const WorldSnapshot& snapshot, const Camera& camera, const Viewport& viewport,
+            const AnimSnapshot* anim = nullptr);
   const FrameStats& stats() const { return stats_; }
 
   const std::string& house_source() const;    // file or "procedural ..."

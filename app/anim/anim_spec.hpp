@@ -46,6 +46,7 @@ struct FlockSpec {
   float flap_speed = 2.0f;          // the original's t = 2 * time
   float flap_speed_jitter = 0.1f;   // ours: each bird flaps at speed * U(1 - j, 1 + j)
   float flap_extrapolation = 0.5f;  // e
+  float draw_scale = 0.55f;         // ours: the drawn bird's size (the mesh's wingspan is about 1)
 
   // Steer-to-avoid (the original's own next step): look ahead along the velocity and steer
   // sideways around the house, the balloon canopy and the ground. With it on, the repulsive

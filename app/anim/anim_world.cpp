@@ -64,6 +64,37 @@ void AnimWorld::step(double dt, const WorldSnapshot& snap) {
 
 FlockFigures AnimWorld::flock_figures() const { return flock_.figures(last_); }
 
+void AnimWorld::snapshot(AnimSnapshot& out) const {
+  const auto pos = flock_.positions();
+  const auto rot = flock_.orientations();
+  const auto flap = flock_.flap_weights();
+  const float scale = flock_.spec().draw_scale;
+  out.birds.resize(pos.size());
+  for (size_t i = 0; i < pos.size(); ++i) out.birds[i] = {pos[i], rot[i], flap[i], scale};
+  const int pipes = std::min(exhaust_.pipe_count(), static_cast<int>(exhaust_.spec().pipes.size()));
+  out.pipes.resize(static_cast<size_t>(pipes));
+  for (int k = 0; k < pipes; ++k) {
+    AnimPipe& p = out.pipes[static_cast<size_t>(k)];
+    const PipeSpec& ps = exhaust_.spec().pipes[static_cast<size_t>(k)];
+    p.base = exhaust_.pipe_base(k);
+    p.axis = exhaust_.pipe_axis(k);
+    p.radius = ps.radius;
+    p.length = ps.length;
+    exhaust_.radius_profile(k, p.profile);
+    const float r0 = ps.radius > 0.0f ? ps.radius : 1.0f;
+    for (float& r : p.profile) r /= r0;
+  }
+  const auto bb = exhaust_.billboards();
+  out.billboards.resize(bb.size());
+  const auto particles = exhaust_.particles();  // billboards are the particles, in order
+  for (size_t i = 0; i < bb.size(); ++i) {
+    const bool flame = i < particles.size() && particles[i].kind == ParticleKind::kFlame;
+    out.billboards[i] = {bb[i].position, bb[i].size, bb[i].color, flame ? 1.0f : 0.0f};
+  }
+  out.motor_on = exhaust_.motor_on();
+  out.bell = exhaust_.bell();
+}
+
 uint64_t AnimWorld::state_hash() const {
   StateHasher h;
   h.add(time_);

@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "anim/anim_snapshot.hpp"
 #include "anim/anim_spec.hpp"
 #include "anim/exhaust.hpp"
 #include "anim/flock.hpp"
@@ -43,6 +44,9 @@ class AnimWorld {
   // Figures against the house of the last step.
   FlockFigures flock_figures() const;
   uint64_t state_hash() const;
+  // What the renderer draws of the last step (out is reused): birds (flock_.spec().draw_scale),
+  // pipes with their radius profiles, smoke and flame billboards.
+  void snapshot(AnimSnapshot& out) const;
 
  private:
   AnimSpec spec_;

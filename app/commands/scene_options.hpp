@@ -1,5 +1,5 @@
-// The options every scene-running subcommand shares (--scene, --backend, --balloons, --seed,
-// --dt) and how they turn into a validated SceneSpec.
+// The options every scene-running subcommand shares (--scene, --backend, --balloons, --birds,
+// --seed, --dt) and how they turn into a validated SceneSpec.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -14,6 +14,7 @@ struct SceneOptions {
   std::string scene;
   std::string backend = "custom";
   std::optional<int> balloons;
+  std::optional<int> birds;
   std::optional<uint64_t> seed;
   std::optional<double> dt;
 };

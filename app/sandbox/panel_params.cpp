@@ -1,11 +1,13 @@
 // The parameter panels (House, Balloons, Strings, Air, Curtains, Thrust, Time), drawn from
-// param_table: one slider per row, its tooltip, and a reset to the scene as loaded per panel.
-// A change goes to the simulation at once through apply_live_params (no rebuild).
+// param_table, then Flock and Exhaust from anim_param_table: one slider per row, its tooltip,
+// and a reset to the scene as loaded per panel. A change goes to the simulation at once through
+// apply_live_params and set_anim_params (no rebuild; the flock's bird count re-spawns it).
 #include <imgui.h>
 
 #include <algorithm>
 #include <string>
 
+#include "sandbox/anim_param_table.hpp"
 #include "sandbox/panels.hpp"
 
 namespace lahaut::sandbox {
@@ -27,6 +29,49 @@ bool slider(const ParamRow& r, Tunables& t, Tunables& d) {
         r.key.empty() ? std::string("sandbox setting") : "scene key " + std::string(r.key);
     ImGui::SetTooltip("%s\n\n%s, scene value %g. Ctrl+click to type a value.", r.tooltip,
                       where.c_str(), def);
+  }
+  return changed;
+}
+
+bool anim_slider(const AnimParamRow& r, Tunables& t, Tunables& d) {
+  float& v = r.ref(t);
+  const float def = r.ref(d);
+  const float lo = std::min(r.min, def), hi = std::max(r.max, def);
+  ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp;
+  if (r.logarithmic) flags |= ImGuiSliderFlags_Logarithmic;
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
+  const bool changed = ImGui::SliderFloat(r.label, &v, lo, hi, r.format, flags);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s\n\nanimation layer, scene value %g. Ctrl+click to type a value.", r.tooltip, def);
+  return changed;
+}
+
+// Flock and Exhaust: the animation layer's parameters.
+bool draw_anim_panels(SandboxState& s) {
+  bool changed = false;
+  for (std::string_view panel : anim_param_panels()) {
+    const std::string name(panel);
+    const bool modified = anim_panel_changed(panel, s.tunables, s.defaults);
+    const std::string header = name + (modified ? "  *###" : "###") + name;
+    if (!ImGui::CollapsingHeader(header.c_str())) continue;
+    ImGui::PushID(name.c_str());
+    if (panel == "Flock") {
+      int& n = s.tunables.anim.flock.count;
+      ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
+      if (ImGui::SliderInt("birds", &n, 0, 2000, "%d", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic))
+        changed = true;
+      item_tooltip("Birds in the flock (scene key birds.count; --birds N). Changing it re-spawns the flock.");
+    }
+    for (const AnimParamRow& r : anim_param_rows())
+      if (r.panel == panel) changed |= anim_slider(r, s.tunables, s.defaults);
+    ImGui::BeginDisabled(!modified);
+    if (ImGui::Button("reset to scene values")) {
+      reset_anim_panel(panel, s.tunables, s.defaults);
+      changed = true;
+    }
+    ImGui::EndDisabled();
+    item_tooltip("Put this panel's sliders back to the scene as it was loaded");
+    ImGui::PopID();
   }
   return changed;
 }
@@ -53,6 +98,7 @@ void draw_param_panels(SandboxState& s) {
     item_tooltip("Put this panel's sliders back to the scene as it was loaded");
     ImGui::PopID();
   }
+  changed |= draw_anim_panels(s);
   if (changed) apply_tunables(s);
 }
 

@@ -38,6 +38,18 @@ void draw_view_toggles(SandboxState& s) {
     ImGui::TableNextColumn();
     if (ImGui::Checkbox("shadows", &v.shadows)) s.shadows_changed = true;
     item_tooltip("Sun shadows of the house and the canopy (rebuilds the renderer)");
+    ImGui::TableNextColumn();
+    ImGui::Checkbox("birds", &v.birds);
+    item_tooltip("Draw the flock (it flies either way)");
+    ImGui::TableNextColumn();
+    ImGui::Checkbox("pipes", &v.pipes);
+    item_tooltip("Draw the two exhaust pipes at the back of the house");
+    ImGui::TableNextColumn();
+    ImGui::Checkbox("smoke", &v.smoke);
+    item_tooltip("Draw the idle smoke puffs");
+    ImGui::TableNextColumn();
+    ImGui::Checkbox("flames", &v.flames);
+    item_tooltip("Draw the boost flames (arrow keys fire the motor)");
     ImGui::EndTable();
   }
   if (ImGui::Checkbox("follow the house [F]", &s.follow))

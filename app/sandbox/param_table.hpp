@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "anim/anim_spec.hpp"
 #include "physics/scene_spec.hpp"
 
 namespace lahaut::sandbox {
@@ -16,6 +17,7 @@ namespace lahaut::sandbox {
 struct Tunables {
   SceneSpec scene;
   double time_scale = 1.0;  // simulated seconds per wall second
+  anim::AnimSpec anim;      // the flock and the exhaust (anim_param_table.hpp's rows)
 };
 
 using TunableRef = double& (*)(Tunables&);

@@ -218,7 +218,8 @@ class SandboxApp {
     glClearColor(0.09f, 0.10f, 0.12f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     filter_snapshot(snapshot, state_.view, drawn_);
-    renderer_->draw(drawn_, orbit_.camera(), vp);
+    filter_anim(state_.sim->anim_snapshot(), state_.view, drawn_anim_);
+    renderer_->draw(drawn_, orbit_.camera(), vp, &drawn_anim_);
     glViewport(0, 0, fb_w, fb_h);
     imgui_->end_frame();
 
@@ -264,6 +265,7 @@ class SandboxApp {
   InputTargets inputs_;
   WorldSnapshot last_good_;  // the snapshot before the last frame's steps
   WorldSnapshot drawn_;      // the snapshot as drawn (hidden parts left out), reused
+  AnimSnapshot drawn_anim_;  // the animation layer as drawn (birds, pipes, smoke, flames)
   int max_steps_ = 15;
   int fps_frames_ = 0;
   double fps_since_ = -1.0;

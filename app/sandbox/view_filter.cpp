@@ -25,4 +25,20 @@ void filter_snapshot(const WorldSnapshot& in, const ViewToggles& view, WorldSnap
     out.curtains.clear();
 }
 
+void filter_anim(const AnimSnapshot& in, const ViewToggles& view, AnimSnapshot& out) {
+  out.motor_on = in.motor_on;
+  out.bell = in.bell;
+  if (view.birds)
+    out.birds = in.birds;
+  else
+    out.birds.clear();
+  if (view.pipes)
+    out.pipes = in.pipes;
+  else
+    out.pipes.clear();
+  out.billboards.clear();
+  for (const AnimBillboard& b : in.billboards)
+    if (b.glow > 0.0f ? view.flames : view.smoke) out.billboards.push_back(b);
+}
+
 }  // namespace lahaut::sandbox

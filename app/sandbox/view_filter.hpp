@@ -4,6 +4,7 @@
 // the sky have no hook in SceneRenderer yet, so their toggles are shown disabled.
 #pragma once
 
+#include "anim/anim_snapshot.hpp"
 #include "physics/snapshot.hpp"
 
 namespace lahaut::sandbox {
@@ -16,9 +17,16 @@ struct ViewToggles {
   bool ground = true;
   bool sky = true;
   bool shadows = true;
+  // The animation layer: hidden by leaving them out of a copy of the AnimSnapshot.
+  bool birds = true;
+  bool pipes = true;
+  bool smoke = true;
+  bool flames = true;
 };
 
 // What the renderer is given: `in` with the hidden parts left out (out is reused).
 void filter_snapshot(const WorldSnapshot& in, const ViewToggles& view, WorldSnapshot& out);
+// The same for the animation layer: birds, pipes, smoke (glow 0) and flames (glow > 0).
+void filter_anim(const AnimSnapshot& in, const ViewToggles& view, AnimSnapshot& out);
 
 }  // namespace lahaut::sandbox

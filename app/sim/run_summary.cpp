@@ -45,6 +45,17 @@ nlohmann::json RunSummary::to_json(const Simulation& sim) const {
   j["diverged"] = st.diverged;
   j["divergence"] = st.divergence;
   j["state_hash"] = hex64(sim.backend().state_hash());
+  // The flock against the house, when there is one (the animation layer: no effect on the
+  // physics or its state hash).
+  if (sim.anim().has_birds()) {
+    const anim::FlockFigures f = sim.anim().flock_figures();
+    j["birds"] = f.birds;
+    j["min_bird_distance"] = f.min_bird_distance;
+    j["mean_distance_to_house"] = f.mean_distance_to_house;
+    j["birds_below_ground"] = f.birds_below_ground;
+    j["birds_inside_house"] = f.birds_inside_house;
+    j["abrupt_turns"] = f.abrupt_turns;
+  }
   return j;
 }
 

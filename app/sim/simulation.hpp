@@ -6,11 +6,19 @@
 #include <string>
 #include <vector>
 
+#include "anim/anim_snapshot.hpp"
+#include "anim/anim_world.hpp"
 #include "physics/backend.hpp"
 #include "physics/scene_spec.hpp"
 #include "physics/snapshot.hpp"
 
 namespace lahaut {
+
+// The animation layer's parameters for a scene: the flock of spec.birds.count birds around the
+// house, and the two exhaust pipes at house scale on its back wall. The anim library's PipeSpec
+// defaults are the original's 0.04 x 0.15 (lost at the house's 4.4 x 2.4 x 3 size); here they
+// are radius 0.07, length 0.5, at (+-0.9, 0.4, -size.z / 2), with smoke and flames sized to match.
+anim::AnimSpec anim_spec_for_scene(const SceneSpec& spec);
 
 class Simulation {
  public:
@@ -45,8 +53,18 @@ class Simulation {
   // Wall milliseconds of every step since the last rebuild.
   const std::vector<double>& step_ms() const { return step_ms_; }
 
+  // The animation layer (flock, exhaust), stepped after each physics step from its snapshot
+  // (the motor boosts while the thrust is non-zero). Its time is not in step_ms().
+  const anim::AnimWorld& anim() const { return anim_; }
+  const AnimSnapshot& anim_snapshot() const { return anim_snapshot_; }  // refreshed after each step
+  const anim::AnimSpec& anim_spec() const { return anim_spec_; }
+  // Live flock and exhaust parameters (sliders); a different bird count re-spawns the flock.
+  void set_anim_params(const anim::AnimSpec& spec);
+  double anim_ms() const { return anim_ms_; }  // wall ms of the last anim step
+
  private:
   void rebuild();
+  void rebuild_anim();
   SceneSpec spec_;
   std::string backend_name_;
   std::unique_ptr<Backend> backend_;
@@ -55,6 +73,10 @@ class Simulation {
   double accumulator_ = 0.0;
   long steps_ = 0;
   std::vector<double> step_ms_;
+  anim::AnimSpec anim_spec_;
+  anim::AnimWorld anim_;
+  AnimSnapshot anim_snapshot_;
+  double anim_ms_ = 0.0;
 };
 
 double median(std::vector<double> values);

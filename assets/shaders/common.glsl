@@ -41,7 +41,7 @@ vec3 tone_map(vec3 x) {
   float t = m < 0.6 ? m : 0.6 + 0.4 * (1.0 - exp(-(m - 0.6) / 0.4));  // linear, then a soft shoulder
   vec3 c = x * (t / m);
   float over = max(m - 1.0, 0.0);
-  return mix(c, vec3(t), clamp(over / (over + 2.0), 0.0, 0.6));
+  return mix(c, vec3(t), clamp(over / (over + 5.0), 0.0, 0.5));
 }
 
 vec4 finish(vec3 linear, vec3 world_pos, float alpha) {

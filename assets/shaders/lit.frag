@@ -24,9 +24,11 @@ void main() {
   vec3 albedo = u_color;
   if (u_use_texture == 1) albedo *= texture(u_texture, v_uv).rgb;
   if (u_mode == 3) {
-    vec2 uv2 = mat2(0.8, -0.6, 0.6, 0.8) * v_uv * 0.27 + vec2(0.37, 0.71);
-    vec3 large = texture(u_texture, uv2).rgb;
-    albedo = albedo * 0.55 + large * 0.45;
+    // Two more lookups, rotated and at scales that share no period with the first, so the
+    // texture's patches do not line up in rows across the lawn.
+    vec3 b = texture(u_texture, mat2(0.8, -0.6, 0.6, 0.8) * v_uv * 0.37 + vec2(0.37, 0.71)).rgb;
+    vec3 c = texture(u_texture, mat2(-0.28, 0.96, -0.96, -0.28) * v_uv * 0.61 + vec2(0.13, 0.52)).rgb;
+    albedo = albedo * 0.45 + b * 0.3 + c * 0.25;
   }
   if (u_mode == 2) {
     // Curtain fabric: soft vertical stripes and a hem.

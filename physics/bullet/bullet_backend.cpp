@@ -48,6 +48,12 @@ void BulletBackend::build(const SceneSpec& spec) {
       else if (k == "rope") t.rope_iterations = static_cast<int>(v);
       else if (k == "collide") t.ropes_collide = v != 0;
       else if (k == "group") t.one_group_while_awake = v != 0;
+      else if (k == "lean") t.lean_soft_solver = v != 0;
+      else if (k == "tether") t.tether_constraints = v != 0;
+      else if (k == "terp") t.tether_erp = v;
+      else if (k == "erp") t.erp = v;
+      else if (k == "erp2") t.erp2 = v;
+      else if (k == "splitthr") t.split_threshold = v;
       pos = end + 1;
     }
   }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "bullet_broadphase.hpp"
+#include "bullet_tether.hpp"
 #include "bullet_convert.hpp"
 #include "bullet_scene.hpp"
 #include "forces.hpp"
@@ -79,16 +80,19 @@ void add_balloon(Scene& s, const BalloonInit& init) {
     s.world->addRigidBody(b->body.get(), kBalloonGroup, kGroundGroup | kHouseGroup | kBalloonGroup);
     s.world->addSoftBody(b->rope.get(), kClothGroup, 0);
   }
+  if (s.tuning.tether_constraints) {
+    const btScalar down = static_cast<btScalar>(init.offset + init.small_radius);
+    b->tether = std::make_unique<TetherConstraint>(
+        *b->body, *s.house, static_cast<btScalar>(s.spec.house.size.y * 0.5), to_bt(init.anchor),
+        btVector3(0, -down, 0), static_cast<btScalar>(init.string_length),
+        static_cast<btScalar>(s.tuning.tether_erp));
+    s.world->addConstraint(b->tether.get(), false);
+  }
   s.balloons.push_back(std::move(b));
   s.wake_request = true;
 }
 
-void remove_balloon(Scene& s, size_t index) {
-  Balloon& b = *s.balloons[index];
-  if (b.rope) s.world->removeSoftBody(b.rope.get());
-  s.world->removeRigidBody(b.body.get());
-  s.balloons.erase(s.balloons.begin() + static_cast<std::ptrdiff_t>(index));
-}
+void remove_balloon(Scene& s, size_t index) { remove_balloons(s, {index}); }
 
 void release_last_attached(Scene& s) {
   for (size_t i = s.balloons.size(); i-- > 0;) {
@@ -97,6 +101,10 @@ void release_last_attached(Scene& s) {
     b.attached = false;
     b.released_at = s.time;
     free_rope_start(s, b);
+    if (b.tether) {
+      s.world->removeConstraint(b.tether.get());
+      b.tether.reset();
+    }
     s.wake_request = true;
     return;
   }
@@ -117,6 +125,7 @@ void remove_balloons(Scene& s, const std::vector<size_t>& doomed) {
   std::vector<bool> gone(s.balloons.size(), false);
   for (size_t i : doomed) {
     Balloon& b = *s.balloons[i];
+    if (b.tether) s.world->removeConstraint(b.tether.get());
     if (b.rope) s.world->removeSoftBody(b.rope.get());
     s.world->removeRigidBody(b.body.get());
     gone[i] = true;

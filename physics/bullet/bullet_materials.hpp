@@ -6,7 +6,7 @@
 // fraction alpha = x / (1 + x), x = 2 K h^2 / m, of the relative stretch. Bullet applies kLST once
 // per position iteration, so kLST = 1 - (1 - alpha)^(1 / iterations) corrects the same fraction per
 // tick. In the quasi-static limit a link under a load F then stretches by about F / K, as the
-// spring would (K = 300, m = 1, h = 1/60, 4 iterations: kLST = 0.038; curtains, m = 0.1,
+// spring would (K = 300, m = 1, h = 1/60, 2 iterations: kLST = 0.074; curtains, m = 0.1,
 // 6 iterations: kLST = 0.15).
 // Damping: F = -c m v over a step h is v <- (1 - c h) v, and Bullet's v = (x - q)/h * (1 - kDP),
 // so kDP = c h (strings: c = 8, h = 1/60 gives 0.133), clamped to [0, 1].
@@ -17,7 +17,6 @@
 
 namespace lahaut::bullet {
 
-inline constexpr int kRopeIterations = 4;
 inline constexpr int kClothIterations = 6;
 
 inline double pbd_stiffness(double k, double particle_mass, double h, int iterations) {

@@ -36,6 +36,7 @@ struct Balloon {
   std::unique_ptr<btCompoundShape> shape;
   std::unique_ptr<btRigidBody> body;
   std::unique_ptr<btSoftBody> rope;  // node 0 at the anchor, last node at the knot
+  std::unique_ptr<btTypedConstraint> tether;  // while attached, when tuning.tether_constraints
   bool attached = true;
   double released_at = 0.0;
 };

@@ -25,12 +25,13 @@ std::string bad_state(const btVector3& x, const btVector3& v) {
   return {};
 }
 
-bool check_nodes(Scene& s, const btSoftBody& body, const std::string& part) {
+template <class Part>
+bool check_nodes(Scene& s, const btSoftBody& body, const Part& part) {
   for (int j = 0; j < body.m_nodes.size(); ++j) {
     const std::string why = bad_state(body.m_nodes[j].m_x, body.m_nodes[j].m_v);
     if (!why.empty()) {
       s.stats.diverged = true;
-      s.stats.divergence = part + " node " + std::to_string(j) + ": " + why;
+      s.stats.divergence = part() + " node " + std::to_string(j) + ": " + why;
       return true;
     }
   }
@@ -57,15 +58,17 @@ bool check_divergence(Scene& s) {
   if (!why.empty()) return fail("house", why);
   for (size_t i = 0; i < s.balloons.size(); ++i) {
     const Balloon& b = *s.balloons[i];
-    const std::string part = "balloon " + std::to_string(i);
+    auto part = [i] { return "balloon " + std::to_string(i); };  // only made on failure
     why = bad_state(b.body->getWorldTransform().getOrigin(), b.body->getLinearVelocity());
-    if (!why.empty()) return fail(part, why);
-    if (!finite(b.body->getAngularVelocity()) || b.body->getAngularVelocity().length() > kMaxSpeed)
-      return fail(part, "angular velocity out of bounds");
-    if (check_nodes(s, *b.rope, part + " string")) return true;
+    if (!why.empty()) return fail(part(), why);
+    const btVector3 w = b.body->getAngularVelocity();
+    if (!(w.length2() <= kMaxSpeed * kMaxSpeed)) return fail(part(), "angular velocity out of bounds");
+    if (check_nodes(s, *b.rope, [&part] { return part() + " string"; })) return true;
   }
-  for (size_t i = 0; i < s.curtains.size(); ++i)
-    if (check_nodes(s, *s.curtains[i].cloth, "curtain " + std::to_string(i))) return true;
+  for (size_t i = 0; i < s.curtains.size(); ++i) {
+    auto part = [i] { return "curtain " + std::to_string(i); };
+    if (check_nodes(s, *s.curtains[i].cloth, part)) return true;
+  }
   return false;
 }
 

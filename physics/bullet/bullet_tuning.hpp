@@ -21,8 +21,15 @@ struct Tuning {
   // Contacts between balloon spheres are created this far apart (fraction of the smaller radius)
   // so the solver stops an approach before it becomes an overlap (speculative contacts).
   double speculative_margin = 0.1;
+  // The strings are constraints of Bullet's solver (bullet_tether.hpp), solved with the contacts;
+  // the projection of the tethers after each tick stays as a safety net.
+  bool tether_constraints = true;
+  double tether_erp = 0.5;
   // Sequential-impulse iterations per tick (Bullet's default: 10).
   int solver_iterations = 10;
+  double erp = 0.2;               // Baumgarte factor of shallow contacts (Bullet's default)
+  double erp2 = 0.2;              // split-impulse factor of deep contacts (Bullet's default)
+  double split_threshold = -0.04; // contacts deeper than this use the split impulse (default)
   BroadphaseKind broadphase = BroadphaseKind::kDbvt;
   // Bullet sorts every tick's manifolds by island so as to solve islands apart and skip sleeping
   // ones; a canopy in contact is one island, so while nothing sleeps the sort (a tenth of the
@@ -39,8 +46,14 @@ struct Tuning {
   // Balloon removals (released balloons leaving) are batched: the pair cache is swept once for
   // the whole batch instead of twice per removed object.
   bool batch_removal = true;
-  // Strings: ropes pinned at both ends, link solved by position iterations.
-  int rope_iterations = 4;
+  // Soft bodies that are only links (the strings) are solved by Bullet's link solver directly,
+  // without btSoftBody::solveConstraints's empty cluster passes (see bullet_soft_solver.hpp).
+  bool lean_soft_solver = true;
+  // Strings: ropes pinned at both ends, links solved by position iterations. The links' stiffness
+  // is mapped per tick (bullet_materials.hpp), so that the iteration count barely changes the
+  // strings (bullet_rope_test: lengths within 0.01% from 1 to 8 iterations); 2 instead of the
+  // previous 4 halves the link solver's work.
+  int rope_iterations = 2;
   // The plain reference also lets strings collide with everything (Bullet's default filter and
   // soft-body collision flags).
   bool ropes_collide = false;
@@ -50,12 +63,15 @@ struct Tuning {
     t.park_unfiltered = false;
     t.balloon_pair_algorithm = false;
     t.speculative_margin = 0.0;
+    t.tether_constraints = false;
     t.solver_iterations = 10;
     t.broadphase = BroadphaseKind::kDbvt;
     t.one_group_while_awake = false;
     t.sleeping = false;
     t.batch_removal = false;
+    t.lean_soft_solver = false;
     t.ropes_collide = true;
+    t.rope_iterations = 4;  // what the backend used before it was tuned
     return t;
   }
 };

@@ -7,6 +7,7 @@
 #include "bullet_broadphase.hpp"
 #include "bullet_convert.hpp"
 #include "bullet_pair_algorithm.hpp"
+#include "bullet_soft_solver.hpp"
 #include "bullet_scene.hpp"
 #include "forces.hpp"
 
@@ -107,10 +108,17 @@ void create_world(Scene& s) {
   }
   s.broadphase = make_broadphase(s);
   s.solver = std::make_unique<btSequentialImpulseConstraintSolver>();
-  s.soft_solver = std::make_unique<btDefaultSoftBodySolver>();
+  if (s.tuning.lean_soft_solver)
+    s.soft_solver = std::make_unique<LeanSoftBodySolver>();
+  else
+    s.soft_solver = std::make_unique<btDefaultSoftBodySolver>();
   s.world = std::make_unique<btSoftRigidDynamicsWorld>(
       s.dispatcher.get(), s.broadphase.get(), s.solver.get(), s.config.get(), s.soft_solver.get());
-  s.world->getSolverInfo().m_numIterations = std::max(1, s.tuning.solver_iterations);
+  btContactSolverInfo& si = s.world->getSolverInfo();
+  si.m_numIterations = std::max(1, s.tuning.solver_iterations);
+  si.m_erp = static_cast<btScalar>(s.tuning.erp);
+  si.m_erp2 = static_cast<btScalar>(s.tuning.erp2);
+  si.m_splitImpulsePenetrationThreshold = static_cast<btScalar>(s.tuning.split_threshold);
   // Sleeping bodies do not move (everything wakes when the house moves): their boxes need no
   // refresh.
   if (s.tuning.sleeping) s.world->setForceUpdateAllAabbs(false);

@@ -76,10 +76,10 @@ void permute(std::vector<T>& a, const std::vector<std::pair<uint64_t, int32_t>>&
 void BalloonSolver::gather_layout(const BalloonSet& b) {
   n_ = b.size();
   const size_t n = n_;
-  p_.resize(n), v_.resize(n), u_.resize(n), anchor_.resize(n);
+  p_.resize(n), p0_.resize(n), v_.resize(n), u_.resize(n), anchor_.resize(n);
   reach_.resize(n), offset_.resize(n), length_.resize(n), knot_.resize(n);
   attached_.resize(n), balloon_.resize(n);
-  loc_.resize(2 * n), rad_.resize(2 * n);
+  ls_.resize(n), big_.resize(n), small_.resize(n);
   r_max_ = 0.0;
   for (int s = 0; s < n_; ++s) {
     balloon_[s] = s;
@@ -88,8 +88,8 @@ void BalloonSolver::gather_layout(const BalloonSet& b) {
     offset_[s] = b.offset[s];
     length_[s] = b.length[s];
     knot_[s] = b.offset[s] + b.small_radius[s];
-    rad_[2 * s] = b.radius[s];
-    rad_[2 * s + 1] = b.small_radius[s];
+    big_[s] = b.radius[s];
+    small_[s] = b.small_radius[s];
     r_max_ = std::max(r_max_, b.radius[s]);
   }
   layout_valid_ = true;
@@ -98,13 +98,18 @@ void BalloonSolver::gather_layout(const BalloonSet& b) {
 
 void BalloonSolver::begin_step(const BalloonSet& b) {
   if (!layout_valid_ || b.size() != n_) gather_layout(b);
+  Vec3 sum{0.0}, vsum{0.0};
   for (int s = 0; s < n_; ++s) {
     const int i = balloon_[s];
     p_[s] = b.p[i];
     v_[s] = b.v[i];
     u_[s] = b.u[i];
     attached_[s] = b.attached[i];
+    sum += p_[s];
+    vsum += v_[s];
   }
+  centroid_ = n_ > 0 ? sum / static_cast<double>(n_) : Vec3{0.0};
+  mean_v_ = n_ > 0 ? vsum / static_cast<double>(n_) : Vec3{0.0};
 }
 
 void BalloonSolver::end_step(BalloonSet& b) const {
@@ -133,38 +138,27 @@ void BalloonSolver::reorder() {
   permute(p_, keys_, tmp3_), permute(v_, keys_, tmp3_), permute(u_, keys_, tmp3_);
   permute(anchor_, keys_, tmp3_);
   permute(reach_, keys_, tmp1_), permute(offset_, keys_, tmp1_), permute(length_, keys_, tmp1_);
-  permute(knot_, keys_, tmp1_);
+  permute(knot_, keys_, tmp1_), permute(big_, keys_, tmp1_), permute(small_, keys_, tmp1_);
   permute(attached_, keys_, tmp8_), permute(balloon_, keys_, tmpi_);
-  tmp1_.resize(2 * static_cast<size_t>(n_));
-  for (int k = 0; k < n_; ++k) {
-    const int s = keys_[k].second;
-    tmp1_[2 * k] = rad_[2 * s];
-    tmp1_[2 * k + 1] = rad_[2 * s + 1];
-  }
-  rad_.swap(tmp1_);
-  for (int s = 0; s < n_; ++s) {
-    loc_[2 * s] = Vec3{0.0};
-    loc_[2 * s + 1] = -u_[s] * offset_[s];
-  }
+  for (int s = 0; s < n_; ++s) ls_[s] = -u_[s] * offset_[s];
 }
 
-void BalloonSolver::rebuild(const Vec3& house_p, double margin) {
+void BalloonSolver::rebuild(double margin) {
   reorder();
-  const size_t ns = 2 * static_cast<size_t>(n_);
-  centres_.resize(ns);
-  built_.resize(ns);
-  for (size_t k = 0; k < ns; ++k) {
-    centres_[k] = p_[k >> 1] + loc_[k];
-    built_[k] = centres_[k] - house_p;
+  built_.resize(2 * static_cast<size_t>(n_));
+  for (int s = 0; s < n_; ++s) {
+    built_[2 * s] = p_[s] - centroid_;
+    built_[2 * s + 1] = p_[s] + ls_[s] - centroid_;
   }
-  contacts_.build(centres_, rad_, margin);
+  contacts_.build(n_, p_.data(), ls_.data(), big_.data(), small_.data(), margin);
   list_valid_ = true;
   ++rebuilds_;
 }
 
 void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& house, double h) {
   // Forces, the small spheres' offsets from the axes, and how far the spheres have come since
-  // the contact list was built (relative to the house: a canopy riding along changes nothing).
+  // the contact list was built, relative to the balloons' centroid: only relative motion can
+  // bring a pair into contact, and a canopy carried along as a whole changes nothing.
   const double m = spec.balloons.mass;
   const double c = spec.balloons.drag;
   const Vec3 weight_wind = forces::weight(spec, m) + c * spec.air.wind;
@@ -179,12 +173,14 @@ void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& ho
     const Vec3 v = (v_[s] + hm * f) * damp;
     v_[s] = v;
     const Vec3 ls = -u_[s] * offset_[s];
-    loc_[2 * s] = Vec3{0.0};
-    loc_[2 * s + 1] = ls;
-    const double v2 = dot(v, v);
+    ls_[s] = ls;
+    // Relative to a common velocity: only relative motion closes a gap (any common velocity
+    // bounds it; the mean of the last substep is a good one).
+    const Vec3 vr = v - mean_v_;
+    const double v2 = dot(vr, vr);
     v_max2 = std::max(v_max2, v2);
     if (check) {
-      const Vec3 rel = p_[s] - house.position;
+      const Vec3 rel = p_[s] - centroid_;
       const Vec3 d0 = rel - built_[2 * s];
       const Vec3 d1 = rel + ls - built_[2 * s + 1];
       const double moved = std::sqrt(std::max(dot(d0, d0), dot(d1, d1))) + h * std::sqrt(v2);
@@ -192,38 +188,47 @@ void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& ho
     }
   }
   if (!check || !(worst <= allowed_)) {
-    // Wide enough for the skin, and for the fastest balloon to cover this substep twice over.
+    // Wide enough for the skin, and for the fastest balloon (relative to the others) to cover this
+    // substep twice over.
     const double tol = ContactList::kTouchTolerance * r_max_;
     double margin = std::max(kSkin * r_max_, 2.4 * h * std::sqrt(v_max2) + tol);
     margin = std::min(margin, 2.0 * r_max_);
     if (!std::isfinite(margin)) margin = kSkin * r_max_;
-    rebuild(house.position, margin);
+    rebuild(margin);
     // A pair left out was margin beyond touching: its two spheres together must not close that
     // gap, with room to spare for what projection moves them.
     allowed_ = 0.45 * (margin - tol);
   }
 
   for (int it = 0; it < kVelocityIterations; ++it) {
-    contacts_.solve_velocities(p_.data(), v_.data(), loc_.data(), spec.balloons.restitution);
-    world_velocities(house, h, it + 1 == kVelocityIterations);
+    contacts_.solve_velocities(p_.data(), v_.data(), ls_.data(), spec.balloons.restitution);
+    world_velocities(house);
+  }
+  move(h);
+}
+
+void BalloonSolver::move(double h) {
+  for (int s = 0; s < n_; ++s) {
+    p0_[s] = p_[s];
+    p_[s] += h * v_[s];
   }
 }
 
 void BalloonSolver::project_positions(const HouseFrame& house, double h) {
   for (int it = 0; it < kPositionIterations; ++it) {
-    contacts_.project_positions(p_.data(), v_.data(), loc_.data(), h);
+    contacts_.project_positions(p_.data(), v_.data(), ls_.data(), h);
     world_positions(house, h, it + 1 == kPositionIterations);
   }
 }
 
-void BalloonSolver::world_velocities(const HouseFrame& house, double h, bool move) {
+void BalloonSolver::world_velocities(const HouseFrame& house) {
   const Box box(house, r_max_ + 1.0);
   for (int s = 0; s < n_; ++s) {
     Vec3 v = v_[s];
     const Vec3 p = p_[s];
     for (int k = 0; k < 2; ++k) {
-      const Vec3 c = p + loc_[2 * s + k];
-      const double r = rad_[2 * s + k];
+      const Vec3 c = k == 0 ? p : p + ls_[s];
+      const double r = k == 0 ? big_[s] : small_[s];
       if (c.y - r - house.ground <= kTouch * r && v.y < 0.0) v.y = 0.0;
       if (box.far(c)) continue;
       Vec3 nrm;
@@ -244,7 +249,6 @@ void BalloonSolver::world_velocities(const HouseFrame& house, double h, bool mov
       }
     }
     v_[s] = v;
-    if (move) p_[s] = p + h * v;
   }
 }
 
@@ -253,21 +257,22 @@ void BalloonSolver::world_positions(const HouseFrame& house, double h, bool axes
   // (inelastic at most), as the contacts do: see contacts.hpp.
   const double inv_h = h > 0.0 ? 1.0 / h : 0.0;
   const Box box(house, r_max_ + 1.0);
+  Vec3 sum{0.0}, vsum{0.0};
   for (int s = 0; s < n_; ++s) {
     Vec3 p = p_[s], v = v_[s];
     for (int k = 0; k < 2; ++k) {
-      const double r = rad_[2 * s + k];
-      const double below = house.ground + r - (p.y + loc_[2 * s + k].y);
+      const double r = k == 0 ? big_[s] : small_[s];
+      const double below = house.ground + r - (k == 0 ? p.y : p.y + ls_[s].y);
       if (below > 0.0) {
         p.y += below;
         if (v.y < 0.0) v.y += std::min(below * inv_h, -v.y);
       }
     }
     for (int k = 0; k < 2; ++k) {
-      const Vec3 c = p + loc_[2 * s + k];
+      const Vec3 c = k == 0 ? p : p + ls_[s];
       if (box.far(c)) continue;
       Vec3 nrm;
-      const double gap = box_gap(c, rad_[2 * s + k], box, house.ground, nrm);
+      const double gap = box_gap(c, k == 0 ? big_[s] : small_[s], box, house.ground, nrm);
       if (gap < 0.0) {
         p -= gap * nrm;
         const double vn = dot(v - house.velocity, nrm);
@@ -287,6 +292,15 @@ void BalloonSolver::world_positions(const HouseFrame& house, double h, bool axes
         if (vr > 0.0) v -= std::min((dist - reach) * inv_h, vr) * u;
       }
     }
+    if (axes && attached_[s] && inv_h > 0.0) {
+      // A tethered balloon keeps no more speed than it really moved by (the velocity position-
+      // based dynamics would give it), and no more than it had: what the sweeps left of a
+      // pile's push into itself goes (to the strings that hold it), and overlaps that were
+      // there before still cost no energy. Free balloons keep their impulses, whose momentum
+      // balances exactly.
+      const Vec3 w = (p - p0_[s]) * inv_h;
+      if (dot(w, w) < dot(v, v)) v = w;
+    }
     if (axes) {
       // Attached balloons lean along their string (from the anchor to the centre); free ones
       // float upright.
@@ -297,17 +311,23 @@ void BalloonSolver::world_positions(const HouseFrame& house, double h, bool axes
         if (l > 1e-12) u = d / l;
       }
       u_[s] = u;
-      loc_[2 * s + 1] = -u * offset_[s];
+      ls_[s] = -u * offset_[s];
     }
     p_[s] = p;
     v_[s] = v;
+    sum += p;
+    vsum += v;
+  }
+  if (axes && n_ > 0) {
+    centroid_ = sum / static_cast<double>(n_);
+    mean_v_ = vsum / static_cast<double>(n_);
   }
 }
 
 BalloonMeasure BalloonSolver::measure(const Vec3& house_p, double mass, double max_speed,
                                       double max_distance) const {
   BalloonMeasure m;
-  m.contacts = contacts_.measure(p_.data(), loc_.data(), rad_.data());
+  m.contacts = contacts_.measure(p_.data(), ls_.data(), big_.data(), small_.data());
   double v2_sum = 0.0, v2_max = 0.0, p2_max = 0.0, p2_sum = 0.0;
   for (int s = 0; s < n_; ++s) {
     const double v2 = dot(v_[s], v_[s]), p2 = dot(p_[s], p_[s]);

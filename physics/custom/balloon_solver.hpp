@@ -63,11 +63,21 @@ class BalloonSolver {
   // makes it longer.
   static inline double kSkin = getenv("SKIN") ? atof(getenv("SKIN")) : 0.3;
 
+  // The slots, for tests and benchmarks.
+  int slots() const { return n_; }
+  const ContactList& contacts() const { return contacts_; }
+  const std::vector<Vec3>& slot_positions() const { return p_; }
+  const std::vector<Vec3>& slot_velocities() const { return v_; }
+  const std::vector<Vec3>& slot_small_offsets() const { return ls_; }
+  const std::vector<double>& slot_big_radii() const { return big_; }
+  const std::vector<double>& slot_small_radii() const { return small_; }
+
  private:
   void gather_layout(const BalloonSet& b);
-  void rebuild(const Vec3& house_p, double margin);
+  void rebuild(double margin);
   void reorder();
-  void world_velocities(const HouseFrame& house, double h, bool move);
+  void world_velocities(const HouseFrame& house);
+  void move(double h);
   void world_positions(const HouseFrame& house, double h, bool axes);
 
   int n_ = 0;
@@ -75,16 +85,18 @@ class BalloonSolver {
   bool list_valid_ = false;
   // Per slot.
   std::vector<Vec3> p_, v_, u_;
+  std::vector<Vec3> p0_;      // where the substep started
   std::vector<Vec3> anchor_;  // house frame
   std::vector<double> reach_, offset_, length_, knot_;  // knot_: offset + small radius
   std::vector<uint8_t> attached_;
   std::vector<int32_t> balloon_;  // slot -> balloon
-  // Per sphere (2 per slot).
-  std::vector<Vec3> loc_;  // centre minus p: 0 for the big sphere, -u offset for the small one
-  std::vector<double> rad_;
+  std::vector<Vec3> ls_;  // small sphere centre minus p: -u offset
+  std::vector<double> big_, small_;  // radii
   // Contact list and what it was built from.
   ContactList contacts_;
-  std::vector<Vec3> built_;  // sphere centres relative to the house at the last build
+  std::vector<Vec3> built_;  // sphere centres relative to centroid_ at the last build
+  Vec3 centroid_{0.0};       // of the slots' positions as they are
+  Vec3 mean_v_{0.0};         // of their velocities at the end of the last substep
   double allowed_ = 0.0;     // how far a sphere may move from built_ before the list is stale
   double r_max_ = 0.0;
   int64_t rebuilds_ = 0;

@@ -1,28 +1,25 @@
-// Balloon-balloon contacts: the Verlet list of candidate sphere pairs and the Gauss-Seidel
-// kernels that run over it. They work on the solver's slot arrays (see balloon_solver.hpp):
-// balloon slots in spatial order, two spheres per slot (2s the big one, 2s + 1 the small one,
-// centred at p[s] + loc[2s + k]).
+// Balloon-balloon contacts: the candidate list of sphere pairs and the Gauss-Seidel kernels that
+// run over it. They work on the solver's slot arrays (see balloon_solver.hpp): balloon slots in
+// spatial order, each a big sphere centred at p[s] and a small one at p[s] + ls[s].
 //
-// Broad phase: a Verlet list. SpatialHash finds every sphere pair closer than touching plus a
-// skin; the list is kept across substeps and steps until some sphere has moved, relative to the
-// house, far enough that a pair left out could touch (the canopy rides with the house, so a
-// canopy at rest never rebuilds it). Pairs are kept sorted by their first slot, so that a sweep
-// walks the slots in order.
+// The list is a Verlet list: BalloonSolver builds it with a skin and keeps it while no sphere
+// has moved far enough for a pair left out to touch. It is split by which spheres meet (big-big,
+// big-small, small-big, small-small) so that each kernel loads only the offsets it needs, each
+// part is sorted by its first slot (the sweep walks memory in order), and the sweep interleaves
+// four far-apart stretches of it, so that consecutive pairs rarely share a balloon and the
+// processor can overlap their square roots instead of waiting on each.
 //
 // Narrow phase:
 //  - velocities: an equal and opposite impulse per touching pair removes the approaching normal
-//    velocity, with restitution (momentum kept, kinetic energy never increased), and Coulomb
-//    friction takes away relative sliding up to kFriction times that impulse (latex grips);
+//    velocity, with restitution (momentum kept, kinetic energy never increased);
 //  - positions: each overlap split half and half. The projection also takes away the approach
 //    that made the overlap, up to the pair's own approaching speed (an inelastic impulse, never
-//    more, with its friction), so that a resting pile keeps velocities that match how it really
-//    moves: without it a buoyant pile creeps into itself at terminal speed while projection
-//    hides the overlap. Pairs that were not approaching get no velocity, so initial overlaps
-//    never become energy.
+//    more): pairs that were not approaching get no velocity, so initial overlaps never become
+//    energy.
 #pragma once
 
+#include <array>
 #include <cstdint>
-#include <cstdlib>
 #include <vector>
 
 #include "custom/spatial_hash.hpp"
@@ -39,39 +36,43 @@ struct ContactMeasure {
 class ContactList {
  public:
   struct Pair {
-    int32_t a, b;  // spheres, a < b, of different slots
-    double rr;     // sum of the radii
-    double touch;  // closer than this counts as touching (rr plus kTouchTolerance of the smaller)
+    int32_t a, b;  // slots, a < b
+    double rr;     // sum of the two spheres' radii
+    double touch;  // closer than this counts as touching: rr + kTouchTolerance * smaller radius
   };
 
-  // Every pair of spheres of different slots closer than r_a + r_b + margin. centres and radii
-  // are per sphere (2 per slot).
-  void build(const std::vector<Vec3>& centres, const std::vector<double>& radii, double margin);
-  void clear() { pairs_.clear(); }
+  // Every pair of spheres of different slots closer than r_a + r_b + margin. Sphere 2s is slot
+  // s's big sphere (centre p[s], radius big[s]), 2s + 1 its small one (p[s] + ls[s], small[s]).
+  void build(int slots, const Vec3* p, const Vec3* ls, const double* big, const double* small,
+             double margin);
+  void clear();
 
   // One Gauss-Seidel sweep over touching pairs: removes the approaching normal velocity with
-  // restitution e in [0, 1], and sliding up to the friction bound.
-  void solve_velocities(Vec3* p, Vec3* v, const Vec3* loc, double restitution) const;
+  // restitution e in [0, 1].
+  void solve_velocities(Vec3* p, Vec3* v, const Vec3* ls, double restitution) const;
   // One Gauss-Seidel sweep of position projection (overlap split half and half), removing the
   // approach up to depth / h (see the header comment).
-  void project_positions(Vec3* p, Vec3* v, const Vec3* loc, double h) const;
-  // Overlaps at the given centres offsets.
-  ContactMeasure measure(const Vec3* p, const Vec3* loc, const double* radii) const;
+  void project_positions(Vec3* p, Vec3* v, const Vec3* ls, double h) const;
+  // Overlaps at the current positions.
+  ContactMeasure measure(const Vec3* p, const Vec3* ls, const double* big, const double* small) const;
 
-  const std::vector<Pair>& pairs() const { return pairs_; }
-  int size() const { return static_cast<int>(pairs_.size()); }
+  int size() const;
+  // Part k: spheres (k >> 1) of a against (k & 1) of b, 0 big, 1 small.
+  const std::vector<Pair>& part(int k) const { return parts_[k]; }
 
   // Pairs closer than this fraction of the smaller radius count as touching.
   static constexpr double kTouchTolerance = 0.01;
-  // Coulomb friction between balloons (latex on latex grips; it also stops the slow sliding of
-  // balloons jammed in a pile, which would otherwise keep them from ever coming to rest).
-  static inline double kFriction = getenv("FRIC") ? atof(getenv("FRIC")) : 0.5;
+  // Stretches of each part a sweep interleaves.
+  static constexpr int kStreams = 8;
 
  private:
   SpatialHash grid_;
+  std::vector<Vec3> centres_;
+  std::vector<double> radii_;
   std::vector<SpherePair> found_;
   std::vector<uint32_t> count_;
-  std::vector<Pair> pairs_;
+  std::array<std::vector<Pair>, 4> parts_;  // in sweep order
+  std::vector<Pair> sorted_;
 };
 
 }  // namespace lahaut::custom

@@ -1,6 +1,12 @@
-// SpatialHash: the broad phase of balloon contacts. Spheres are counting-sorted into a hashed
+// SpatialHash: the broad phase of balloon contacts. Spheres are counting-sorted into a dense
 // uniform grid whose cells are as wide as the largest possible contact distance, so every
 // candidate pair lies in the same or an adjacent cell: O(n) work instead of O(n^2).
+//
+// The grid covers where the spheres are (their mean plus or minus four standard deviations on
+// each axis, at most the bounding box); a sphere outside is counted in the nearest border cell.
+// Clamping keeps neighbours neighbours (it never moves two cells further apart), so a stray
+// balloon far from the canopy costs a few checks instead of a grid stretched out to reach it.
+// Spheres and cells are visited in cell order, so the inner loops read memory sequentially.
 #pragma once
 
 #include <cstdint>
@@ -23,15 +29,15 @@ class SpatialHash {
   void find_pairs(std::span<const Vec3> centres, std::span<const double> radii, double margin,
                   std::vector<SpherePair>& out);
 
+  // Cells along each axis of the last call's grid (for tests and benchmarks).
+  const int* dims() const { return dim_; }
+
  private:
-  // Per sphere, then the same in bucket order (sorted_ maps back to the input index), so the
-  // inner loops read memory sequentially.
-  std::vector<uint64_t> key_;     // packed cell coordinates
-  std::vector<uint32_t> bucket_;  // hash bucket
-  std::vector<uint32_t> start_;   // bucket -> first position in bucket order (counting sort)
-  std::vector<uint32_t> sorted_;  // position in bucket order -> sphere index
-  std::vector<uint64_t> s_key_;
-  std::vector<Vec3> s_centre_;
+  int dim_[3] = {0, 0, 0};
+  std::vector<uint32_t> cell_;    // per sphere: its cell
+  std::vector<uint32_t> start_;   // cell -> first position in cell order (counting sort)
+  std::vector<uint32_t> sorted_;  // position in cell order -> sphere index
+  std::vector<Vec3> s_centre_;    // the same in cell order
   std::vector<double> s_radius_;
 };
 

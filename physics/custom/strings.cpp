@@ -22,7 +22,8 @@ void StringSet::reset(const StringSpec& spec, int capacity) {
   for (auto* a : {&awake, &free_end}) a->clear(), a->reserve(capacity);
   awake_time.clear(), awake_time.reserve(capacity);
   sleep_rel.clear(), sleep_rel.reserve(capacity);
-  rhs_.assign(n_, Vec3{0.0});
+  rhs_.assign(static_cast<size_t>(n_) * kBatch, Vec3{0.0});
+  batch_.clear(), batch_.reserve(capacity);
 }
 
 void StringSet::set_params(const StringSpec& spec) {
@@ -103,9 +104,6 @@ void StringSet::refactor(double h) {
 void StringSet::step(double h, const Vec3& gravity, const HouseState& house,
                      const BalloonSet& balloons) {
   if (h != factored_h_) refactor(h);
-  const double m = params_.particle_mass, c = params_.damping, k = params_.stiffness;
-  const double cx = m / (h * h) + m * c / h, cv = m / h;
-  const Vec3 mg = m * gravity;
   const double g = std::sqrt(norm2(gravity));
   const double wake_accel = kWakeAccel * (g > 0.0 ? g : 0.4);
   const bool anchor_jerks = norm2(house.accel) > wake_accel * wake_accel;
@@ -113,14 +111,16 @@ void StringSet::step(double h, const Vec3& gravity, const HouseState& house,
   const int ns = size();
   const int n = n_;
 
+  // Sleeping strings first (ends only, or wake), released ones on their own; the awake pinned
+  // strings are gathered and solved kBatch at a time.
+  batch_.clear();
   for (int s = 0; s < ns; ++s) {
-    Vec3* px = points(s);
-    Vec3* pv = v.data() + static_cast<size_t>(s) * n;
-    const Vec3 anchor = balloons.anchor_world(s, house.p);
-    const Vec3 knot = balloons.knot(s);
-    const Vec3 knot_v = balloons.v[s];
-
     if (!awake[s]) {
+      Vec3* px = points(s);
+      Vec3* pv = v.data() + static_cast<size_t>(s) * n;
+      const Vec3 anchor = balloons.anchor_world(s, house.p);
+      const Vec3 knot = balloons.knot(s);
+      const Vec3 knot_v = balloons.v[s];
       const Vec3 rel = knot - anchor;
       const double shift = kWakeShift * balloons.length[s];
       const bool wake = anchor_jerks || norm2(rel - sleep_rel[s]) > shift * shift ||
@@ -134,37 +134,86 @@ void StringSet::step(double h, const Vec3& gravity, const HouseState& house,
       // Re-expand between where the ends were, then step as usual.
       expand(s, px[0], house.v, px[n - 1], knot_v);
     }
+    if (free_end[s])
+      step_hanging(s, h, gravity, balloons);
+    else
+      batch_.push_back(s);
+  }
+  for (size_t i = 0; i < batch_.size(); i += kBatch)
+    step_pinned(batch_.data() + i, static_cast<int>(std::min<size_t>(kBatch, batch_.size() - i)), h,
+                gravity, house, balloons);
+}
 
-    const bool hanging = free_end[s] != 0;
-    const int first = hanging ? 0 : 1;  // first unknown
-    const int cnt = n - 1 - first;      // unknowns first .. n-2
-    for (int i = first; i < n - 1; ++i) rhs_[i - first] = cx * px[i] + cv * pv[i] + mg;
-    if (!hanging) rhs_[0] += k * anchor;
-    if (cnt > 0) rhs_[cnt - 1] += k * knot;
-    (hanging ? hanging_ : pinned_).solve(rhs_.data());
+void StringSet::step_pinned(const int* ids, int count, double h, const Vec3& gravity,
+                            const HouseState& house, const BalloonSet& balloons) {
+  const double m = params_.particle_mass, c = params_.damping, k = params_.stiffness;
+  const double cx = m / (h * h) + m * c / h, cv = m / h;
+  const Vec3 mg = m * gravity;
+  const double sleep_v2 = params_.sleep_speed * params_.sleep_speed;
+  const int n = n_;
+  const int cnt = n - 2;  // unknowns 1 .. n-2
+  Vec3 anchor[kBatch], knot[kBatch];
+  // Row i of backward Euler (see refactor): unknown i of string b at rhs_[(i - 1) * count + b].
+  for (int b = 0; b < count; ++b) {
+    const int s = ids[b];
+    const Vec3* px = points(s);
+    const Vec3* pv = v.data() + static_cast<size_t>(s) * n;
+    anchor[b] = balloons.anchor_world(s, house.p);
+    knot[b] = balloons.knot(s);
+    for (int i = 1; i < n - 1; ++i) rhs_[(i - 1) * count + b] = cx * px[i] + cv * pv[i] + mg;
+    if (cnt > 0) {
+      rhs_[b] += k * anchor[b];
+      rhs_[(cnt - 1) * count + b] += k * knot[b];
+    }
+  }
+  pinned_.solve_batch(rhs_.data(), count);
 
-    const double inv_h = 1.0 / h;
-    double max_rel2 = norm2(knot_v - house.v);
-    for (int i = first; i < n - 1; ++i) {
-      const Vec3 xn = rhs_[i - first];
+  const double inv_h = 1.0 / h;
+  for (int b = 0; b < count; ++b) {
+    const int s = ids[b];
+    Vec3* px = points(s);
+    Vec3* pv = v.data() + static_cast<size_t>(s) * n;
+    double max_rel2 = norm2(balloons.v[s] - house.v);
+    for (int i = 1; i < n - 1; ++i) {
+      const Vec3 xn = rhs_[(i - 1) * count + b];
       pv[i] = (xn - px[i]) * inv_h;
       px[i] = xn;
       max_rel2 = std::max(max_rel2, norm2(pv[i] - house.v));
     }
-    if (!hanging) {
-      pv[0] = (anchor - px[0]) * inv_h;
-      px[0] = anchor;
-    }
-    pv[n - 1] = (knot - px[n - 1]) * inv_h;
-    px[n - 1] = knot;
-
+    pv[0] = (anchor[b] - px[0]) * inv_h;
+    px[0] = anchor[b];
+    pv[n - 1] = (knot[b] - px[n - 1]) * inv_h;
+    px[n - 1] = knot[b];
     awake_time[s] += h;
     // At rest relative to the anchor for long enough: collapse to the two ends.
-    if (!hanging && awake_time[s] >= params_.sleep_age && max_rel2 < sleep_v2) {
+    if (awake_time[s] >= params_.sleep_age && max_rel2 < sleep_v2) {
       awake[s] = 0;
-      sleep_rel[s] = knot - anchor;
+      sleep_rel[s] = knot[b] - anchor[b];
     }
   }
+}
+
+void StringSet::step_hanging(int s, double h, const Vec3& gravity, const BalloonSet& balloons) {
+  const double m = params_.particle_mass, c = params_.damping, k = params_.stiffness;
+  const double cx = m / (h * h) + m * c / h, cv = m / h;
+  const Vec3 mg = m * gravity;
+  const int n = n_;
+  Vec3* px = points(s);
+  Vec3* pv = v.data() + static_cast<size_t>(s) * n;
+  const Vec3 knot = balloons.knot(s);
+  // The first particle is free (Neumann): unknowns 0 .. n-2.
+  for (int i = 0; i < n - 1; ++i) rhs_[i] = cx * px[i] + cv * pv[i] + mg;
+  rhs_[n - 2] += k * knot;
+  hanging_.solve(rhs_.data());
+  const double inv_h = 1.0 / h;
+  for (int i = 0; i < n - 1; ++i) {
+    const Vec3 xn = rhs_[i];
+    pv[i] = (xn - px[i]) * inv_h;
+    px[i] = xn;
+  }
+  pv[n - 1] = (knot - px[n - 1]) * inv_h;
+  px[n - 1] = knot;
+  awake_time[s] += h;
 }
 
 }  // namespace lahaut::custom

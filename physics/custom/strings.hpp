@@ -43,6 +43,8 @@ class StringSet {
   // were when it fell asleep, or the anchor accelerates faster than this fraction of |g|.
   static constexpr double kWakeShift = 0.01;
   static constexpr double kWakeAccel = 0.025;
+  // Awake strings solved together (their tridiagonal recurrences interleaved).
+  static constexpr int kBatch = 4;
 
   // Particle k of string s is [s * particles() + k]. A sleeping string keeps only its ends current.
   std::vector<Vec3> x, v;
@@ -52,6 +54,9 @@ class StringSet {
 
  private:
   void refactor(double h);
+  void step_pinned(const int* ids, int count, double h, const Vec3& gravity, const HouseState& house,
+                   const BalloonSet& balloons);
+  void step_hanging(int s, double h, const Vec3& gravity, const BalloonSet& balloons);
   void expand(int s, const Vec3& anchor, const Vec3& anchor_v, const Vec3& knot,
               const Vec3& knot_v);
 
@@ -62,6 +67,7 @@ class StringSet {
   TridiagonalFactor pinned_;   // both ends known (Dirichlet): unknowns 1 .. N-2
   TridiagonalFactor hanging_;  // first end free (Neumann): unknowns 0 .. N-2
   std::vector<Vec3> rhs_;
+  std::vector<int> batch_;  // awake pinned strings of this step
 };
 
 }  // namespace lahaut::custom

@@ -36,6 +36,25 @@ class TridiagonalFactor {
     for (int i = n_ - 2; i >= 0; --i) r[i] -= cp_[i] * r[i + 1];
   }
 
+  // Solves `batch` systems at once, interleaved: unknown i of system b is r[i * batch + b]. The
+  // systems are independent, so their recurrences overlap instead of each waiting on itself.
+  void solve_batch(Vec3* r, int batch) const {
+    if (n_ == 0) return;
+    for (int b = 0; b < batch; ++b) r[b] *= inv_[0];
+    for (int i = 1; i < n_; ++i) {
+      const double inv = inv_[i];
+      Vec3* ri = r + static_cast<size_t>(i) * batch;
+      const Vec3* rp = ri - batch;
+      for (int b = 0; b < batch; ++b) ri[b] = (ri[b] - off_ * rp[b]) * inv;
+    }
+    for (int i = n_ - 2; i >= 0; --i) {
+      const double cp = cp_[i];
+      Vec3* ri = r + static_cast<size_t>(i) * batch;
+      const Vec3* rn = ri + batch;
+      for (int b = 0; b < batch; ++b) ri[b] -= cp * rn[b];
+    }
+  }
+
   int size() const { return n_; }
 
  private:

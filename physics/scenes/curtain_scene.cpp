@@ -10,6 +10,7 @@ SceneSpec curtain_scene() {
   s.house.fixed = true;
   s.balloons.count = 0;
   s.curtains.count = 1;
+  s.birds.count = 0;
   s.curtains.rods = {{0.0, 2.3, 1.4}};
   s.air.wind = {0.0, 0.0, 1.5};
   return s;

@@ -8,6 +8,7 @@ const std::vector<SceneEntry>& scene_registry() {
   static const std::vector<SceneEntry> table = {
       {"up", "the default: the house on its lawn under 400 balloons, ready to lift off", &up_scene},
       {"seed", "the original project's scene: its numbers and units, 5 balloons, 2 curtains", &seed_scene},
+      {"flock", "20 birds following a weightless house that drifts in the wind, no balloons", &flock_scene},
       {"balloon", "one balloon tethered to a fixed house", &balloon_scene},
       {"curtain", "one curtain on a fixed rod in a steady wind", &curtain_scene},
       {"film", "the film's flying house: 10,297 balloons, flying at a stable height", &film_scene},

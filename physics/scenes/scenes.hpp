@@ -11,5 +11,6 @@ SceneSpec curtain_scene();
 SceneSpec up_scene();
 SceneSpec film_scene();
 SceneSpec liftoff_scene();
+SceneSpec flock_scene();
 
 }  // namespace lahaut

@@ -24,6 +24,7 @@ SceneSpec seed_scene() {
   s.air.scale_height = 10.0;
   s.curtains.count = 2;
   s.curtains.rows = s.curtains.cols = 12;
+  s.birds.count = 20;  // the original's flock
   return s;
 }
 

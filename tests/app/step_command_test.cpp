@@ -97,3 +97,35 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<BadInput>& info) { return "case" + std::to_string(info.index); });
 
 }  // namespace
+
+// The flock's figures: the seed's 20 birds (the original's count), none below the ground;
+// --birds 0 leaves the keys out; the flock scene runs.
+TEST(StepCommand, JsonHasTheFlockFiguresWithBirds) {
+  const auto j = step_json("--scene seed --seconds 4");
+  for (const char* key : {"birds", "min_bird_distance", "mean_distance_to_house", "birds_below_ground", "abrupt_turns"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["birds"], 20);
+  EXPECT_EQ(j["birds_below_ground"], 0);
+  EXPECT_GT(j["min_bird_distance"].get<double>(), 0.0);
+  EXPECT_LT(j["mean_distance_to_house"].get<double>(), 40.0);
+}
+
+TEST(StepCommand, BirdsZeroRemovesTheFlockFigures) {
+  const auto j = step_json("--scene seed --seconds 1 --birds 0");
+  EXPECT_FALSE(j.contains("birds"));
+  EXPECT_FALSE(j.contains("min_bird_distance"));
+  // The birds are drawn only: the physics is the same with or without them.
+  EXPECT_EQ(j["state_hash"], step_json("--scene seed --seconds 1 --birds 35")["state_hash"]);
+  EXPECT_EQ(step_json("--scene seed --seconds 1 --birds 35")["birds"], 35);
+}
+
+TEST(StepCommand, TheFlockSceneRuns) {
+  const auto j = step_json("--scene flock --seconds 10");
+  EXPECT_EQ(j["scene"], "flock");
+  EXPECT_EQ(j["birds"], 20);
+  EXPECT_EQ(j["balloons_attached"], 0);
+  EXPECT_FALSE(j["diverged"].get<bool>());
+  EXPECT_EQ(j["birds_below_ground"], 0);
+  EXPECT_GT(j["house_position"][0].get<double>(), 1.0);  // the wind carries the target along x
+  EXPECT_LT(j["mean_distance_to_house"].get<double>(), 25.0);
+}

@@ -61,8 +61,10 @@ TEST(SceneKeys, AsManyKeysAsSceneSpecHasFields) {
                    str = sizeof(std::string);
   EXPECT_EQ(count[""], 7);  // name description units gravity dt substeps seed
   EXPECT_EQ(sizeof(SceneSpec) - sizeof(GroundSpec) - sizeof(HouseSpec) - sizeof(BalloonSpec) -
-                sizeof(StringSpec) - sizeof(AirSpec) - sizeof(CurtainSpec) - sizeof(ThrustSpec),
-            3 * str + v + d + 8 /* int substeps, padded */ + sizeof(uint64_t));
+                sizeof(StringSpec) - sizeof(AirSpec) - sizeof(CurtainSpec) - sizeof(ThrustSpec) -
+                sizeof(BirdsSpec),
+            3 * str + v + d + 8 /* int substeps, padded */ + sizeof(uint64_t) +
+                4 /* BirdsSpec's padding at the end */);
   EXPECT_EQ(count["house"], 6);
   EXPECT_EQ(sizeof(HouseSpec), 2 * d + 3 * v + 8 /* bool, padded */);
   EXPECT_EQ(count["balloons"], 16);
@@ -77,7 +79,9 @@ TEST(SceneKeys, AsManyKeysAsSceneSpecHasFields) {
   EXPECT_EQ(sizeof(ThrustSpec), 2 * d);
   EXPECT_EQ(count["ground"], 3);
   EXPECT_EQ(sizeof(GroundSpec), 3 * d);
-  EXPECT_EQ(count.size(), 8u);
+  EXPECT_EQ(count["birds"], 1);
+  EXPECT_EQ(sizeof(BirdsSpec), sizeof(int));
+  EXPECT_EQ(count.size(), 9u);
 }
 
 TEST(SceneKeys, RangesDescribeThemselves) {

@@ -81,7 +81,7 @@ TEST(SceneRoundTrip, WriterGivesEveryKey) {
 }
 
 TEST(SceneAssets, EachShippedFileIsItsRegisteredScene) {
-  for (const char* name : {"seed", "balloon", "curtain"}) {
+  for (const char* name : {"seed", "balloon", "curtain", "flock"}) {
     SCOPED_TRACE(name);
     const SceneEntry* e = find_scene(name);
     ASSERT_NE(e, nullptr);

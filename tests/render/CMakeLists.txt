@@ -7,6 +7,9 @@ foreach(src ${test_sources})
   add_executable(${stem} ${src})
   # The hand-written solver only: a scene stepped for a picture does not need Bullet.
   target_link_libraries(${stem} PRIVATE lahaut_render lahaut_custom GTest::gtest_main)
+  if(stem MATCHES "anim")  # the animation layer's own output, drawn
+    target_link_libraries(${stem} PRIVATE lahaut_anim)
+  endif()
   target_include_directories(${stem} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(${stem} PRIVATE LAHAUT_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
   if(TARGET lahaut AND stem MATCHES "command")  # tests of the `lahaut` binary itself

@@ -44,7 +44,7 @@ TEST(CameraPresets, EveryPresetFramesHouseAndCanopyOnTheGroundAndHighUp) {
       ASSERT_TRUE(cam);
       EXPECT_TRUE(inside(project_to_pixel(*cam, kW, kH, house + glm::vec3(0, 1.2f, 0))));
       EXPECT_TRUE(inside(project_to_pixel(*cam, kW, kH, house + glm::vec3(2.2f, 0.0f, 1.5f))));
-      if (name != "follow") {  // follow frames the house and the canopy's lower part only
+      if (name != "follow" && name != "back") {  // follow: the house and the lower canopy; back: the pipes
         EXPECT_TRUE(inside(project_to_pixel(*cam, kW, kH, canopy.centre())));
         EXPECT_TRUE(inside(project_to_pixel(*cam, kW, kH, canopy.max)));
         EXPECT_TRUE(inside(project_to_pixel(*cam, kW, kH, canopy.min)));

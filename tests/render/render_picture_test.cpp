@@ -78,12 +78,16 @@ glm::vec3 most_saturated(const Picture& pic, int x, int y, int half) {
   return best;
 }
 
-// Compares the hue at each visible balloon centre with its instance colour (both linear).
-// Returns the fraction that match within max_degrees. search: 0 takes the 3x3 mean at the
-// centre, n > 0 the most saturated pixel within n pixels.
-float balloon_hue_matches(const WorldSnapshot& s, const Camera& cam, const Picture& pic, float max_degrees,
-                          int* checked, int search = 0) {
-  int n = 0, ok = 0;
+struct HueCheck {
+  int checked = 0, matched = 0;
+  std::string misses;  // one line per balloon whose colour did not show
+  float fraction() const { return checked > 0 ? static_cast<float>(matched) / checked : 0.0f; }
+};
+
+// Compares the hue at each visible saturated balloon's centre with its instance colour (both
+// linear). search: 0 takes the 3x3 mean at the centre, n > 0 the most saturated pixel within n.
+HueCheck balloon_hues(const WorldSnapshot& s, const Camera& cam, const Picture& pic, float max_degrees, int search = 0) {
+  HueCheck r;
   for (size_t i = 0; i < s.balloons.size(); ++i) {
     const BalloonView& b = s.balloons[i];
     if (saturation(b.color) < 0.5f || !centre_visible(s, i, cam.eye)) continue;
@@ -91,14 +95,18 @@ float balloon_hue_matches(const WorldSnapshot& s, const Camera& cam, const Pictu
     if (!p || p->x < 2 || p->y < 2 || p->x > pic.width - 3 || p->y > pic.height - 3) continue;
     const int x = static_cast<int>(p->x), y = static_cast<int>(p->y);
     const glm::vec3 seen = search > 0 ? most_saturated(pic, x, y, search) : linear(pic.mean(x, y, 1));
-    ++n;
+    ++r.checked;
     const float dh = hue_distance(hue(seen), hue(b.color));
-    if (dh <= max_degrees && saturation(seen) > 0.3f) ++ok;
-    else ADD_FAILURE() << "balloon " << i << " at pixel (" << p->x << ", " << p->y << "): colour " << describe(b.color)
-                       << ", seen " << describe(seen) << ", hue off by " << dh << " degrees";
+    if (dh <= max_degrees && saturation(seen) > 0.3f) {
+      ++r.matched;
+    } else {
+      std::ostringstream o;
+      o << "balloon " << i << " at pixel (" << x << ", " << y << "): colour " << describe(b.color) << ", seen "
+        << describe(seen) << ", hue off by " << dh << " degrees\n";
+      r.misses += o.str();
+    }
   }
-  *checked = n;
-  return n > 0 ? static_cast<float>(ok) / n : 0.0f;
+  return r;
 }
 
 TEST_F(Pictures, BalloonColoursShowWhereTheirCentresProject) {
@@ -106,9 +114,9 @@ TEST_F(Pictures, BalloonColoursShowWhereTheirCentresProject) {
   const WorldSnapshot s = hand_made_snapshot(house, balloon_grid(house, 6, 3, 1.1f, 7.0f), test_palette(), 0.4f);
   const Camera cam = preset("default", s);
   const Picture pic = draw(renderer(), s, cam, kW, kH);
-  int checked = 0;
-  EXPECT_EQ(balloon_hue_matches(s, cam, pic, 20.0f, &checked), 1.0f);
-  EXPECT_GE(checked, 15);
+  const HueCheck h = balloon_hues(s, cam, pic, 20.0f);
+  EXPECT_EQ(h.matched, h.checked) << h.misses;
+  EXPECT_GE(h.checked, 15);
 }
 
 TEST_F(Pictures, BalloonColoursShowInTheUpSceneAfterTwoSeconds) {
@@ -121,11 +129,11 @@ TEST_F(Pictures, BalloonColoursShowInTheUpSceneAfterTwoSeconds) {
   renderer().set_stage(stage_from_spec(spec));
   const Camera cam = preset("default", s);
   const Picture pic = draw(renderer(), s, cam, kW, kH);
-  int checked = 0;
   // Strings cross some centres and the analytic visibility test is only approximate (knots,
   // egg shapes): most, not all.
-  EXPECT_GE(balloon_hue_matches(s, cam, pic, 30.0f, &checked, 2), 0.9f);
-  EXPECT_GE(checked, 20);  // the saturated ones whose centres nothing hides
+  const HueCheck h = balloon_hues(s, cam, pic, 30.0f, 2);
+  EXPECT_GE(h.fraction(), 0.9f) << h.misses;
+  EXPECT_GE(h.checked, 20) << "the saturated balloons whose centres nothing hides";
   renderer().set_stage({});
 }
 

@@ -94,16 +94,19 @@ class Mp4Pipe final : public FrameSink {
     check_file_writable(out_);
     char rate[32];
     std::snprintf(rate, sizeof rate, "%g", fps);
-    const std::string cmd = "ffmpeg -loglevel error -f rawvideo -pix_fmt rgb24 -s " + std::to_string(w) + "x" +
-                            std::to_string(h) + " -r " + rate + " -i - -pix_fmt yuv420p -y " + shell_quote(out_);
-    std::signal(SIGPIPE, SIG_IGN);  // a dying ffmpeg must give an error, not kill us
-    pipe_ = popen(cmd.c_str(), "w");
-    if (pipe_ == nullptr) throw RenderError("cannot start ffmpeg to write " + out_);
+    command_ = "ffmpeg -loglevel error -f rawvideo -pix_fmt rgb24 -s " + std::to_string(w) + "x" + std::to_string(h) +
+               " -r " + rate + " -i - -pix_fmt yuv420p -y " + shell_quote(out_);
   }
   ~Mp4Pipe() override {
     if (pipe_ != nullptr) pclose(pipe_);
   }
   void write(const std::vector<uint8_t>& rgb) override {
+    // ffmpeg starts with the first frame: a run that fails before it leaves no empty .mp4.
+    if (pipe_ == nullptr) {
+      std::signal(SIGPIPE, SIG_IGN);  // a dying ffmpeg must give an error, not kill us
+      pipe_ = popen(command_.c_str(), "w");
+      if (pipe_ == nullptr) throw RenderError("cannot start ffmpeg to write " + out_);
+    }
     if (!failed_ && std::fwrite(rgb.data(), 1, rgb.size(), pipe_) != rgb.size()) failed_ = true;
   }
   void close() override {
@@ -116,7 +119,7 @@ class Mp4Pipe final : public FrameSink {
   std::string path() const override { return out_; }
 
  private:
-  std::string out_;
+  std::string out_, command_;
   FILE* pipe_ = nullptr;
   bool failed_ = false;
 };

@@ -1,6 +1,8 @@
 // `lahaut render`: steps a scene for --seconds at its fixed dt and draws it offscreen (hidden
 // GLFW window, 4x MSAA FBO): the last frame to a .png, a frame sequence at --fps to DIR/ or an
 // .mp4 (ffmpeg). --frames N draws N more frames after the stepping; --json adds the timings.
+// The animation layer is drawn too (birds, pipes, smoke); --boost or --motor X,Y,Z holds the
+// motor's thrust for the whole run, so the pipes open and shoot flames (and the house moves).
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -41,6 +43,8 @@ struct RenderOptions {
   std::string house_mesh;
   std::string balloon_mesh;
   int samples = 4;
+  bool boost = false;
+  std::vector<double> motor;  // X,Y,Z thrust held the whole run
 };
 
 std::string join(const std::vector<std::string>& v) {
@@ -58,6 +62,10 @@ void validate(const RenderOptions& o) {
   if (!(o.fps > 0.0 && o.fps <= 1000.0)) throw RenderError("bad --fps (expected 0 < F <= 1000)");
   if (!(o.seconds >= 0.0 && o.seconds <= 1e6)) throw RenderError("bad --seconds (expected 0..1e6)");
   if (o.frames && (*o.frames < 1 || *o.frames > 1000000)) throw RenderError("bad --frames (expected 1..1000000)");
+  if (!o.motor.empty() && (o.motor.size() != 3 || !std::all_of(o.motor.begin(), o.motor.end(), [](double v) {
+                             return std::isfinite(v);
+                           })))
+    throw RenderError("bad --motor (expected X,Y,Z: three finite numbers)");
   const auto& names = render::camera_preset_names();
   if (std::find(names.begin(), names.end(), o.camera) == names.end())
     throw RenderError("unknown camera '" + o.camera + "' (expected " + join(names) + ")");
@@ -80,13 +88,13 @@ class Renderer {
   }
 
   // Draws the snapshot and reads it back; returns the pixels. Times draw + resolve + readback.
-  const std::vector<uint8_t>& frame(const WorldSnapshot& snapshot) {
+  const std::vector<uint8_t>& frame(const WorldSnapshot& snapshot, const AnimSnapshot& anim) {
     const auto t0 = std::chrono::steady_clock::now();
     const double cpu0 = process_cpu_ms();
     const float aspect = static_cast<float>(o_.width) / static_cast<float>(o_.height);
     const render::Camera camera = *render::camera_preset(o_.camera, snapshot, aspect);
     target_.bind();
-    scene_.draw(snapshot, camera, {0, 0, o_.width, o_.height});
+    scene_.draw(snapshot, camera, {0, 0, o_.width, o_.height}, &anim);
     target_.read_rgb(pixels_);
     ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     cpu_ms_.push_back(process_cpu_ms() - cpu0);
@@ -115,6 +123,9 @@ int run_render(const RenderOptions& o) {
   std::unique_ptr<FrameSink> sink = FrameSink::open(o.out, o.width, o.height, o.fps);
   Renderer renderer(o, spec);  // fails fast (no display, bad asset) before the stepping
   Simulation sim(spec, o.scene.backend);
+  // The motor, held: --boost pushes the house forward (+z: the flames leave the back pipes).
+  if (!o.motor.empty()) sim.set_thrust({o.motor[0], o.motor[1], o.motor[2]});
+  else if (o.boost) sim.set_thrust({0.0, 0.0, spec.thrust.max > 0.0 ? spec.thrust.max : 1.0});
   RunSummary summary;
   int exit_code = kOk;
 
@@ -128,7 +139,7 @@ int run_render(const RenderOptions& o) {
   const double frame_dt = 1.0 / o.fps;
   int frames = 0;
   const auto emit = [&] {
-    sink->write(renderer.frame(sim.snapshot()));
+    sink->write(renderer.frame(sim.snapshot(), sim.anim_snapshot()));
     ++frames;
   };
 
@@ -169,6 +180,8 @@ int run_render(const RenderOptions& o) {
     j["balloons_drawn"] = st.balloons_drawn;
     j["balloons_detailed"] = st.balloons_detailed;
     j["triangles"] = st.triangles;
+    j["birds_drawn"] = st.birds_drawn;
+    j["billboards_drawn"] = st.billboards_drawn;
     j["width"] = o.width;
     j["height"] = o.height;
     j["out"] = sink->path();
@@ -202,6 +215,10 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", opts->json, "print a JSON object: frames, ms_per_frame_median, draw_calls, ... + the step summary");
   cmd->add_option("--house-mesh", opts->house_mesh, "draw this mesh as the house (scaled to the house's size)");
   cmd->add_option("--balloon-mesh", opts->balloon_mesh, "draw this mesh as the balloon (big sphere of radius 1)");
+  cmd->add_flag("--boost", opts->boost, "fire the motor the whole run (thrust.max forward): the pipes open and shoot flames");
+  cmd->add_option("--motor", opts->motor, "hold this thrust X,Y,Z the whole run (capped by thrust.max)")
+      ->delimiter(',')
+      ->expected(3);
   cmd->add_option("--samples", opts->samples, "MSAA samples")->check(CLI::Range(0, 16))->capture_default_str();
   cmd->callback([opts, &exit_code] {
     try {
