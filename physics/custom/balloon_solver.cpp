@@ -52,22 +52,10 @@ double box_gap(const Vec3& c, double r, const Box& b, double ground, Vec3& n) {
   return -f[k] - r;
 }
 
-// Interleaves the low 21 bits of x with two zero bits between each.
-inline uint64_t spread3(uint64_t x) {
-  x &= 0x1FFFFF;
-  x = (x | x << 32) & 0x1F00000000FFFFull;
-  x = (x | x << 16) & 0x1F0000FF0000FFull;
-  x = (x | x << 8) & 0x100F00F00F00F00Full;
-  x = (x | x << 4) & 0x10C30C30C30C30C3ull;
-  x = (x | x << 2) & 0x1249249249249249ull;
-  return x;
-}
-
 template <class T>
-void permute(std::vector<T>& a, const std::vector<std::pair<uint64_t, int32_t>>& order,
-             std::vector<T>& tmp) {
+void permute(std::vector<T>& a, const std::vector<int32_t>& order, std::vector<T>& tmp) {
   tmp.resize(a.size());
-  for (size_t k = 0; k < order.size(); ++k) tmp[k] = a[order[k].second];
+  for (size_t k = 0; k < order.size(); ++k) tmp[k] = a[order[k]];
   a.swap(tmp);
 }
 
@@ -99,8 +87,10 @@ void BalloonSolver::gather_layout(const BalloonSet& b) {
 void BalloonSolver::begin_step(const BalloonSet& b) {
   if (!layout_valid_ || b.size() != n_) gather_layout(b);
   Vec3 sum{0.0}, vsum{0.0};
+  bool same = true;  // as the solver left them (else someone moved a balloon between steps)
   for (int s = 0; s < n_; ++s) {
     const int i = balloon_[s];
+    same = same && p_[s] == b.p[i] && u_[s] == b.u[i];
     p_[s] = b.p[i];
     v_[s] = b.v[i];
     u_[s] = b.u[i];
@@ -108,6 +98,7 @@ void BalloonSolver::begin_step(const BalloonSet& b) {
     sum += p_[s];
     vsum += v_[s];
   }
+  if (!same) contacts_.positions_changed();
   centroid_ = n_ > 0 ? sum / static_cast<double>(n_) : Vec3{0.0};
   mean_v_ = n_ > 0 ? vsum / static_cast<double>(n_) : Vec3{0.0};
 }
@@ -121,36 +112,41 @@ void BalloonSolver::end_step(BalloonSet& b) const {
   }
 }
 
-void BalloonSolver::reorder() {
-  // Morton order of the big spheres' cells: slots close in space end up close in memory.
-  const double cell = 2.0 * r_max_ > 0.0 ? 2.0 * r_max_ : 1.0;
-  Vec3 lo{1e300};
-  for (int s = 0; s < n_; ++s) lo = glm::min(lo, p_[s]);
-  keys_.resize(n_);
-  for (int s = 0; s < n_; ++s) {
-    auto c = [&](double x, double l) {
-      const double k = std::floor((x - l) / cell);
-      return static_cast<uint64_t>(k > 0.0 ? std::min(k, 2097151.0) : 0.0);  // NaN lands at 0
-    };
-    keys_[s] = {spread3(c(p_[s].x, lo.x)) | spread3(c(p_[s].y, lo.y)) << 1 | spread3(c(p_[s].z, lo.z)) << 2, s};
-  }
-  std::sort(keys_.begin(), keys_.end());
-  permute(p_, keys_, tmp3_), permute(v_, keys_, tmp3_), permute(u_, keys_, tmp3_);
-  permute(anchor_, keys_, tmp3_);
-  permute(reach_, keys_, tmp1_), permute(offset_, keys_, tmp1_), permute(length_, keys_, tmp1_);
-  permute(knot_, keys_, tmp1_), permute(big_, keys_, tmp1_), permute(small_, keys_, tmp1_);
-  permute(attached_, keys_, tmp8_), permute(balloon_, keys_, tmpi_);
-  for (int s = 0; s < n_; ++s) ls_[s] = -u_[s] * offset_[s];
-}
-
 void BalloonSolver::rebuild(double margin) {
-  reorder();
-  built_.resize(2 * static_cast<size_t>(n_));
+  // Pairs first, in the old slot order; then the slots are renumbered in the grid's cell order
+  // (neighbours in space become neighbours in memory) and the pairs with them.
+  const size_t ns = 2 * static_cast<size_t>(n_);
+  centres_.resize(ns);
+  radii_.resize(ns);
+  for (int s = 0; s < n_; ++s) {
+    centres_[2 * s] = p_[s];
+    centres_[2 * s + 1] = p_[s] + ls_[s];
+    radii_[2 * s] = big_[s];
+    radii_[2 * s + 1] = small_[s];
+  }
+  grid_.find_pairs(centres_, radii_, margin, found_);
+  order_.clear();
+  for (uint32_t k : grid_.cell_order())
+    if (!(k & 1)) order_.push_back(static_cast<int32_t>(k >> 1));
+  renumber_.resize(n_);
+  for (int k = 0; k < n_; ++k) renumber_[order_[k]] = k;
+  permute(p_, order_, tmp3_), permute(v_, order_, tmp3_), permute(u_, order_, tmp3_);
+  permute(ls_, order_, tmp3_), permute(anchor_, order_, tmp3_);
+  permute(reach_, order_, tmp1_), permute(offset_, order_, tmp1_), permute(length_, order_, tmp1_);
+  permute(knot_, order_, tmp1_), permute(big_, order_, tmp1_), permute(small_, order_, tmp1_);
+  permute(attached_, order_, tmp8_), permute(balloon_, order_, tmpi_);
+  for (SpherePair& q : found_) {
+    int32_t a = 2 * renumber_[q.a >> 1] + (q.a & 1), b = 2 * renumber_[q.b >> 1] + (q.b & 1);
+    if (a > b) std::swap(a, b);
+    q = {a, b};
+  }
+  contacts_.assign(n_, found_, big_.data(), small_.data());
+
+  built_.resize(ns);
   for (int s = 0; s < n_; ++s) {
     built_[2 * s] = p_[s] - centroid_;
     built_[2 * s + 1] = p_[s] + ls_[s] - centroid_;
   }
-  contacts_.build(n_, p_.data(), ls_.data(), big_.data(), small_.data(), margin);
   list_valid_ = true;
   ++rebuilds_;
 }
@@ -188,12 +184,13 @@ void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& ho
     }
   }
   if (!check || !(worst <= allowed_)) {
-    // Wide enough for the skin, and for the fastest balloon (relative to the others) to cover this
-    // substep twice over.
+    // The skin: wide enough for the fastest balloon (relative to the others) to go on as it goes
+    // for about kRebuildSubsteps substeps, so that a canopy on the move rebuilds every few
+    // substeps and one at rest almost never, with a short list; at least kSkin radii.
     const double tol = ContactList::kTouchTolerance * r_max_;
-    double margin = std::max(kSkin * r_max_, 2.4 * h * std::sqrt(v_max2) + tol);
+    double margin = std::max(kSkin * r_max_, 2.2 * kRebuildSubsteps * h * std::sqrt(v_max2)) + tol;
     margin = std::min(margin, 2.0 * r_max_);
-    if (!std::isfinite(margin)) margin = kSkin * r_max_;
+    if (!std::isfinite(margin)) margin = 2.0 * r_max_;
     rebuild(margin);
     // A pair left out was margin beyond touching: its two spheres together must not close that
     // gap, with room to spare for what projection moves them.

@@ -13,7 +13,6 @@
 #pragma once
 
 #include <cstdint>
-#include <cstdlib>
 #include <vector>
 
 #include "custom/balloon_set.hpp"
@@ -57,11 +56,13 @@ class BalloonSolver {
   int64_t rebuilds() const { return rebuilds_; }
 
   // Gauss-Seidel sweeps per substep: velocities (impulses) then positions (projection).
-  static inline int kVelocityIterations = getenv("VI") ? atoi(getenv("VI")) : 1;
-  static inline int kPositionIterations = getenv("PI") ? atoi(getenv("PI")) : 2;
-  // The Verlet skin, in radii of the largest balloon: wider keeps the list valid longer but
-  // makes it longer.
-  static inline double kSkin = getenv("SKIN") ? atof(getenv("SKIN")) : 0.3;
+  static constexpr int kVelocityIterations = 1;
+  static constexpr int kPositionIterations = 2;
+  // The Verlet skin: at least this many radii of the largest balloon, and enough for the
+  // fastest relative mover to keep going for about kRebuildSubsteps substeps. Wider keeps the
+  // list valid longer but makes it longer.
+  static constexpr double kSkin = 0.05;
+  static constexpr double kRebuildSubsteps = 8.0;
 
   // The slots, for tests and benchmarks.
   int slots() const { return n_; }
@@ -75,7 +76,6 @@ class BalloonSolver {
  private:
   void gather_layout(const BalloonSet& b);
   void rebuild(double margin);
-  void reorder();
   void world_velocities(const HouseFrame& house);
   void move(double h);
   void world_positions(const HouseFrame& house, double h, bool axes);
@@ -100,9 +100,12 @@ class BalloonSolver {
   double allowed_ = 0.0;     // how far a sphere may move from built_ before the list is stale
   double r_max_ = 0.0;
   int64_t rebuilds_ = 0;
+  SpatialHash grid_;
   // Scratch.
   std::vector<Vec3> centres_;
-  std::vector<std::pair<uint64_t, int32_t>> keys_;
+  std::vector<double> radii_;
+  std::vector<SpherePair> found_;
+  std::vector<int32_t> order_, renumber_;
   std::vector<Vec3> tmp3_;
   std::vector<double> tmp1_;
   std::vector<uint8_t> tmp8_;

@@ -53,10 +53,10 @@ class CustomBackend : public Backend {
   int64_t steps() const { return steps_; }
 
   const custom::BalloonSolver& solver() const { return solver_; }
-  // The house and balloons substep at most this long (the scene's substeps may ask for more):
-  // a buoyant pile's overlaps shrink as the square of the substep, so small substeps with few
-  // sweeps each keep a film-sized canopy within 5% of a radius where more sweeps would not.
-  static inline double kMaxSubstep = getenv("SUB") ? 1.0 / atof(getenv("SUB")) : 1.0 / 240.0;
+  // The house and balloons substep at most this long (the scene's substeps may ask for more).
+  // A buoyant pile's overlaps shrink as the square of the substep; at 1/60 s two over-relaxed
+  // sweeps keep the film's canopy within 5% of a radius (docs/performance.md).
+  static constexpr double kMaxSubstep = 1.0 / 60.0;
   // Substeps per step of dt for this scene.
   int substeps(double dt) const;
   // A speed beyond this (scene units per second) or a position beyond kMaxDistance is divergence.

@@ -31,6 +31,9 @@ class SpatialHash {
 
   // Cells along each axis of the last call's grid (for tests and benchmarks).
   const int* dims() const { return dim_; }
+  // The last call's spheres in cell order (cells numbered z fastest, then y, then x): a
+  // spatially coherent order.
+  const std::vector<uint32_t>& cell_order() const { return sorted_; }
 
  private:
   int dim_[3] = {0, 0, 0};

@@ -11,6 +11,7 @@ SceneSpec balloon_scene() {
   s.balloons.count = 1;
   s.strings.length_jitter = 0.0;
   s.curtains.count = 0;
+  s.birds.count = 0;
   return s;
 }
 

@@ -1,5 +1,5 @@
 // `up`: the default scene. The house on its lawn under a canopy of a few hundred balloons in
-// the film's colours, strings gathered at the chimney, ready to lift off. The lift per balloon
+// the film's colours (saturated, one light tint), strings gathered at the chimney, ready to lift off. The lift per balloon
 // is set so that the 400 balloons settle the house near 10 ln(2.5) = 9.2 units up.
 #include "scenes.hpp"
 
@@ -16,7 +16,7 @@ SceneSpec up_scene() {
   s.balloons.palette = {
       {0.86, 0.08, 0.10}, {0.97, 0.42, 0.05}, {0.99, 0.80, 0.06}, {0.55, 0.80, 0.10},
       {0.05, 0.50, 0.20}, {0.25, 0.62, 0.95}, {0.08, 0.25, 0.80}, {0.45, 0.15, 0.70},
-      {0.95, 0.35, 0.65}, {0.99, 0.70, 0.75}, {0.70, 0.90, 0.99}, {0.99, 0.95, 0.60},
+      {0.95, 0.35, 0.65}, {0.99, 0.70, 0.75}, {0.00, 0.62, 0.58}, {0.99, 0.60, 0.02},
   };
   s.strings.length = 5.0;
   s.strings.length_jitter = 2.0;

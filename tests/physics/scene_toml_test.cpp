@@ -80,12 +80,13 @@ TEST(SceneRoundTrip, WriterGivesEveryKey) {
     EXPECT_NE(text.find("\n[" + std::string(t) + "]\n"), std::string::npos) << t;
 }
 
-TEST(SceneAssets, EachShippedFileIsItsRegisteredScene) {
-  for (const char* name : {"seed", "balloon", "curtain", "flock"}) {
-    SCOPED_TRACE(name);
-    const SceneEntry* e = find_scene(name);
-    ASSERT_NE(e, nullptr);
-    const auto file = scene_asset(std::string(name) + ".toml");
+// Every registered scene ships as assets/scenes/NAME.toml, and the file is exactly the builder.
+TEST(SceneAssets, EachRegisteredSceneShipsAsItsFile) {
+  for (const SceneEntry& entry : scene_registry()) {
+    SCOPED_TRACE(entry.name);
+    const SceneEntry* e = &entry;
+    const auto file = scene_asset(entry.name + ".toml");
+    ASSERT_TRUE(std::filesystem::exists(file));
     EXPECT_TRUE(same_scene(load_scene_file(file), e->build()));
     EXPECT_TRUE(same_scene(resolve_scene(file.string()), e->build()));
   }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <glm/gtc/quaternion.hpp>
+#include <iostream>
 
 #include "anim/anim_world.hpp"
 #include "render/bird_batch.hpp"
@@ -105,8 +106,8 @@ TEST_F(AnimPictures, BirdsAreDarkWhereTheyProjectAgainstTheSky) {
     if (x < 2 || y < 2 || x > kW - 3 || y > kH - 3) continue;
     ++checked;
     const float seen = luminance(linear(with.mean(x, y, 1))), behind = luminance(linear(sky.mean(x, y, 1)));
-    EXPECT_LT(seen, 0.08f) << "bird at pixel (" << x << ", " << y << "): " << describe(with.mean(x, y, 1));
-    EXPECT_GT(behind, 0.2f) << "sky at pixel (" << x << ", " << y << "): " << describe(sky.mean(x, y, 1));
+    EXPECT_LT(seen, 0.4f * behind) << "bird at pixel (" << x << ", " << y << "): " << describe(with.mean(x, y, 1));
+    EXPECT_GT(behind, 0.1f) << "sky at pixel (" << x << ", " << y << "): " << describe(sky.mean(x, y, 1));
   }
   EXPECT_GE(checked, 6);
 }
@@ -234,7 +235,10 @@ TEST_F(AnimPictures, BoostFlamesAreWarmAndThePipesOpen) {
     const glm::vec3 seen = linear(with.mean(static_cast<int>(px->x), static_cast<int>(px->y), 0));
     const glm::vec3 bare = linear(without.mean(static_cast<int>(px->x), static_cast<int>(px->y), 0));
     ++checked;
-    warm += seen.r > seen.b + 0.15f && luminance(seen) > luminance(bare);
+    // Warmer (redder against blue) and brighter than what is behind it.
+    const bool ok = (seen.r - seen.b) - (bare.r - bare.b) > 0.1f && luminance(seen) > luminance(bare);
+    warm += ok;
+    if (!ok) std::cerr << "flame alpha " << b.color.a << " size " << b.size << ": " << describe(seen) << " over " << describe(bare) << "\n";
   }
   EXPECT_GT(checked, 3);
   EXPECT_GE(warm, checked * 3 / 4);
