@@ -39,10 +39,12 @@ void counts(benchmark::internal::Benchmark* b) {
 struct Slots {
   explicit Slots(const CustomBackend& b)
       : solver(b.solver()),
+        tethered(solver.slots(), 1),
         p(solver.slot_positions()),
         v(solver.slot_velocities()),
         ls(solver.slot_small_offsets()) {}
   const custom::BalloonSolver& solver;
+  std::vector<uint8_t> tethered;  // the film's balloons are all attached
   std::vector<Vec3> p, v, ls;
 };
 
@@ -90,7 +92,8 @@ BENCHMARK(BM_ContactsVelocitySweep)->Apply(counts)->Unit(benchmark::kMicrosecond
 void BM_ContactsPositionSweep(benchmark::State& state) {
   Slots s(film(static_cast<int>(state.range(0))));
   for (auto _ : state)
-    s.solver.contacts().project_positions(s.p.data(), s.v.data(), s.ls.data(), 1.0 / 60.0);
+    s.solver.contacts().project_positions(s.p.data(), s.v.data(), s.ls.data(), s.tethered.data(),
+                                          1.0 / 60.0);
   state.counters["candidates"] = s.solver.contacts().size();
 }
 BENCHMARK(BM_ContactsPositionSweep)->Apply(counts)->Unit(benchmark::kMicrosecond);

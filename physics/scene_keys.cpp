@@ -88,6 +88,11 @@ const std::vector<Key> kTable = {
     LAHAUT_KEY("ground", "size", ground.size, "L", kPositive),
 
     LAHAUT_KEY("birds", "count", birds.count, "-", closed(0, 100000)),
+
+    LAHAUT_KEY("meshes", "house", meshes.house, "-"),
+    LAHAUT_KEY("meshes", "balloon", meshes.balloon, "-"),
+    LAHAUT_KEY("meshes", "bird_up", meshes.bird_up, "-"),
+    LAHAUT_KEY("meshes", "bird_down", meshes.bird_down, "-"),
 };
 
 #undef LAHAUT_KEY

@@ -96,6 +96,16 @@ struct BirdsSpec {
   int count = 20;  // the original's 20 birds; 0: none
 };
 
+// The renderer's meshes (any file assimp reads; see docs/assets.md). Empty: the generated asset.
+// A relative path in a scene file is resolved against that file's directory when it loads. The
+// physics never reads these; `--house-mesh`, `--balloon-mesh` and `--bird-meshes` override them.
+struct MeshSpec {
+  std::string house;
+  std::string balloon;
+  std::string bird_up;    // the wings-up and wings-down morph targets: same vertex count and order
+  std::string bird_down;
+};
+
 struct SceneSpec {
   std::string name = "custom";
   std::string description;
@@ -112,6 +122,7 @@ struct SceneSpec {
   CurtainSpec curtains;
   ThrustSpec thrust;
   BirdsSpec birds;
+  MeshSpec meshes;
 
   int balloon_capacity() const { return balloons.capacity > 0 ? balloons.capacity : balloons.count + 64; }
 };

@@ -295,6 +295,16 @@ class Assigner {
 SceneSpec load_text(std::string_view text, const std::string& source, const fs::path& base_dir,
                     const std::string& id, LoadContext& ctx);
 
+// A [meshes] path, relative to the directory of the file that names it.
+void resolve_mesh_path(const Key& key, SceneSpec& spec, const fs::path& base_dir) {
+  key.visit(spec, [&](auto& member) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(member)>, std::string>) {
+      const fs::path p{member};
+      if (!member.empty() && p.is_relative() && !base_dir.empty()) member = (base_dir / p).lexically_normal().string();
+    }
+  });
+}
+
 SceneSpec load_base(const std::string& target, const std::string& where, const fs::path& base_dir,
                     LoadContext& ctx) {
   const SceneEntry* entry = find_scene(target);
@@ -369,6 +379,7 @@ SceneSpec load_text(std::string_view text, const std::string& source, const fs::
                                             did_you_mean(suggest_key(name, sub->str())));
       assigner.assign(*key, *value, spec);
       ctx.origin[key->full_name()] = at(source, value->source());
+      if (name == "meshes") resolve_mesh_path(*key, spec, base_dir);
     }
   }
   ctx.ids.pop_back();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "render/assets.hpp"
@@ -76,22 +77,54 @@ BirdMesh make_procedural_bird() {
   return m;
 }
 
-BirdMesh load_bird_meshes() {
+namespace {
+
+// The generated bird's wingspan (assets/meshes/bird_down.obj, wings down): a user's pair is
+// scaled so that its widest pose spans this much, its bounds centred on the origin.
+constexpr float kBirdSpan = 0.86f;
+
+void check_pair(const BirdMesh& m) {
+  if (m.up.vertices.size() != m.down.vertices.size() || m.up.vertices.empty())
+    throw RenderError("bird meshes " + m.up.source + " and " + m.down.source + " differ: " +
+                      std::to_string(m.up.vertices.size()) + " vs " + std::to_string(m.down.vertices.size()) +
+                      " vertices (morph targets need the same vertex order)");
+}
+
+void fit_bird(BirdMesh& m) {
+  const glm::vec3 lo = glm::min(m.up.bounds_min, m.down.bounds_min);
+  const glm::vec3 hi = glm::max(m.up.bounds_max, m.down.bounds_max);
+  const float span = std::max(hi.x - lo.x, hi.z - lo.z);
+  const float s = span > 0.0f && std::isfinite(span) ? kBirdSpan / span : 1.0f;
+  const glm::vec3 centre = 0.5f * (lo + hi);
+  for (MeshData* d : {&m.up, &m.down}) {
+    for (Vertex& v : d->vertices) v.position = (v.position - centre) * s;
+    d->compute_bounds();
+  }
+}
+
+}  // namespace
+
+BirdMesh load_bird_meshes(const std::filesystem::path& up_mesh, const std::filesystem::path& down_mesh) {
+  MeshLoadOptions keep;
+  keep.join_vertices = false;  // morph targets: the vertex order must stay as written
+  if (!up_mesh.empty() || !down_mesh.empty()) {
+    // A user's pair (an empty side is the generated mesh): both must load and match.
+    BirdMesh m{load_mesh(up_mesh.empty() ? asset_path("meshes/bird_up.obj") : up_mesh, keep),
+               load_mesh(down_mesh.empty() ? asset_path("meshes/bird_down.obj") : down_mesh, keep)};
+    check_pair(m);
+    fit_bird(m);
+    return m;
+  }
   const auto up = asset_path("meshes/bird_up.obj"), down = asset_path("meshes/bird_down.obj");
   if (!std::filesystem::exists(up) || !std::filesystem::exists(down)) {
     warn("bird mesh " + up.string() + " or " + down.string() + " not found: drawing a procedural bird");
     return make_procedural_bird();
   }
-  MeshLoadOptions keep;
-  keep.join_vertices = false;  // morph targets: the vertex order must stay as written
   return {load_mesh(up, keep), load_mesh(down, keep)};
 }
 
 BirdBatch::BirdBatch(const BirdMesh& mesh) {
-  if (mesh.up.vertices.size() != mesh.down.vertices.size() || mesh.up.vertices.empty())
-    throw RenderError("bird morph targets differ: " + mesh.up.source + " has " +
-                      std::to_string(mesh.up.vertices.size()) + " vertices, " + mesh.down.source + " " +
-                      std::to_string(mesh.down.vertices.size()));
+  check_pair(mesh);
   std::vector<BirdVertex> verts(mesh.up.vertices.size());
   for (size_t i = 0; i < verts.size(); ++i)
     verts[i] = {mesh.up.vertices[i].position, mesh.up.vertices[i].normal, mesh.down.vertices[i].position,

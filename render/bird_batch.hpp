@@ -30,9 +30,11 @@ struct BirdMesh {
   MeshData up, down;
 };
 BirdMesh make_procedural_bird();  // a stand-in when the generated meshes are missing
-// assets/meshes/bird_up.obj and bird_down.obj, vertex order kept; the procedural bird (and a
-// warning) when either file is missing.
-BirdMesh load_bird_meshes();
+// Both paths empty: assets/meshes/bird_up.obj and bird_down.obj, vertex order kept; the
+// procedural bird (and a warning) when either file is missing. A user's pair (an empty side is
+// the generated mesh) must load and have the same vertex count (RenderError "bird meshes UP and
+// DOWN differ: ..."), and is scaled uniformly to the generated bird's wingspan, centred.
+BirdMesh load_bird_meshes(const std::filesystem::path& up = {}, const std::filesystem::path& down = {});
 
 class BirdBatch {
  public:

@@ -313,7 +313,7 @@ SceneRenderer::SceneRenderer(const RendererOptions& options) : impl_(std::make_u
   r.bird = ShaderProgram::from_assets("bird", "bird");
   r.bird_shadow = ShaderProgram::from_assets("bird_shadow", "shadow");
   r.billboard = ShaderProgram::from_assets("billboard", "billboard");
-  r.birds.emplace(load_bird_meshes());
+  r.birds.emplace(load_bird_meshes(options.bird_up_mesh, options.bird_down_mesh));
   r.billboards.emplace();
 
   MeshData house = options.house_mesh.empty() ? generated_mesh("meshes/house.obj", "house", default_house)

@@ -39,6 +39,9 @@ struct RendererOptions {
   // missing). Set: a user mesh, which must load, scaled to the snapshot's house_size footprint.
   std::filesystem::path house_mesh;
   std::filesystem::path balloon_mesh;  // empty: assets/meshes/balloon.obj (user meshes scaled to radius 1)
+  // Empty: assets/meshes/bird_up.obj and bird_down.obj. Set: the wings-up and wings-down morph
+  // targets of a user's bird (same vertex count and order), scaled to the generated bird's span.
+  std::filesystem::path bird_up_mesh, bird_down_mesh;
   int shadow_map_size = 2048;
   // Balloons whose radius covers more pixels than this get the detailed mesh, the others the
   // low one (llvmpipe: 0.9 s -> 0.4 s a frame for `up` at 1280x720; no visible difference).

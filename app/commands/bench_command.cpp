@@ -1,5 +1,6 @@
 // `lahaut bench`: headless timing of one scene on one or both backends: median and p95 ms per
 // step after a warm-up, steps per second, resident memory, accuracy and the state hash.
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -21,6 +22,7 @@ struct BenchOptions {
   int warmup = 60;
   bool json = false;
   std::string csv;
+  bool with_plain = false;  // also run bullet-plain, the untuned Bullet reference
 };
 
 nlohmann::json bench_one(const SceneSpec& spec, const std::string& backend, const BenchOptions& o,
@@ -69,13 +71,15 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("bench", "time a scene headless on one or both backends");
   add_scene_options(*cmd, o->scene, "seed");
   cmd->remove_option(cmd->get_option("--backend"));
-  cmd->add_option("--backend", o->which, "custom, bullet or both")
-      ->check(CLI::IsMember({"custom", "bullet", "both"}))
+  cmd->add_option("--backend", o->which, "custom, bullet or both (or bullet-plain: Bullet untuned)")
+      ->check(CLI::IsMember({"custom", "bullet", "both", "bullet-plain"}))
       ->capture_default_str();
   cmd->add_option("--steps", o->steps, "measured steps")->check(CLI::Range(1, 10000000))->capture_default_str();
   cmd->add_option("--warmup", o->warmup, "steps run before measuring")->check(CLI::Range(0, 10000000))->capture_default_str();
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_option("--csv", o->csv, "write backend, step, ms, stretch, penetration per measured step");
+  cmd->add_flag("--with-plain", o->with_plain,
+                "also run bullet-plain (Bullet with its defaults) and print the bullet-plain/bullet ratio");
   cmd->callback([o, &exit_code] {
     const SceneSpec spec = load_scene(o->scene);
     std::ofstream csv;
@@ -87,6 +91,11 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     std::vector<std::string> backends;
     if (o->which == "both") backends = {"custom", "bullet"};
     else backends = {o->which};
+    if (o->with_plain) {  // bullet-plain next to bullet: both are needed for the ratio
+      if (std::find(backends.begin(), backends.end(), "bullet") == backends.end()) backends.push_back("bullet");
+      if (std::find(backends.begin(), backends.end(), "bullet-plain") == backends.end())
+        backends.push_back("bullet-plain");
+    }
     nlohmann::json out;
     out["scene"] = spec.name;
     out["steps"] = o->steps;
@@ -98,10 +107,17 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       if (r["diverged"].get<bool>()) exit_code = kDiverged;
       out["backends"][b] = std::move(r);
     }
-    if (backends.size() == 2) {
+    if (out["backends"].contains("custom") && out["backends"].contains("bullet")) {
       const double c = out["backends"]["custom"]["median_ms"], b = out["backends"]["bullet"]["median_ms"];
       out["bullet_over_custom"] = c > 0.0 ? b / c : 0.0;
       if (!o->json) std::cout << "bullet/custom time ratio " << std::setprecision(2) << out["bullet_over_custom"].get<double>() << "\n";
+    }
+    if (out["backends"].contains("bullet") && out["backends"].contains("bullet-plain")) {
+      const double b = out["backends"]["bullet"]["median_ms"], p = out["backends"]["bullet-plain"]["median_ms"];
+      out["plain_over_bullet"] = b > 0.0 ? p / b : 0.0;
+      if (!o->json)
+        std::cout << "bullet-plain/bullet time ratio " << std::setprecision(2) << out["plain_over_bullet"].get<double>()
+                  << "\n";
     }
     if (o->json) std::cout << out.dump(2) << "\n";
   });

@@ -101,6 +101,8 @@ class SandboxApp {
     render::RendererOptions r;
     r.house_mesh = options_.house_mesh;
     r.balloon_mesh = options_.balloon_mesh;
+    r.bird_up_mesh = options_.bird_up_mesh;
+    r.bird_down_mesh = options_.bird_down_mesh;
     r.shadows = state_.view.shadows;
     return std::make_unique<render::SceneRenderer>(r);
   }

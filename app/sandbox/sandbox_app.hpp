@@ -22,6 +22,7 @@ struct SandboxOptions {
   int fps_cap = 120;               // 0: none (vsync still applies)
   bool vsync = true;
   std::string house_mesh, balloon_mesh;  // user meshes for the renderer (empty: the generated ones)
+  std::string bird_up_mesh, bird_down_mesh;
 };
 
 // Runs until the window closes or quit_after is reached. Returns 0, or 3 (kDiverged) when the

@@ -187,15 +187,16 @@ void hold_centre(const SceneSpec& spec, Balloon& b, const Vec3& anchor, const Ve
   b.body->applyTorqueImpulse(arm.cross(impulse));
 }
 
-// The knot is within string length of the anchor: where a tilted balloon would carry it beyond,
+// The knot is within string length (times 1 + tolerance) of the anchor: where a tilted balloon would
+// carry it beyond,
 // turn the balloon about its centre (toward the string, the least turn that does it) and remove
 // the spin that tilts it further. Always possible once the centre is within reach.
-void hold_knot(Balloon& b, const Vec3& anchor) {
+void hold_knot(Balloon& b, const Vec3& anchor, double tolerance) {
   btTransform& t = b.body->getWorldTransform();
   const Vec3 cd = to_vec(t.getOrigin()) - anchor;
   const double dist = norm(cd);
   const double down = b.init.offset + b.init.small_radius;
-  const double length = b.init.string_length;
+  const double length = b.init.string_length * (1.0 + tolerance);
   if (dist <= 1e-9 || down <= 0.0) return;
   const Vec3 u = cd / dist;
   const Vec3 axis = to_vec(balloon_axis(b));
@@ -227,7 +228,9 @@ void enforce_tethers(Scene& s) {
     if (!bp->attached) continue;
     const Vec3 anchor = house + bp->init.anchor;
     hold_centre(s.spec, *bp, anchor, house_v);
-    hold_knot(*bp, anchor);
+    // With the string in the solver, turning the balloon after it would swing its small sphere
+    // into the neighbours the solver had kept it from: only a gross miss is corrected.
+    hold_knot(*bp, anchor, bp->tether ? kKnotTolerance : 0.0);
   }
 }
 

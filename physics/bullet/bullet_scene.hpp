@@ -27,6 +27,9 @@ inline constexpr double kGroundThickness = 1.0;
 inline constexpr double kBalloonFriction = 0.3;
 // Per second, Bullet's (1 - d)^dt: 0.95 removes about 95% of a spin each second.
 inline constexpr double kBalloonAngularDamping = 0.95;
+// With the strings in the solver, the knot is put back within the string's length by turning
+// the balloon only when the solver missed by more than this fraction of the length.
+inline constexpr double kKnotTolerance = 0.01;
 inline constexpr double kMaxSpeed = 1e3;     // beyond this a body or node has diverged
 inline constexpr double kMaxDistance = 1e6;  // ... and beyond this distance from the origin
 

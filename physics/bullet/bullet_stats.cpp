@@ -2,8 +2,6 @@
 // check that stops the simulation with a message naming the part that blew up.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <utility>
 
@@ -142,21 +140,6 @@ void compute_stats(Scene& s) {
         const double depth = ra[i] + rb[j] - (ca[i] - cb[j]).length();
         if (depth <= 0.0) continue;
         ++st.contacts;
-        if (std::getenv("LAHAUT_DEBUG_PEN") && depth > st.max_penetration) {  // DEBUG
-          const Vec3 h = house_base(s);
-          auto info = [&](const Balloon* x) {
-            const double d = (to_vec(x->body->getWorldTransform().getOrigin()) - (h + x->init.anchor)).x;
-            (void)d;
-            const Vec3 c = to_vec(x->body->getWorldTransform().getOrigin()) - (h + x->init.anchor);
-            const double len = std::sqrt(c.x * c.x + c.y * c.y + c.z * c.z);
-            std::fprintf(stderr, " [len/reach %.4f, h %.2f, attached %d, v %.3f]", len / x->init.reach(), c.y,
-                         int(x->attached), x->body->getLinearVelocity().length());
-          };
-          std::fprintf(stderr, "t=%.3f depth %.4f spheres %d%d", s.time, depth, i, j);
-          info(a);
-          info(b);
-          std::fprintf(stderr, "\n");
-        }
         st.max_penetration = std::max(st.max_penetration, depth);
         st.max_penetration_ratio =
             std::max(st.max_penetration_ratio, depth / std::min(ra[i], rb[j]));

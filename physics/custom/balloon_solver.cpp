@@ -213,7 +213,7 @@ void BalloonSolver::move(double h) {
 
 void BalloonSolver::project_positions(const HouseFrame& house, double h) {
   for (int it = 0; it < kPositionIterations; ++it) {
-    contacts_.project_positions(p_.data(), v_.data(), ls_.data(), h);
+    contacts_.project_positions(p_.data(), v_.data(), ls_.data(), attached_.data(), h);
     world_positions(house, h, it + 1 == kPositionIterations);
   }
 }

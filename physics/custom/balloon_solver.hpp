@@ -57,7 +57,7 @@ class BalloonSolver {
 
   // Gauss-Seidel sweeps per substep: velocities (impulses) then positions (projection).
   static constexpr int kVelocityIterations = 1;
-  static constexpr int kPositionIterations = 2;
+  static constexpr int kPositionIterations = 3;
   // The Verlet skin: at least this many radii of the largest balloon, and enough for the
   // fastest relative mover to keep going for about kRebuildSubsteps substeps. Wider keeps the
   // list valid longer but makes it longer.

@@ -50,7 +50,7 @@ void velocities(const std::vector<ContactList::Pair>& pairs, const std::vector<u
 
 template <int KA, int KB>
 void positions(const std::vector<ContactList::Pair>& pairs, Vec3* p, Vec3* v, const Vec3* ls,
-               double inv_h) {
+               const uint8_t* tethered, double inv_h) {
   for (const ContactList::Pair& q : pairs) {
     Vec3 d = centre<KB>(p, ls, q.b) - centre<KA>(p, ls, q.a);
     const double rr = q.rr;
@@ -60,12 +60,16 @@ void positions(const std::vector<ContactList::Pair>& pairs, Vec3* p, Vec3* v, co
     const double dist = std::sqrt(d2);
     const Vec3 nrm = d * (1.0 / dist);
     const double depth = rr - dist;
-    const Vec3 half = (0.5 * ContactList::kOverRelaxation * depth) * nrm;
+    const Vec3 half = (0.5 * depth) * nrm;
     p[q.a] -= half;
     p[q.b] += half;
-    // Inelastic at most: the normal relative speed goes from -|vn| toward 0, never past it.
+    // Where one of the two is tethered, the approach that made the overlap goes too, inelastic at
+    // most (the normal relative speed goes from -|vn| toward 0, never past it). Between two free
+    // balloons the velocity sweep alone answers: pushed apart to touching exactly, the next
+    // sweep sees them touch, and their collision keeps its restitution.
     const double vn = dot(v[q.b] - v[q.a], nrm);
-    const Vec3 j = (0.5 * std::min(depth * inv_h, std::max(-vn, 0.0))) * nrm;
+    const double tied = (tethered[q.a] | tethered[q.b]) ? 0.5 : 0.0;
+    const Vec3 j = (tied * std::min(depth * inv_h, std::max(-vn, 0.0))) * nrm;
     v[q.a] -= j;
     v[q.b] += j;
   }
@@ -157,13 +161,14 @@ void ContactList::solve_velocities(Vec3* p, Vec3* v, const Vec3* ls, double rest
   velocities<1, 1>(parts_[3], t(3), p, v, ls, restitution);
 }
 
-void ContactList::project_positions(Vec3* p, Vec3* v, const Vec3* ls, double h) const {
+void ContactList::project_positions(Vec3* p, Vec3* v, const Vec3* ls, const uint8_t* tethered,
+                                    double h) const {
   touching_valid_ = false;
   const double inv_h = h > 0.0 ? 1.0 / h : 0.0;
-  positions<0, 0>(parts_[0], p, v, ls, inv_h);
-  positions<0, 1>(parts_[1], p, v, ls, inv_h);
-  positions<1, 0>(parts_[2], p, v, ls, inv_h);
-  positions<1, 1>(parts_[3], p, v, ls, inv_h);
+  positions<0, 0>(parts_[0], p, v, ls, tethered, inv_h);
+  positions<0, 1>(parts_[1], p, v, ls, tethered, inv_h);
+  positions<1, 0>(parts_[2], p, v, ls, tethered, inv_h);
+  positions<1, 1>(parts_[3], p, v, ls, tethered, inv_h);
 }
 
 ContactMeasure ContactList::measure(const Vec3* p, const Vec3* ls, const double* big,

@@ -12,10 +12,11 @@
 // Narrow phase:
 //  - velocities: an equal and opposite impulse per touching pair removes the approaching normal
 //    velocity, with restitution (momentum kept, kinetic energy never increased);
-//  - positions: each overlap split half and half (over-relaxed). The projection also takes away the approach
+//  - positions: each overlap split half and half. The projection also takes away the approach
 //    that made the overlap, up to the pair's own approaching speed (an inelastic impulse, never
 //    more): pairs that were not approaching get no velocity, so initial overlaps never become
-//    energy.
+//    energy. Two free balloons are left to the velocity sweep, so that their collisions keep
+//    their restitution and their momentum exactly.
 #pragma once
 
 #include <array>
@@ -54,8 +55,8 @@ class ContactList {
   // changed since (it is called right before, in a step of one substep): the same pairs.
   void solve_velocities(Vec3* p, Vec3* v, const Vec3* ls, double restitution) const;
   // One Gauss-Seidel sweep of position projection (overlap split half and half), removing the
-  // approach up to depth / h (see the header comment).
-  void project_positions(Vec3* p, Vec3* v, const Vec3* ls, double h) const;
+  // approach up to depth / h where one of the two is tethered (see the header comment).
+  void project_positions(Vec3* p, Vec3* v, const Vec3* ls, const uint8_t* tethered, double h) const;
   // Overlaps at the current positions; remembers which pairs touch.
   ContactMeasure measure(const Vec3* p, const Vec3* ls, const double* big, const double* small) const;
   // The positions moved since measure(): forget which pairs touch.
@@ -67,10 +68,6 @@ class ContactList {
 
   // Pairs closer than this fraction of the smaller radius count as touching.
   static constexpr double kTouchTolerance = 0.01;
-  // Each overlap is pushed apart by this many times its depth (successive over-relaxation): a
-  // packed canopy converges in fewer sweeps. Positions only: the velocity change stays capped
-  // by the depth and the approach, so it adds no energy.
-  static constexpr double kOverRelaxation = 1.5;
 
  private:
   SpatialHash grid_;

@@ -1,6 +1,7 @@
 // `film`: the flying shots of Pixar's "Up": 10,297 balloons (the count of the film's flying
 // shots) on strings gathered at the chimney, the house flying at a stable height, curtains in
-// the windows. The numbers and how they were chosen are stated in assets/scenes/film.toml.
+// the windows, 200 birds. assets/scenes/film.toml states the same numbers and how they were
+// chosen; a test checks that the two agree.
 #include "scenes.hpp"
 
 namespace lahaut {
@@ -10,25 +11,25 @@ SceneSpec film_scene() {
   s.name = "film";
   s.description = "The film's flying house: 10,297 balloons at the chimney, flying at a stable height";
   s.house.chimney = {-0.4, 3.35, 0.8};  // top of the brick chimney of the generated house mesh
-  s.house.position = {0.0, 10.0, 0.0};  // starts at its equilibrium altitude y* = 10, at rest
-  s.house.drag = 3.0;                   // about critical (2 sqrt(m W / H) = 2.8): no bobbing
-  s.air.scale_height = 20.0;            // a 20-unit canopy would span two of the seed's H = 10
+  s.house.position = {0.0, 10.0, 0.0};  // at its equilibrium altitude y* = 10, at rest
+  s.house.drag = 3.0;                   // about critical: 2 sqrt(m W / H) = 2.8
+  s.air.scale_height = 20.0;            // the canopy is 15 units tall: H = 10 would thin by e^1.5 across it
   s.balloons.count = 10297;
-  // 10,297 balloons hold the weight 4 at y* = 10: n lift e^(-y*/H) = 4.
-  s.balloons.lift = 0.0006404666488103829;  // 4 e^0.5 / 10297
+  s.balloons.lift = 0.0006404666488103829;  // 4 e^(10/20) / 10297: n lift e^(-y*/H) = weight 4
   s.balloons.palette = {
       {0.86, 0.08, 0.10}, {0.97, 0.42, 0.05}, {0.99, 0.80, 0.06}, {0.55, 0.80, 0.10},
       {0.05, 0.50, 0.20}, {0.25, 0.62, 0.95}, {0.08, 0.25, 0.80}, {0.45, 0.15, 0.70},
-      {0.95, 0.35, 0.65}, {0.99, 0.70, 0.75}, {0.70, 0.90, 0.99}, {0.99, 0.95, 0.60},
+      {0.95, 0.35, 0.65}, {0.99, 0.70, 0.75}, {0.00, 0.62, 0.58}, {0.99, 0.60, 0.02},
   };
-  s.strings.length = 8.0;
+  s.strings.length = 8.0;        // 8 + U(0, 12): the canopy's shape comes from the spread
   s.strings.length_jitter = 12.0;
-  s.strings.anchor_spread = 0.25;
+  s.strings.anchor_spread = 0.25;  // a bundle tied around the chimney's top
   s.curtains.count = 2;
   s.curtains.rows = s.curtains.cols = 10;
   s.curtains.width = 0.8;
   s.curtains.height = 1.0;
   s.curtains.rods = {{-1.1, 1.95, 1.42}, {1.1, 1.95, 1.42}};  // inside the two front windows
+  s.birds.count = 200;
   return s;
 }
 

@@ -1,6 +1,6 @@
 // `liftoff`: the film's lift-off: 20,622 balloons (its count at lift-off) burst out above the
-// house standing on its lawn; with twice the flying shots' lift it rises to about
-// y* + H ln 2 (see assets/scenes/liftoff.toml).
+// house standing on its lawn; with twice the flying shots' lift it climbs toward
+// y* + H ln(20622 / 10297) = 23.9 (see assets/scenes/liftoff.toml).
 #include "scenes.hpp"
 
 namespace lahaut {

@@ -170,9 +170,10 @@ TEST(BulletBalloon, ReleasedBalloonFliesAwayAndStopsLifting) {
   const glm::vec3 chimney = snap.house_position + glm::vec3(spec.house.chimney);
   // Thinner air higher up: it floats up toward where buoyancy = weight, 10 ln(5 / 0.4) = 25 up.
   EXPECT_GT(glm::length(snap.balloons[4].position - chimney), 12.0);  // far beyond its old reach
-  // The freed string hangs from the balloon: its far end is no longer at the chimney.
+  // The freed string hangs from the balloon: its far end is no longer at the chimney (the balloon
+  // is some 13 up by now and the string, about 4 long, hangs below it).
   const glm::vec3 first = snap.string_points[snap.string_offsets[4]];
-  EXPECT_GT(glm::length(first - chimney), 10.0);
+  EXPECT_GT(glm::length(first - chimney), 6.0);
   EXPECT_NEAR(snap.house_position.y, 0.0, 0.02);  // four balloons do not lift the house
 }
 

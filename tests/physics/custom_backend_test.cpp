@@ -94,6 +94,10 @@ TEST(CustomBackend, QuaternionOfAFallenBalloonStillMapsUpOntoItsAxis) {
   s.balloons.buoyancy = 0.0;  // heavy: it hangs below its anchor, axis pointing down
   CustomBackend b;
   b.build(s);
+  // The layout puts it straight above its anchor, where it would fall onto the roof: tip it
+  // out over the side first.
+  const Vec3 anchor = b.balloons().anchor_world(0, b.house().p);
+  b.balloons().p[0] = anchor + b.balloons().reach[0] * Vec3{-std::sin(1.0), std::cos(1.0), 0.0};
   test::run_for(b, 20.0, s.dt);
   WorldSnapshot snap;
   b.snapshot(snap);

@@ -62,7 +62,7 @@ TEST(SceneKeys, AsManyKeysAsSceneSpecHasFields) {
   EXPECT_EQ(count[""], 7);  // name description units gravity dt substeps seed
   EXPECT_EQ(sizeof(SceneSpec) - sizeof(GroundSpec) - sizeof(HouseSpec) - sizeof(BalloonSpec) -
                 sizeof(StringSpec) - sizeof(AirSpec) - sizeof(CurtainSpec) - sizeof(ThrustSpec) -
-                sizeof(BirdsSpec),
+                sizeof(BirdsSpec) - sizeof(MeshSpec),
             3 * str + v + d + 8 /* int substeps, padded */ + sizeof(uint64_t) +
                 4 /* BirdsSpec's padding at the end */);
   EXPECT_EQ(count["house"], 6);
@@ -81,7 +81,9 @@ TEST(SceneKeys, AsManyKeysAsSceneSpecHasFields) {
   EXPECT_EQ(sizeof(GroundSpec), 3 * d);
   EXPECT_EQ(count["birds"], 1);
   EXPECT_EQ(sizeof(BirdsSpec), sizeof(int));
-  EXPECT_EQ(count.size(), 9u);
+  EXPECT_EQ(count["meshes"], 4);
+  EXPECT_EQ(sizeof(MeshSpec), 4 * str);
+  EXPECT_EQ(count.size(), 10u);
 }
 
 TEST(SceneKeys, RangesDescribeThemselves) {

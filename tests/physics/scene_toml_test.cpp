@@ -72,6 +72,26 @@ TEST(SceneRoundTrip, AwkwardValuesSurviveExactly) {
   EXPECT_TRUE(same_scene(back, s)) << text;
 }
 
+TEST(SceneMeshes, KeysRoundTripAndRelativePathsResolveFromTheFilesDirectory) {
+  SceneSpec s;
+  s.meshes.house = "/abs/my house.glb";
+  s.meshes.bird_up = "/abs/up.obj";
+  s.meshes.bird_down = "/abs/down.obj";
+  const std::string text = scene_to_toml(s);
+  EXPECT_NE(text.find("[meshes]"), std::string::npos) << text;
+  SceneSpec back;
+  ASSERT_NO_THROW(back = load_scene_string(text, "meshes.toml", "/elsewhere")) << text;
+  EXPECT_TRUE(same_scene(back, s)) << text;
+  EXPECT_EQ(back.meshes.balloon, "");  // empty: the generated mesh
+
+  const SceneSpec rel = load_scene_string("[meshes]\nhouse = \"../m/house.obj\"\nballoon = \"b.gltf\"\n",
+                                          "rel.toml", "/scenes/sub");
+  EXPECT_EQ(rel.meshes.house, "/scenes/m/house.obj");
+  EXPECT_EQ(rel.meshes.balloon, "/scenes/sub/b.gltf");
+  EXPECT_NE(test::scene_error_of([] { load_text("[meshes]\nhouse = 3\n"); }).find("'meshes.house' must be a string"),
+            std::string::npos);
+}
+
 TEST(SceneRoundTrip, WriterGivesEveryKey) {
   const std::string text = scene_to_toml(SceneSpec{});
   for (const auto& k : scene_keys::table())

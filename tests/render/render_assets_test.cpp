@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "render/assets.hpp"
+#include "render/bird_batch.hpp"
 #include "render/render_error.hpp"
 #include "render_test_support.hpp"
 
@@ -57,6 +60,33 @@ TEST_F(Assets, AnUnreadableMeshIsAClearError) {
   const std::string e = error_of(o);
   EXPECT_NE(e.find(bad.string()), std::string::npos) << e;
   EXPECT_EQ(e.find('\n'), std::string::npos);
+}
+
+TEST_F(Assets, AUserBirdPairIsScaledToTheGeneratedBirdsSpan) {
+  // The generated pair, ten times bigger and off to the side: drawn the generated bird's size.
+  const auto grow = [&](const char* name) {
+    std::ifstream in(asset_path(std::string("meshes/") + name));
+    const fs::path out = dir_ / name;
+    std::ofstream o(out);
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("v ", 0) == 0) {
+        float x, y, z;
+        std::sscanf(line.c_str(), "v %f %f %f", &x, &y, &z);
+        o << "v " << 10 * x + 5 << " " << 10 * y << " " << 10 * z << "\n";
+      } else {
+        o << line << "\n";
+      }
+    }
+    return out;
+  };
+  const fs::path up = grow("bird_up.obj"), down = grow("bird_down.obj");
+  const BirdMesh generated = load_bird_meshes();
+  const BirdMesh user = load_bird_meshes(up, down);
+  ASSERT_EQ(user.up.vertices.size(), generated.up.vertices.size());
+  EXPECT_NEAR(user.down.bounds_max.x - user.down.bounds_min.x,
+              generated.down.bounds_max.x - generated.down.bounds_min.x, 0.01);
+  EXPECT_NEAR(user.down.bounds_max.x + user.down.bounds_min.x, 0.0, 1e-3);  // centred
+  EXPECT_EQ(user.up.source, up.string());
 }
 
 TEST_F(Assets, AUserMeshIsScaledToTheHouseSize) {

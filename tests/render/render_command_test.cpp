@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "render/assets.hpp"
 #include "render/texture.hpp"
 #include "render_test_support.hpp"
 
@@ -119,6 +120,55 @@ TEST_F(RenderCommand, BadInputIsOneLineAndExitCode2) {
   EXPECT_NE(r.err.find("lahaut render: cannot load mesh /nonexistent/house.obj"), std::string::npos) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "x.png"));
+}
+
+TEST_F(RenderCommand, UserBirdMeshesDrawOrMismatchedOnesAreOneLineExit2) {
+  // A user's pair that loads: copies of the generated bird, elsewhere.
+  const fs::path up = dir_ / "my_up.obj", down = dir_ / "my_down.obj", tri = dir_ / "tri.obj";
+  fs::copy_file(lahaut::render::asset_path("meshes/bird_up.obj"), up);
+  fs::copy_file(lahaut::render::asset_path("meshes/bird_down.obj"), down);
+  const fs::path png = dir_ / "birds.png";
+  CommandRun r = run("--seconds 0.5 --json --width 320 --height 180 --bird-meshes " + up.string() + "," +
+                     down.string() + " --out " + png.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GT(nlohmann::json::parse(r.out)["birds_drawn"].get<int>(), 0) << r.out;
+  EXPECT_TRUE(fs::exists(png));
+
+  // A pair whose vertex counts differ cannot morph.
+  std::ofstream(tri) << "v 0 0 0\nv 1 0 0\nv 0 0 1\nf 1 2 3\n";
+  r = run("--seconds 0.1 --bird-meshes " + up.string() + "," + tri.string() + " --out " + (dir_ / "x.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("lahaut render: bird meshes " + up.string() + " and " + tri.string() + " differ: "),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(" vs 3 vertices (morph targets need the same vertex order)"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "x.png"));
+
+  // Exactly two paths.
+  r = run("--seconds 0.1 --bird-meshes " + up.string() + " --out " + (dir_ / "x.png").string());
+  EXPECT_NE(r.exit_code, 0);
+}
+
+TEST_F(RenderCommand, AScenesMeshesResolveFromItsDirectoryAndTheOptionsOverrideThem) {
+  fs::create_directories(dir_ / "scenes");
+  const fs::path scene = dir_ / "scenes" / "mine.toml";
+  std::ofstream(scene) << "extends = \"up\"\n[meshes]\nhouse = \"missing.obj\"\n";
+  CommandRun r = run("--scene " + scene.string() + " --seconds 0.1 --out " + (dir_ / "x.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("lahaut render: cannot load mesh " + (dir_ / "scenes" / "missing.obj").string()),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "x.png"));
+
+  // --house-mesh overrides the scene's key.
+  const fs::path house = dir_ / "house.obj";
+  fs::copy_file(lahaut::render::asset_path("meshes/house.obj"), house);
+  r = run("--scene " + scene.string() + " --seconds 0.1 --width 320 --height 180 --house-mesh " + house.string() +
+          " --out " + (dir_ / "x.png").string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "x.png"));
 }
 
 TEST_F(RenderCommand, NoDisplayOrNoFfmpegSaySoAndExit2) {

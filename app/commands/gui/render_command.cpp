@@ -42,6 +42,7 @@ struct RenderOptions {
   bool json = false;
   std::string house_mesh;
   std::string balloon_mesh;
+  std::vector<std::string> bird_meshes;  // UP,DOWN
   int samples = 4;
   bool boost = false;
   std::vector<double> motor;  // X,Y,Z thrust held the whole run
@@ -77,13 +78,25 @@ double process_cpu_ms() {
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
+// The command line's meshes, else the scene's [meshes] keys (empty: the generated ones).
+render::RendererOptions renderer_options(const RenderOptions& o, const SceneSpec& spec) {
+  const auto pick = [](const std::string& cli, const std::string& scene) { return cli.empty() ? scene : cli; };
+  render::RendererOptions r;
+  r.house_mesh = pick(o.house_mesh, spec.meshes.house);
+  r.balloon_mesh = pick(o.balloon_mesh, spec.meshes.balloon);
+  const bool birds = o.bird_meshes.size() == 2;
+  r.bird_up_mesh = birds ? o.bird_meshes[0] : spec.meshes.bird_up;
+  r.bird_down_mesh = birds ? o.bird_meshes[1] : spec.meshes.bird_down;
+  return r;
+}
+
 class Renderer {
  public:
   Renderer(const RenderOptions& o, const SceneSpec& spec)
       : o_(o),
         context_(render::ContextOptions{}),
         target_(o.width, o.height, o.samples),
-        scene_(render::RendererOptions{o.house_mesh, o.balloon_mesh}) {
+        scene_(renderer_options(o, spec)) {
     scene_.set_stage(render::stage_from_spec(spec));
   }
 
@@ -215,6 +228,10 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", opts->json, "print a JSON object: frames, ms_per_frame_median, draw_calls, ... + the step summary");
   cmd->add_option("--house-mesh", opts->house_mesh, "draw this mesh as the house (scaled to the house's size)");
   cmd->add_option("--balloon-mesh", opts->balloon_mesh, "draw this mesh as the balloon (big sphere of radius 1)");
+  cmd->add_option("--bird-meshes", opts->bird_meshes,
+                  "draw this pair as the bird: UP,DOWN wing poses, same vertex order (scaled to the bird's span)")
+      ->delimiter(',')
+      ->expected(2);
   cmd->add_flag("--boost", opts->boost, "fire the motor the whole run (thrust.max forward): the pipes open and shoot flames");
   cmd->add_option("--motor", opts->motor, "hold this thrust X,Y,Z the whole run (capped by thrust.max)")
       ->delimiter(',')

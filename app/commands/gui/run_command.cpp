@@ -2,6 +2,8 @@
 // --quit-after, --screenshot-on-exit and --stats-on-exit make it scriptable (tests, CI).
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "commands/commands.hpp"
 #include "commands/gui/gui_commands.hpp"
@@ -24,6 +26,7 @@ struct RunOptions {
   int samples = 4;
   bool no_vsync = false;
   std::string house_mesh, balloon_mesh;
+  std::vector<std::string> bird_meshes;  // UP,DOWN
 };
 
 }  // namespace
@@ -57,6 +60,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   "draw this mesh as the house (scaled to the house's size)");
   cmd->add_option("--balloon-mesh", opts->balloon_mesh,
                   "draw this mesh as the balloon (big sphere of radius 1)");
+  cmd->add_option("--bird-meshes", opts->bird_meshes,
+                  "draw this pair as the bird: UP,DOWN wing poses, same vertex order (scaled to the bird's span)")
+      ->delimiter(',')
+      ->expected(2);
   cmd->callback([opts, &exit_code] {
     sandbox::SandboxOptions o;
     o.spec = load_scene(opts->scene);  // a bad scene throws SceneError: main prints it, exit 2
@@ -70,8 +77,13 @@ void add_run_command(CLI::App& app, int& exit_code) {
     o.fps_cap = opts->fps_cap;
     o.samples = opts->samples;
     o.vsync = !opts->no_vsync;
-    o.house_mesh = opts->house_mesh;
-    o.balloon_mesh = opts->balloon_mesh;
+    // The command line's meshes override the scene's [meshes] keys.
+    const auto pick = [](const std::string& cli, const std::string& scene) { return cli.empty() ? scene : cli; };
+    o.house_mesh = pick(opts->house_mesh, o.spec.meshes.house);
+    o.balloon_mesh = pick(opts->balloon_mesh, o.spec.meshes.balloon);
+    const bool birds = opts->bird_meshes.size() == 2;
+    o.bird_up_mesh = birds ? opts->bird_meshes[0] : o.spec.meshes.bird_up;
+    o.bird_down_mesh = birds ? opts->bird_meshes[1] : o.spec.meshes.bird_down;
     try {
       exit_code = sandbox::run_sandbox(o);
     } catch (const render::RenderError& e) {

@@ -1,0 +1,146 @@
+// The film-scale scenes: film.toml and liftoff.toml are exactly their registered builders, their
+// numbers fly the house as the files say, and the shared layout (BalloonFactory) starts a
+// film-sized canopy overlap-free, within every string's reach, the same on every run.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <glm/geometric.hpp>
+
+#include "balloon_factory.hpp"
+#include "custom/spatial_hash.hpp"
+#include "forces.hpp"
+#include "scene_keys.hpp"
+#include "scene_test_support.hpp"
+#include "scenes/scene_registry.hpp"
+#include "scenes/scenes.hpp"
+
+namespace lahaut {
+namespace {
+
+using test::scene_asset;
+
+::testing::AssertionResult same_scene(const SceneSpec& a, const SceneSpec& b) {
+  std::string diff;
+  if (scene_equal(a, b, &diff)) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "scenes differ at '" << diff << "'";
+}
+
+TEST(FilmScenes, EachShippedFileIsItsRegisteredScene) {
+  for (const char* name : {"film", "liftoff"}) {
+    SCOPED_TRACE(name);
+    const SceneEntry* e = find_scene(name);
+    ASSERT_NE(e, nullptr);
+    const auto file = scene_asset(std::string(name) + ".toml");
+    EXPECT_TRUE(same_scene(load_scene_file(file), e->build()));
+    EXPECT_NO_THROW(validate_scene(e->build(), name));
+  }
+}
+
+TEST(FilmScenes, TheFilmsCountsAndTheirLift) {
+  const SceneSpec film = film_scene(), liftoff = liftoff_scene();
+  EXPECT_EQ(film.balloons.count, 10297);
+  EXPECT_EQ(liftoff.balloons.count, 20622);
+  EXPECT_EQ(film.birds.count, 200);
+  EXPECT_EQ(film.curtains.count, 2);
+  // 10,297 balloons hold the house where it starts: a stable height.
+  EXPECT_NEAR(forces::equilibrium_altitude(film, film.balloons.count), film.house.position.y, 1e-9);
+  EXPECT_GT(film.house.position.y, film.ground.height);
+  // The lift-off's 20,622 lift it off the ground, toward y* + H ln(20622 / 10297).
+  EXPECT_DOUBLE_EQ(liftoff.house.position.y, liftoff.ground.height);
+  EXPECT_GT(liftoff.balloons.count * liftoff.balloons.lift, liftoff.house.mass * 0.4 * 3.0);
+  EXPECT_NEAR(forces::equilibrium_altitude(liftoff, liftoff.balloons.count),
+              10.0 + 20.0 * std::log(20622.0 / 10297.0), 1e-9);
+  // Every balloon stays buoyant up to well above the lift-off's canopy (house 24 + 24).
+  EXPECT_GT(forces::balloon_buoyancy(film, 48.0).y, film.balloons.mass * 0.4);
+}
+
+struct LayoutFigures {
+  double worst_overlap = 0.0;  // of the smaller radius
+  double worst_excess = 0.0;   // |centre - anchor| - reach, > 0: beyond the string
+  double lowest_above_house = 1e9;
+  double min_y = 1e9, max_y = -1e9, width = 0.0;
+};
+
+LayoutFigures figures(const SceneSpec& s, const std::vector<BalloonInit>& b) {
+  LayoutFigures f;
+  std::vector<Vec3> c;
+  std::vector<double> r;
+  double xmin = 1e9, xmax = -1e9;
+  for (const BalloonInit& x : b) {
+    const Vec3 anchor = s.house.position + x.anchor;
+    const Vec3 d = x.position - anchor;
+    const Vec3 u = d / glm::length(d);
+    c.push_back(x.position);
+    c.push_back(x.position - u * x.offset);
+    r.push_back(x.radius);
+    r.push_back(x.small_radius);
+    f.worst_excess = std::max(f.worst_excess, glm::length(d) - x.reach());
+    f.min_y = std::min(f.min_y, x.position.y - s.house.position.y);
+    f.max_y = std::max(f.max_y, x.position.y - s.house.position.y);
+    xmin = std::min(xmin, x.position.x), xmax = std::max(xmax, x.position.x);
+    f.lowest_above_house = std::min(f.lowest_above_house, c.back().y - x.small_radius -
+                                                              (s.house.position.y + s.house.size.y));
+  }
+  f.width = xmax - xmin;
+  custom::SpatialHash grid;
+  std::vector<custom::SpherePair> pairs;
+  grid.find_pairs(c, r, 0.0, pairs);
+  for (const auto& q : pairs) {
+    if ((q.a >> 1) == (q.b >> 1)) continue;
+    const double overlap = r[q.a] + r[q.b] - glm::length(c[q.a] - c[q.b]);
+    f.worst_overlap = std::max(f.worst_overlap, overlap / std::min(r[q.a], r[q.b]));
+  }
+  return f;
+}
+
+TEST(FilmLayout, TheCanopyStartsOverlapFreeWithinReachAboveTheHouse) {
+  for (const SceneSpec& s : {film_scene(), liftoff_scene()}) {
+    SCOPED_TRACE(s.name);
+    BalloonFactory factory(s);
+    const std::vector<BalloonInit> b = factory.initial();
+    ASSERT_EQ(static_cast<int>(b.size()), s.balloons.count);
+    const LayoutFigures f = figures(s, b);
+    EXPECT_LE(f.worst_overlap, 0.0) << "no two balloons overlap";
+    EXPECT_LE(f.worst_excess, 1e-9) << "every string reaches its balloon";
+    EXPECT_GT(f.lowest_above_house, 0.0) << "the canopy clears the house";
+    // The film's canopy: a rounded mass well above the roof, a few house widths across.
+    EXPECT_GT(f.min_y, 6.0);
+    EXPECT_LT(f.max_y, 8.0 + 12.0 + 3.35 + 1.0);
+    EXPECT_GT(f.width, 3.0 * s.house.size.x);
+    EXPECT_LT(f.width, 8.0 * s.house.size.x);
+    std::printf("%s layout: %.1f units wide, %.1f to %.1f above the house\n", s.name.c_str(),
+                f.width, f.min_y, f.max_y);
+  }
+}
+
+TEST(FilmLayout, SmallCountsStartOverlapFreeToo) {
+  for (int n : {1, 5, 50, 400}) {
+    SCOPED_TRACE(n);
+    SceneSpec s = seed_scene();
+    s.balloons.count = n;
+    const LayoutFigures f = figures(s, BalloonFactory(s).initial());
+    EXPECT_LE(f.worst_overlap, 0.0);
+    EXPECT_LE(f.worst_excess, 1e-9);
+    EXPECT_GT(f.lowest_above_house, 0.0);
+  }
+}
+
+TEST(FilmLayout, IsDeterministicAndSpawnsAfterItTheSameBalloons) {
+  SceneSpec s = film_scene();
+  s.balloons.count = 2000;
+  BalloonFactory a(s), b(s);
+  const auto la = a.initial(), lb = b.initial();
+  ASSERT_EQ(la.size(), lb.size());
+  for (size_t i = 0; i < la.size(); ++i) {
+    EXPECT_EQ(la[i].position, lb[i].position) << i;
+    EXPECT_EQ(la[i].string_length, lb[i].string_length) << i;
+  }
+  const BalloonInit sa = a.spawn(s.house.position), sb = b.spawn(s.house.position);
+  EXPECT_EQ(sa.position, sb.position);
+  EXPECT_EQ(sa.velocity, sb.velocity);
+}
+
+}  // namespace
+}  // namespace lahaut
