@@ -84,7 +84,9 @@ BENCHMARK(BM_ContactListBuild)->Apply(counts)->Unit(benchmark::kMicrosecond);
 
 void BM_ContactsVelocitySweep(benchmark::State& state) {
   Slots s(film(static_cast<int>(state.range(0))));
-  for (auto _ : state) s.solver.contacts().solve_velocities(s.p.data(), s.v.data(), s.ls.data(), 0.0);
+  for (auto _ : state)
+    for (int g = 0; g < custom::ContactList::kGroups; ++g)
+      s.solver.contacts().solve_velocities(g, s.p.data(), s.v.data(), s.ls.data(), 0.0);
   state.counters["candidates"] = s.solver.contacts().size();
 }
 BENCHMARK(BM_ContactsVelocitySweep)->Apply(counts)->Unit(benchmark::kMicrosecond);
@@ -92,19 +94,22 @@ BENCHMARK(BM_ContactsVelocitySweep)->Apply(counts)->Unit(benchmark::kMicrosecond
 void BM_ContactsPositionSweep(benchmark::State& state) {
   Slots s(film(static_cast<int>(state.range(0))));
   for (auto _ : state)
-    s.solver.contacts().project_positions(s.p.data(), s.v.data(), s.ls.data(), s.tethered.data(),
-                                          1.0 / 60.0);
+    for (int g = 0; g < custom::ContactList::kGroups; ++g)
+      s.solver.contacts().project_positions(g, s.p.data(), s.v.data(), s.ls.data(),
+                                            s.tethered.data(), 1.0 / 60.0);
   state.counters["candidates"] = s.solver.contacts().size();
 }
 BENCHMARK(BM_ContactsPositionSweep)->Apply(counts)->Unit(benchmark::kMicrosecond);
 
 void BM_ContactsMeasure(benchmark::State& state) {
   Slots s(film(static_cast<int>(state.range(0))));
-  for (auto _ : state) {
-    const custom::ContactMeasure m = s.solver.contacts().measure(
-        s.p.data(), s.ls.data(), s.solver.slot_big_radii().data(), s.solver.slot_small_radii().data());
-    benchmark::DoNotOptimize(m);
-  }
+  for (auto _ : state)
+    for (int g = 0; g < custom::ContactList::kGroups; ++g) {
+      const custom::ContactMeasure m =
+          s.solver.contacts().measure(g, s.p.data(), s.ls.data(), s.solver.slot_big_radii().data(),
+                                      s.solver.slot_small_radii().data());
+      benchmark::DoNotOptimize(m);
+    }
 }
 BENCHMARK(BM_ContactsMeasure)->Apply(counts)->Unit(benchmark::kMicrosecond);
 
@@ -178,7 +183,7 @@ void BM_Flock(benchmark::State& state) {
   for (auto _ : state) flock.step(1.0f / 60.0f, in);
   state.counters["birds"] = flock.size();
 }
-BENCHMARK(BM_Flock)->Arg(20)->Arg(200)->Arg(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Flock)->Arg(20)->Arg(200)->Arg(2000)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace lahaut

@@ -50,6 +50,9 @@ class Backend {
   virtual StepStats stats() const = 0;
   virtual uint64_t state_hash() const = 0;
   virtual double time() const = 0;
+  // Threads a step may use (`lahaut bench --threads`); a backend that cannot use more ignores
+  // it. The custom backend's results do not depend on it.
+  virtual void set_threads(int /*threads*/) {}
 };
 
 // "custom" or "bullet"; throws std::invalid_argument for any other name.

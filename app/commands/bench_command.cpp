@@ -23,12 +23,16 @@ struct BenchOptions {
   bool json = false;
   std::string csv;
   bool with_plain = false;  // also run bullet-plain, the untuned Bullet reference
+  int threads = 1;          // threads a backend step may use (the custom backend: 1 or 2)
 };
 
 nlohmann::json bench_one(const SceneSpec& spec, const std::string& backend, const BenchOptions& o,
                          std::ofstream* csv) {
   const uint64_t rss_before = resident_bytes();
   Simulation sim(spec, backend);
+  // Simulation hands out its backend read-only; the thread count is no state of the world (the
+  // custom backend's results do not depend on it), so it is set here, once, before any step.
+  const_cast<Backend&>(sim.backend()).set_threads(o.threads);
   for (int i = 0; i < o.warmup && !sim.diverged(); ++i) sim.step();
   RunSummary summary;
   std::vector<double> ms;
@@ -51,6 +55,7 @@ nlohmann::json bench_one(const SceneSpec& spec, const std::string& backend, cons
   j["world_mb"] = (resident_bytes() > rss_before ? resident_bytes() - rss_before : 0) / 1048576.0;
   j["peak_resident_mb"] = peak_resident_bytes() / 1048576.0;
   j["balloons"] = spec.balloons.count;
+  j["threads"] = o.threads;
   return j;
 }
 
@@ -76,6 +81,9 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--steps", o->steps, "measured steps")->check(CLI::Range(1, 10000000))->capture_default_str();
   cmd->add_option("--warmup", o->warmup, "steps run before measuring")->check(CLI::Range(0, 10000000))->capture_default_str();
+  cmd->add_option("--threads", o->threads, "threads a step may use (custom: 1 or 2; the 8 ms goal is for 1)")
+      ->check(CLI::Range(1, 2))
+      ->capture_default_str();
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_option("--csv", o->csv, "write backend, step, ms, stretch, penetration per measured step");
   cmd->add_flag("--with-plain", o->with_plain,

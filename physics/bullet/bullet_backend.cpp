@@ -46,7 +46,7 @@ void BulletBackend::build(const SceneSpec& spec) {
       else if (k == "sleep") t.sleeping = v != 0;
       else if (k == "batch") t.batch_removal = v != 0;
       else if (k == "rope") t.rope_iterations = static_cast<int>(v);
-      else if (k == "collide") t.ropes_collide = v != 0;
+      else if (k == "collide") t.default_filter = v != 0;
       else if (k == "group") t.one_group_while_awake = v != 0;
       else if (k == "lean") t.lean_soft_solver = v != 0;
       else if (k == "tether") t.tether_constraints = v != 0;

@@ -72,7 +72,7 @@ void add_balloon(Scene& s, const BalloonInit& init) {
   b->body->setUserIndex(kBalloonKind);
   b->body->setUserPointer(b.get());
   b->rope = make_rope(s, *b);
-  if (s.tuning.ropes_collide) {
+  if (s.tuning.default_filter) {
     // Bullet's default filter: everything collides with everything.
     s.world->addRigidBody(b->body.get());
     s.world->addSoftBody(b->rope.get());

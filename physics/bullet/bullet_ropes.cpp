@@ -81,9 +81,12 @@ std::unique_ptr<btSoftBody> make_rope(Scene& s, const Balloon& b) {
   rope->m_cfg.piterations = rope_iterations(s);
   rope->m_cfg.viterations = 0;
   rope->m_cfg.diterations = 0;
-  // No contacts, no self collision (and an empty filter mask). The plain reference keeps
-  // Bullet's default: nodes against rigid bodies.
-  if (!s.tuning.ropes_collide) rope->m_cfg.collisions = 0;
+  // No contacts, no self collision (and, tuned, an empty filter mask). Bullet's default, nodes
+  // against rigid bodies (SDF_RS), is not usable here even for the plain reference: a sparse SDF
+  // has no distance for the compound balloons, and the strings kicked their own and their
+  // neighbours' balloons into overlaps of more than a radius (up to 176% at 300 balloons) until,
+  // at 2,000, the world diverged.
+  rope->m_cfg.collisions = 0;
   rope->m_materials[0]->m_kLST = 1;
   rope->updateConstants();
   rope->m_bUpdateRtCst = false;

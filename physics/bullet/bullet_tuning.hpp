@@ -30,7 +30,11 @@ struct Tuning {
   double erp = 0.2;               // Baumgarte factor of shallow contacts (Bullet's default)
   double erp2 = 0.2;              // split-impulse factor of deep contacts (Bullet's default)
   double split_threshold = -0.04; // contacts deeper than this use the split impulse (default)
-  BroadphaseKind broadphase = BroadphaseKind::kDbvt;
+  // Sweep and prune (btAxisSweep3, 32-bit) rather than the dbvt: the canopy moves coherently, so
+  // its sorted axes change little from tick to tick, and with the strings parked every object
+  // in it is a balloon-sized box (10% fewer instructions per step than the dbvt at 2,000
+  // balloons, 7% at 10,297).
+  BroadphaseKind broadphase = BroadphaseKind::kAxisSweep;
   // Bullet sorts every tick's manifolds by island so as to solve islands apart and skip sleeping
   // ones; a canopy in contact is one island, so while nothing sleeps the sort (a tenth of the
   // step at 2,000 balloons) buys nothing and everything goes to the solver as one group.
@@ -54,9 +58,11 @@ struct Tuning {
   // strings (bullet_rope_test: lengths within 0.01% from 1 to 8 iterations); 2 instead of the
   // previous 4 halves the link solver's work.
   int rope_iterations = 2;
-  // The plain reference also lets strings collide with everything (Bullet's default filter and
-  // soft-body collision flags).
-  bool ropes_collide = false;
+  // The plain reference adds every object with Bullet's default filter (everything collides
+  // with everything): the strings are paired with every balloon their boxes overlap, and Bullet
+  // runs a soft-rigid algorithm per pair that finds nothing (the strings' own contacts are off in
+  // both: see make_rope).
+  bool default_filter = false;
 
   static Tuning plain() {
     Tuning t;
@@ -70,7 +76,7 @@ struct Tuning {
     t.sleeping = false;
     t.batch_removal = false;
     t.lean_soft_solver = false;
-    t.ropes_collide = true;
+    t.default_filter = true;
     t.rope_iterations = 4;  // what the backend used before it was tuned
     return t;
   }

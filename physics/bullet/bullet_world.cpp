@@ -81,8 +81,9 @@ std::unique_ptr<btBroadphaseInterface> make_broadphase(Scene& s) {
   btOverlappingPairCache* cache = s.pair_cache.get();
   std::unique_ptr<btBroadphaseInterface> inner;
   if (t.broadphase == BroadphaseKind::kAxisSweep) {
-    // The house flies and released balloons rise for a few seconds: a generous box, 32-bit axes.
-    const btScalar r = 2000;
+    // The house flies, released balloons rise for a few seconds: a generous box on 32-bit axes
+    // (a resolution of 5e-6; objects beyond it still collide, only less efficiently).
+    const btScalar r = 1e4;
     const unsigned handles = static_cast<unsigned>(s.spec.balloon_capacity()) * 2u + 64u;
     inner = std::make_unique<bt32BitAxisSweep3>(btVector3(-r, -r, -r), btVector3(r, r, r), handles,
                                                 cache);
@@ -142,7 +143,7 @@ void create_world(Scene& s) {
       btVector3(0, static_cast<btScalar>(spec.ground.height - kGroundThickness * 0.5), 0),
       spec.ground.friction);
   s.ground->setUserIndex(kGroundKind);
-  if (s.tuning.ropes_collide)
+  if (s.tuning.default_filter)
     s.world->addRigidBody(s.ground.get());  // Bullet's default filter: static against all
   else
     s.world->addRigidBody(s.ground.get(), kGroundGroup, kHouseGroup | kBalloonGroup);
@@ -166,7 +167,7 @@ void create_world(Scene& s) {
     s.house->setActivationState(DISABLE_DEACTIVATION);
   }
   s.house->setUserIndex(kHouseKind);
-  if (s.tuning.ropes_collide)
+  if (s.tuning.default_filter)
     s.world->addRigidBody(s.house.get());
   else
     s.world->addRigidBody(s.house.get(), kHouseGroup, kGroundGroup | kBalloonGroup);

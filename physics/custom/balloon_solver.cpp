@@ -2,6 +2,7 @@
 #include "custom/balloon_solver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <glm/common.hpp>
 
@@ -101,6 +102,8 @@ void BalloonSolver::begin_step(const BalloonSet& b) {
   if (!same) contacts_.positions_changed();
   centroid_ = n_ > 0 ? sum / static_cast<double>(n_) : Vec3{0.0};
   mean_v_ = n_ > 0 ? vsum / static_cast<double>(n_) : Vec3{0.0};
+  // (Sums in one pass here, by halves in the substeps: either way the same with one thread or
+  // two.)
 }
 
 void BalloonSolver::end_step(BalloonSet& b) const {
@@ -140,7 +143,7 @@ void BalloonSolver::rebuild(double margin) {
     if (a > b) std::swap(a, b);
     q = {a, b};
   }
-  contacts_.assign(n_, found_, big_.data(), small_.data());
+  contacts_.assign(n_, n_ / 2, found_, big_.data(), small_.data());
 
   built_.resize(ns);
   for (int s = 0; s < n_; ++s) {
@@ -149,6 +152,26 @@ void BalloonSolver::rebuild(double margin) {
   }
   list_valid_ = true;
   ++rebuilds_;
+}
+
+template <class F>
+void BalloonSolver::halves(F&& f) {
+  // Two halves of the slots, [0, mid) and [mid, n): the split of the contact groups, so that a
+  // slot pass can follow a group sweep on the same thread.
+  const int mid = n_ / 2;
+  if (worker_)
+    worker_->both([&] { f(0, 0, mid); }, [&] { f(1, mid, n_); });
+  else
+    f(0, 0, mid), f(1, mid, n_);
+}
+
+template <class F>
+void BalloonSolver::sweep(F&& group) {
+  if (worker_)
+    worker_->both([&] { group(0); }, [&] { group(1); });
+  else
+    group(0), group(1);
+  group(2);
 }
 
 void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& house, double h) {
@@ -162,27 +185,34 @@ void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& ho
   // velocity (f - c (v - w) = 0) as forces::linear_drag, stable at any drag.
   const double damp = 1.0 / (1.0 + h * c / m);
   const double hm = h / m;
-  double v_max2 = 0.0, worst = 0.0;
   const bool check = list_valid_;
-  for (int s = 0; s < n_; ++s) {
-    const Vec3 f = forces::balloon_buoyancy(spec, p_[s].y) + weight_wind;
-    const Vec3 v = (v_[s] + hm * f) * damp;
-    v_[s] = v;
-    const Vec3 ls = -u_[s] * offset_[s];
-    ls_[s] = ls;
-    // Relative to a common velocity: only relative motion closes a gap (any common velocity
-    // bounds it; the mean of the last substep is a good one).
-    const Vec3 vr = v - mean_v_;
-    const double v2 = dot(vr, vr);
-    v_max2 = std::max(v_max2, v2);
-    if (check) {
-      const Vec3 rel = p_[s] - centroid_;
-      const Vec3 d0 = rel - built_[2 * s];
-      const Vec3 d1 = rel + ls - built_[2 * s + 1];
-      const double moved = std::sqrt(std::max(dot(d0, d0), dot(d1, d1))) + h * std::sqrt(v2);
-      if (!(moved <= worst)) worst = moved;  // so that a NaN makes the list stale
+  double v_max2_half[2] = {0.0, 0.0}, worst_half[2] = {0.0, 0.0};
+  halves([&](int half, int lo, int hi) {
+    double v_max2 = 0.0, worst = 0.0;
+    for (int s = lo; s < hi; ++s) {
+      const Vec3 f = forces::balloon_buoyancy(spec, p_[s].y) + weight_wind;
+      const Vec3 v = (v_[s] + hm * f) * damp;
+      v_[s] = v;
+      const Vec3 ls = -u_[s] * offset_[s];
+      ls_[s] = ls;
+      // Relative to a common velocity: only relative motion closes a gap (any common velocity
+      // bounds it; the mean of the last substep is a good one).
+      const Vec3 vr = v - mean_v_;
+      const double v2 = dot(vr, vr);
+      v_max2 = std::max(v_max2, v2);
+      if (check) {
+        const Vec3 rel = p_[s] - centroid_;
+        const Vec3 d0 = rel - built_[2 * s];
+        const Vec3 d1 = rel + ls - built_[2 * s + 1];
+        const double moved = std::sqrt(std::max(dot(d0, d0), dot(d1, d1))) + h * std::sqrt(v2);
+        if (!(moved <= worst)) worst = moved;  // so that a NaN makes the list stale
+      }
     }
-  }
+    v_max2_half[half] = v_max2;
+    worst_half[half] = worst;
+  });
+  const double v_max2 = std::max(v_max2_half[0], v_max2_half[1]);
+  const double worst = std::isnan(worst_half[0]) ? worst_half[0] : std::max(worst_half[0], worst_half[1]);
   if (!check || !(worst <= allowed_)) {
     // The skin: wide enough for the fastest balloon (relative to the others) to go on as it goes
     // for about kRebuildSubsteps substeps, so that a canopy on the move rebuilds every few
@@ -198,29 +228,32 @@ void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& ho
   }
 
   for (int it = 0; it < kVelocityIterations; ++it) {
-    contacts_.solve_velocities(p_.data(), v_.data(), ls_.data(), spec.balloons.restitution);
-    world_velocities(house);
-  }
-  move(h);
-}
-
-void BalloonSolver::move(double h) {
-  for (int s = 0; s < n_; ++s) {
-    p0_[s] = p_[s];
-    p_[s] += h * v_[s];
+    sweep([&](int g) {
+      contacts_.solve_velocities(g, p_.data(), v_.data(), ls_.data(), spec.balloons.restitution);
+    });
+    const bool last = it + 1 == kVelocityIterations;
+    halves([&](int, int lo, int hi) { world_velocities(house, lo, hi, last ? h : 0.0); });
   }
 }
 
 void BalloonSolver::project_positions(const HouseFrame& house, double h) {
   for (int it = 0; it < kPositionIterations; ++it) {
-    contacts_.project_positions(p_.data(), v_.data(), ls_.data(), attached_.data(), h);
-    world_positions(house, h, it + 1 == kPositionIterations);
+    sweep([&](int g) {
+      contacts_.project_positions(g, p_.data(), v_.data(), ls_.data(), attached_.data(), h, it == 0);
+    });
+    const bool last = it + 1 == kPositionIterations;
+    Vec3 sum[2], vsum[2];
+    halves([&](int half, int lo, int hi) { world_positions(house, h, last, lo, hi, sum[half], vsum[half]); });
+    if (last && n_ > 0) {
+      centroid_ = (sum[0] + sum[1]) / static_cast<double>(n_);
+      mean_v_ = (vsum[0] + vsum[1]) / static_cast<double>(n_);
+    }
   }
 }
 
-void BalloonSolver::world_velocities(const HouseFrame& house) {
+void BalloonSolver::world_velocities(const HouseFrame& house, int lo, int hi, double move_h) {
   const Box box(house, r_max_ + 1.0);
-  for (int s = 0; s < n_; ++s) {
+  for (int s = lo; s < hi; ++s) {
     Vec3 v = v_[s];
     const Vec3 p = p_[s];
     for (int k = 0; k < 2; ++k) {
@@ -246,16 +279,22 @@ void BalloonSolver::world_velocities(const HouseFrame& house) {
       }
     }
     v_[s] = v;
+    if (move_h > 0.0) {
+      // The move, x += h v, from where the substep started.
+      p0_[s] = p;
+      p_[s] = p + move_h * v;
+    }
   }
 }
 
-void BalloonSolver::world_positions(const HouseFrame& house, double h, bool axes) {
+void BalloonSolver::world_positions(const HouseFrame& house, double h, bool axes, int lo, int hi,
+                                    Vec3& sum, Vec3& vsum) {
   // Each correction also takes away the approach that caused it, up to the approach itself
   // (inelastic at most), as the contacts do: see contacts.hpp.
   const double inv_h = h > 0.0 ? 1.0 / h : 0.0;
   const Box box(house, r_max_ + 1.0);
-  Vec3 sum{0.0}, vsum{0.0};
-  for (int s = 0; s < n_; ++s) {
+  sum = vsum = Vec3{0.0};
+  for (int s = lo; s < hi; ++s) {
     Vec3 p = p_[s], v = v_[s];
     for (int k = 0; k < 2; ++k) {
       const double r = k == 0 ? big_[s] : small_[s];
@@ -315,29 +354,46 @@ void BalloonSolver::world_positions(const HouseFrame& house, double h, bool axes
     sum += p;
     vsum += v;
   }
-  if (axes && n_ > 0) {
-    centroid_ = sum / static_cast<double>(n_);
-    mean_v_ = vsum / static_cast<double>(n_);
-  }
 }
 
 BalloonMeasure BalloonSolver::measure(const Vec3& house_p, double mass, double max_speed,
                                       double max_distance) const {
+  struct Half {
+    ContactMeasure contacts;
+    double stretch = 0.0, v2_sum = 0.0, v2_max = 0.0, p2_sum = 0.0, p2_max = 0.0;
+  } part[2];
+  auto run = [&](int half, int lo, int hi) {
+    Half& r = part[half];
+    r.contacts = contacts_.measure(half, p_.data(), ls_.data(), big_.data(), small_.data());
+    for (int s = lo; s < hi; ++s) {
+      const double v2 = dot(v_[s], v_[s]), p2 = dot(p_[s], p_[s]);
+      r.v2_sum += v2, r.p2_sum += p2;
+      r.v2_max = std::max(r.v2_max, v2), r.p2_max = std::max(r.p2_max, p2);
+      if (!attached_[s]) continue;
+      const Vec3 d = p_[s] - u_[s] * knot_[s] - (house_p + anchor_[s]);
+      r.stretch = std::max(r.stretch, std::sqrt(dot(d, d)) / length_[s] - 1.0);
+    }
+  };
+  const int mid = n_ / 2;
+  if (worker_)
+    worker_->both([&] { run(0, 0, mid); }, [&] { run(1, mid, n_); });
+  else
+    run(0, 0, mid), run(1, mid, n_);
+  const ContactMeasure across = contacts_.measure(2, p_.data(), ls_.data(), big_.data(), small_.data());
+
   BalloonMeasure m;
-  m.contacts = contacts_.measure(p_.data(), ls_.data(), big_.data(), small_.data());
-  double v2_sum = 0.0, v2_max = 0.0, p2_max = 0.0, p2_sum = 0.0;
-  for (int s = 0; s < n_; ++s) {
-    const double v2 = dot(v_[s], v_[s]), p2 = dot(p_[s], p_[s]);
-    v2_sum += v2, p2_sum += p2;
-    v2_max = std::max(v2_max, v2), p2_max = std::max(p2_max, p2);
-    if (!attached_[s]) continue;
-    const Vec3 d = p_[s] - u_[s] * knot_[s] - (house_p + anchor_[s]);
-    m.max_string_stretch = std::max(m.max_string_stretch, std::sqrt(dot(d, d)) / length_[s] - 1.0);
+  for (const ContactMeasure* c : std::array<const ContactMeasure*, 3>{&part[0].contacts, &part[1].contacts, &across}) {
+    m.contacts.contacts += c->contacts;
+    m.contacts.max_penetration = std::max(m.contacts.max_penetration, c->max_penetration);
+    m.contacts.max_penetration_ratio = std::max(m.contacts.max_penetration_ratio, c->max_penetration_ratio);
   }
+  m.max_string_stretch = std::max(part[0].stretch, part[1].stretch);
+  const double v2_sum = part[0].v2_sum + part[1].v2_sum, p2_sum = part[0].p2_sum + part[1].p2_sum;
   m.kinetic_energy = 0.5 * mass * v2_sum;
   // Sums carry a NaN along, where max() would drop it.
-  m.sound = std::isfinite(v2_sum) && std::isfinite(p2_sum) && v2_max <= max_speed * max_speed &&
-            p2_max <= max_distance * max_distance;
+  m.sound = std::isfinite(v2_sum) && std::isfinite(p2_sum) &&
+            std::max(part[0].v2_max, part[1].v2_max) <= max_speed * max_speed &&
+            std::max(part[0].p2_max, part[1].p2_max) <= max_distance * max_distance;
   return m;
 }
 

@@ -17,6 +17,7 @@
 
 #include "custom/balloon_set.hpp"
 #include "custom/contacts.hpp"
+#include "custom/worker.hpp"
 #include "scene_spec.hpp"
 
 namespace lahaut::custom {
@@ -53,10 +54,13 @@ class BalloonSolver {
   BalloonMeasure measure(const Vec3& house_p, double mass, double max_speed, double max_distance) const;
 
   int candidates() const { return contacts_.size(); }
+  // The second thread to share the work with (nullptr: none). Not owned; the results do not
+  // depend on it.
+  void set_worker(Worker* worker) { worker_ = worker; }
   int64_t rebuilds() const { return rebuilds_; }
 
   // Gauss-Seidel sweeps per substep: velocities (impulses) then positions (projection).
-  static constexpr int kVelocityIterations = 1;
+  static constexpr int kVelocityIterations = 1;  // at least 1: its last world pass moves
   static constexpr int kPositionIterations = 3;
   // The Verlet skin: at least this many radii of the largest balloon, and enough for the
   // fastest relative mover to keep going for about kRebuildSubsteps substeps. Wider keeps the
@@ -76,10 +80,18 @@ class BalloonSolver {
  private:
   void gather_layout(const BalloonSet& b);
   void rebuild(double margin);
-  void world_velocities(const HouseFrame& house);
-  void move(double h);
-  void world_positions(const HouseFrame& house, double h, bool axes);
+  // [lo, hi) of the slots; move_h > 0 also moves them by move_h v.
+  void world_velocities(const HouseFrame& house, int lo, int hi, double move_h);
+  void world_positions(const HouseFrame& house, double h, bool axes, int lo, int hi, Vec3& sum,
+                       Vec3& vsum);
+  // f(half, lo, hi) on both halves of the slots, on two threads when there is a worker.
+  template <class F>
+  void halves(F&& f);
+  // group(0) and group(1) of the contact list (together, with a worker), then group(2).
+  template <class F>
+  void sweep(F&& group);
 
+  Worker* worker_ = nullptr;
   int n_ = 0;
   bool layout_valid_ = false;
   bool list_valid_ = false;

@@ -36,50 +36,84 @@ struct ContactMeasure {
 
 class ContactList {
  public:
+  // Indices into a part, [0, count): the buffer only grows (no clearing on every sweep).
+  struct Indices {
+    std::vector<uint32_t> at;
+    uint32_t count = 0;
+    uint32_t* room(size_t n) {
+      if (at.size() < n) at.resize(n);
+      return at.data();
+    }
+    const uint32_t* begin() const { return at.data(); }
+    const uint32_t* end() const { return at.data() + count; }
+  };
   struct Pair {
     int32_t a, b;  // slots, a < b
     double rr;     // sum of the two spheres' radii
     double touch;  // closer than this counts as touching: rr + kTouchTolerance * smaller radius
   };
 
+  // Pairs come in three groups: both slots below the split (0), both at or above it (1), and
+  // across it (2). Groups 0 and 1 touch disjoint slots, so two threads may sweep them at once;
+  // one thread sweeps 0, 1, 2 in turn, the same order.
+  static constexpr int kGroups = 3;
+
   // Every pair of spheres of different slots closer than r_a + r_b + margin. Sphere 2s is slot
   // s's big sphere (centre p[s], radius big[s]), 2s + 1 its small one (p[s] + ls[s], small[s]).
+  // Split at slots / 2.
   void build(int slots, const Vec3* p, const Vec3* ls, const double* big, const double* small,
              double margin);
   // The same from pairs found already (sphere indices as above, a < b).
-  void assign(int slots, const std::vector<SpherePair>& found, const double* big, const double* small);
+  void assign(int slots, int split, const std::vector<SpherePair>& found, const double* big,
+              const double* small);
   void clear();
 
-  // One Gauss-Seidel sweep over touching pairs: removes the approaching normal velocity with
-  // restitution e in [0, 1]. Only the pairs measure() found touching, when the positions have not
-  // changed since (it is called right before, in a step of one substep): the same pairs.
-  void solve_velocities(Vec3* p, Vec3* v, const Vec3* ls, double restitution) const;
-  // One Gauss-Seidel sweep of position projection (overlap split half and half), removing the
-  // approach up to depth / h where one of the two is tethered (see the header comment).
-  void project_positions(Vec3* p, Vec3* v, const Vec3* ls, const uint8_t* tethered, double h) const;
-  // Overlaps at the current positions; remembers which pairs touch.
-  ContactMeasure measure(const Vec3* p, const Vec3* ls, const double* big, const double* small) const;
+  // One Gauss-Seidel sweep of a group over touching pairs: removes the approaching normal
+  // velocity with restitution e in [0, 1]. Only the pairs measure() found touching, when the
+  // positions have not changed since (it is called right before, in a step of one substep):
+  // the same pairs.
+  void solve_velocities(int group, Vec3* p, Vec3* v, const Vec3* ls, double restitution) const;
+  // One Gauss-Seidel sweep of a group's position projection (overlap split half and half),
+  // removing the approach up to depth / h where one of the two is tethered (see the header
+  // comment). The first sweep of a substep visits every candidate and notes those within
+  // kNearShell of touching; the others visit only those (a pair further apart would need its
+  // balloons to move more in a sweep than overlaps ever are deep; the measure still looks at
+  // all).
+  void project_positions(int group, Vec3* p, Vec3* v, const Vec3* ls, const uint8_t* tethered,
+                         double h, bool first = true) const;
+  // A group's overlaps at the current positions; remembers which pairs touch.
+  ContactMeasure measure(int group, const Vec3* p, const Vec3* ls, const double* big,
+                         const double* small) const;
   // The positions moved since measure(): forget which pairs touch.
-  void positions_changed() const { touching_valid_ = false; }
+  void positions_changed() const {
+    for (auto& g : groups_) g.touching_valid = false;
+  }
 
   int size() const;
-  // Part k: spheres (k >> 1) of a against (k & 1) of b, 0 big, 1 small.
-  const std::vector<Pair>& part(int k) const { return parts_[k]; }
+  // Part k of group g: spheres (k >> 1) of a against (k & 1) of b, 0 big, 1 small.
+  const std::vector<Pair>& part(int g, int k) const { return groups_[g].parts[k]; }
 
   // Pairs closer than this fraction of the smaller radius count as touching.
   static constexpr double kTouchTolerance = 0.01;
+  // The later projection sweeps of a substep look at pairs within this fraction of their
+  // touching distance (at the first sweep).
+  static constexpr double kNearShell = 0.02;
 
  private:
+  struct Group {
+    std::array<std::vector<Pair>, 4> parts;  // sorted by first slot
+    // Pairs of each part that measure() found touching, while valid; near touching at the
+    // substep's first projection sweep.
+    mutable std::array<Indices, 4> touching, near;
+    mutable bool touching_valid = false;
+  };
   SpatialHash grid_;
   std::vector<Vec3> centres_;
   std::vector<double> radii_;
   std::vector<SpherePair> found_;
   std::vector<uint32_t> count_;  // counting sort
-  std::array<std::vector<Pair>, 4> parts_;  // in sweep order
   std::vector<Pair> sorted_;
-  // Pairs of each part that measure() found touching, while valid.
-  mutable std::array<std::vector<uint32_t>, 4> touching_;
-  mutable bool touching_valid_ = false;
+  std::array<Group, kGroups> groups_;
 };
 
 }  // namespace lahaut::custom

@@ -11,6 +11,13 @@ namespace lahaut {
 CustomBackend::CustomBackend() { build(SceneSpec{}); }
 CustomBackend::~CustomBackend() = default;
 
+void CustomBackend::set_threads(int threads) {
+  worker_->set_threads(std::clamp(threads, 1, 2));
+  custom::Worker* w = worker_->threads() > 1 ? worker_.get() : nullptr;
+  solver_.set_worker(w);
+  strings_.set_worker(w);
+}
+
 custom::HouseFrame CustomBackend::house_frame() const {
   return {house_.p, house_.v, spec_.house.size, spec_.ground.height};
 }

@@ -41,6 +41,11 @@ class CustomBackend : public Backend {
   StepStats stats() const override { return stats_; }
   uint64_t state_hash() const override;
   double time() const override { return time_; }
+  // 1 or 2: a second thread takes half of the balloons' slot passes, of the contact sweeps
+  // (the pairs of one half of the canopy, while the caller does the other half's, then the pairs
+  // across on one thread) and of the awake strings; the results are the same either way.
+  void set_threads(int threads) override;
+  int threads() const { return worker_->threads(); }
 
   // Access to the parts, for tests and tools (writing into them is for tests).
   const SceneSpec& spec() const { return spec_; }
@@ -76,6 +81,7 @@ class CustomBackend : public Backend {
   std::optional<BalloonFactory> factory_;  // reads spec_, so it lives beside it
   custom::HouseState house_;
   custom::BalloonSet balloons_;
+  std::unique_ptr<custom::Worker> worker_ = std::make_unique<custom::Worker>();
   custom::BalloonSolver solver_;
   custom::StringSet strings_;
   custom::CurtainSet curtains_;

@@ -60,6 +60,7 @@ void SpatialHash::find_pairs(std::span<const Vec3> centres, std::span<const doub
   };
 
   cell_.resize(n);
+  if (start_.capacity() < n_cells + 1) start_.reserve(n_cells + 1 + n_cells / 4);  // headroom
   start_.assign(n_cells + 1, 0);
   for (size_t i = 0; i < n; ++i) {
     const Vec3& c = centres[i];

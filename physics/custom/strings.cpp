@@ -23,6 +23,7 @@ void StringSet::reset(const StringSpec& spec, int capacity) {
   awake_time.clear(), awake_time.reserve(capacity);
   sleep_rel.clear(), sleep_rel.reserve(capacity);
   rhs_.assign(static_cast<size_t>(n_) * kBatch, Vec3{0.0});
+  rhs2_.assign(static_cast<size_t>(n_) * kBatch, Vec3{0.0});
   batch_.clear(), batch_.reserve(capacity);
 }
 
@@ -107,7 +108,8 @@ void StringSet::step(double h, const Vec3& gravity, const HouseState& house,
   const double g = std::sqrt(norm2(gravity));
   const double wake_accel = kWakeAccel * (g > 0.0 ? g : 0.4);
   const bool anchor_jerks = norm2(house.accel) > wake_accel * wake_accel;
-  const double sleep_v2 = params_.sleep_speed * params_.sleep_speed;
+  const double wake_v = kWakeSpeed * params_.sleep_speed;
+  const double wake_v2 = wake_v * wake_v;
   const int ns = size();
   const int n = n_;
 
@@ -124,7 +126,7 @@ void StringSet::step(double h, const Vec3& gravity, const HouseState& house,
       const Vec3 rel = knot - anchor;
       const double shift = kWakeShift * balloons.length[s];
       const bool wake = anchor_jerks || norm2(rel - sleep_rel[s]) > shift * shift ||
-                        norm2(knot_v - house.v) > sleep_v2;
+                        norm2(knot_v - house.v) > wake_v2;
       if (!wake) {
         // Collapsed: only the two ends, which follow their owners.
         px[0] = anchor, pv[0] = house.v;
@@ -139,13 +141,25 @@ void StringSet::step(double h, const Vec3& gravity, const HouseState& house,
     else
       batch_.push_back(s);
   }
-  for (size_t i = 0; i < batch_.size(); i += kBatch)
-    step_pinned(batch_.data() + i, static_cast<int>(std::min<size_t>(kBatch, batch_.size() - i)), h,
-                gravity, house, balloons);
+  // The awake pinned strings, in batches; two threads take half of the batches each (strings
+  // are independent: the same arithmetic either way).
+  const size_t batches = (batch_.size() + kBatch - 1) / kBatch;
+  auto run = [&](size_t first, size_t last, Vec3* scratch) {
+    for (size_t k = first; k < last; ++k) {
+      const size_t i = k * kBatch;
+      step_pinned(batch_.data() + i, static_cast<int>(std::min<size_t>(kBatch, batch_.size() - i)),
+                  h, gravity, house, balloons, scratch);
+    }
+  };
+  if (worker_)
+    worker_->both([&] { run(0, batches / 2, rhs_.data()); },
+                  [&] { run(batches / 2, batches, rhs2_.data()); });
+  else
+    run(0, batches, rhs_.data());
 }
 
 void StringSet::step_pinned(const int* ids, int count, double h, const Vec3& gravity,
-                            const HouseState& house, const BalloonSet& balloons) {
+                            const HouseState& house, const BalloonSet& balloons, Vec3* rhs) {
   const double m = params_.particle_mass, c = params_.damping, k = params_.stiffness;
   const double cx = m / (h * h) + m * c / h, cv = m / h;
   const Vec3 mg = m * gravity;
@@ -153,20 +167,20 @@ void StringSet::step_pinned(const int* ids, int count, double h, const Vec3& gra
   const int n = n_;
   const int cnt = n - 2;  // unknowns 1 .. n-2
   Vec3 anchor[kBatch], knot[kBatch];
-  // Row i of backward Euler (see refactor): unknown i of string b at rhs_[(i - 1) * count + b].
+  // Row i of backward Euler (see refactor): unknown i of string b at rhs[(i - 1) * count + b].
   for (int b = 0; b < count; ++b) {
     const int s = ids[b];
     const Vec3* px = points(s);
     const Vec3* pv = v.data() + static_cast<size_t>(s) * n;
     anchor[b] = balloons.anchor_world(s, house.p);
     knot[b] = balloons.knot(s);
-    for (int i = 1; i < n - 1; ++i) rhs_[(i - 1) * count + b] = cx * px[i] + cv * pv[i] + mg;
+    for (int i = 1; i < n - 1; ++i) rhs[(i - 1) * count + b] = cx * px[i] + cv * pv[i] + mg;
     if (cnt > 0) {
-      rhs_[b] += k * anchor[b];
-      rhs_[(cnt - 1) * count + b] += k * knot[b];
+      rhs[b] += k * anchor[b];
+      rhs[(cnt - 1) * count + b] += k * knot[b];
     }
   }
-  pinned_.solve_batch(rhs_.data(), count);
+  pinned_.solve_batch(rhs, count);
 
   const double inv_h = 1.0 / h;
   for (int b = 0; b < count; ++b) {
@@ -175,7 +189,7 @@ void StringSet::step_pinned(const int* ids, int count, double h, const Vec3& gra
     Vec3* pv = v.data() + static_cast<size_t>(s) * n;
     double max_rel2 = norm2(balloons.v[s] - house.v);
     for (int i = 1; i < n - 1; ++i) {
-      const Vec3 xn = rhs_[(i - 1) * count + b];
+      const Vec3 xn = rhs[(i - 1) * count + b];
       pv[i] = (xn - px[i]) * inv_h;
       px[i] = xn;
       max_rel2 = std::max(max_rel2, norm2(pv[i] - house.v));

@@ -11,6 +11,7 @@
 #include "custom/balloon_set.hpp"
 #include "custom/house.hpp"
 #include "custom/tridiagonal.hpp"
+#include "custom/worker.hpp"
 #include "scene_spec.hpp"
 
 namespace lahaut::custom {
@@ -32,6 +33,9 @@ class StringSet {
   // string s belongs to balloon s.
   void step(double h, const Vec3& gravity, const HouseState& house, const BalloonSet& balloons);
 
+  // The second thread to share the awake strings with (nullptr: none). Not owned.
+  void set_worker(Worker* worker) { worker_ = worker; }
+
   int size() const { return static_cast<int>(awake.size()); }
   int particles() const { return n_; }
   int awake_count() const;
@@ -40,9 +44,13 @@ class StringSet {
   const Vec3* velocities(int s) const { return v.data() + static_cast<size_t>(s) * n_; }
 
   // Wake thresholds: the ends moved this fraction of the string length apart from where they
-  // were when it fell asleep, or the anchor accelerates faster than this fraction of |g|.
+  // were when it fell asleep, the anchor accelerates faster than this fraction of |g|, or the
+  // knot moves faster than kWakeSpeed times the sleep speed. The gap between falling asleep and
+  // waking (hysteresis) keeps a balloon that jiggles by a hair in a packed bunch from waking its
+  // string every other second; anything that really moves it crosses the shift first.
   static constexpr double kWakeShift = 0.01;
   static constexpr double kWakeAccel = 0.025;
+  static constexpr double kWakeSpeed = 10.0;
   // Awake strings solved together (their tridiagonal recurrences interleaved).
   static constexpr int kBatch = 4;
 
@@ -55,7 +63,7 @@ class StringSet {
  private:
   void refactor(double h);
   void step_pinned(const int* ids, int count, double h, const Vec3& gravity, const HouseState& house,
-                   const BalloonSet& balloons);
+                   const BalloonSet& balloons, Vec3* rhs);
   void step_hanging(int s, double h, const Vec3& gravity, const BalloonSet& balloons);
   void expand(int s, const Vec3& anchor, const Vec3& anchor_v, const Vec3& knot,
               const Vec3& knot_v);
@@ -66,7 +74,8 @@ class StringSet {
   double factored_h_ = -1.0;
   TridiagonalFactor pinned_;   // both ends known (Dirichlet): unknowns 1 .. N-2
   TridiagonalFactor hanging_;  // first end free (Neumann): unknowns 0 .. N-2
-  std::vector<Vec3> rhs_;
+  std::vector<Vec3> rhs_, rhs2_;  // scratch of the two threads
+  Worker* worker_ = nullptr;
   std::vector<int> batch_;  // awake pinned strings of this step
 };
 

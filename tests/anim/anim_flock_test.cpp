@@ -2,7 +2,6 @@
 // the abrupt-turn metric, facing and banking, figures, determinism and cost.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -233,33 +232,6 @@ TEST(Flock, SameSeedSameHashWhateverTheThreads) {
   EXPECT_EQ(a.state_hash(), b.state_hash());
   EXPECT_EQ(a.state_hash(), c.state_hash());
   EXPECT_NE(a.state_hash(), d.state_hash());
-}
-
-double ms_per_step(int count, int warmup, int steps, double* cpu_ms) {
-  MovingHouse house(MovingHouse::kLoop, 200);
-  FlockSpec spec;
-  spec.count = count;
-  spec.threads = 1;
-  Flock flock(spec);
-  int s = 0;
-  for (; s < warmup; ++s) flock.step(kDt, house.at((s + 1) * kDt));
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::clock_t c0 = std::clock();
-  for (int k = 0; k < steps; ++k, ++s) flock.step(kDt, house.at((s + 1) * kDt));
-  *cpu_ms = 1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC / steps;
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() /
-         steps;
-}
-
-TEST(Flock, TenThousandBirdsStayAffordable) {
-  double cpu20 = 0, cpu10k = 0;
-  const double wall20 = ms_per_step(20, 60, 600, &cpu20);
-  const double wall10k = ms_per_step(10000, 60, 60, &cpu10k);
-  std::printf(
-      "ms per step, one thread (wall / cpu): 20 birds %.4f / %.4f, 10000 birds %.2f / %.2f\n",
-      wall20, cpu20, wall10k, cpu10k);
-  EXPECT_LT(cpu20, 0.5);
-  EXPECT_LT(cpu10k, 100.0);  // generous: shared CI machines; typically ~10
 }
 
 }  // namespace

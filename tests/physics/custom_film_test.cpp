@@ -5,10 +5,26 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
+#include <cstdlib>
+#include <new>
 
 #include "custom/custom_backend.hpp"
 #include "scenes/scenes.hpp"
+
+// Every allocation of this test program is counted, to check that stepping allocates nothing.
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace lahaut {
 namespace {
@@ -59,6 +75,35 @@ TEST(CustomFilm, TheLiftOffLiftsOffWithinTheAccuracyBounds) {
   EXPECT_LT(r.stretch, 0.02);
   EXPECT_LT(r.penetration, 0.05);
   EXPECT_GT(r.house_y, s.ground.height + 0.2) << "off the lawn within a second";
+}
+
+TEST(CustomFilm, TheStepLoopAllocatesNothingOnceTheCanopyHasSettled) {
+  SceneSpec s = film_scene();
+  s.balloons.count = 2000;
+  CustomBackend b;
+  b.build(s);
+  for (int i = 0; i < 180; ++i) b.step(s.dt, {});  // buffers reach their working sizes
+  const long before = g_allocations.load();
+  for (int i = 0; i < 120; ++i) b.step(s.dt, {});
+  const long during = g_allocations.load() - before;
+  EXPECT_EQ(during, 0) << "allocations in 120 steps";
+  EXPECT_GT(b.solver().rebuilds(), 1) << "the contact list was rebuilt on the way";
+}
+
+TEST(CustomFilm, OneThreadOrTwoGiveTheSameState) {
+  SceneSpec s = film_scene();
+  s.balloons.count = 1500;
+  CustomBackend one, two;
+  two.set_threads(2);
+  ASSERT_EQ(two.threads(), 2);
+  one.build(s);
+  two.build(s);
+  for (int i = 0; i < 40; ++i) {
+    one.step(s.dt, {});
+    two.step(s.dt, {});
+  }
+  EXPECT_EQ(one.state_hash(), two.state_hash());
+  EXPECT_EQ(one.stats().max_penetration_ratio, two.stats().max_penetration_ratio);
 }
 
 TEST(CustomFilm, SameSceneSameHash) {

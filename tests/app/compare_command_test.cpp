@@ -1,0 +1,165 @@
+// `lahaut compare` as a user runs it: both backends in the CSV, step by step, under the same
+// scripted flight (the house rises in the first third, a third of the balloons goes at 2T/3 on
+// both), the summary side by side, the plot written or its absence said, bad input refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/cli_runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  int col(const std::string& name) const {
+    for (size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return static_cast<int>(i);
+    ADD_FAILURE() << "no column " << name;
+    return 0;
+  }
+};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  return out;
+}
+
+Csv read_csv(const fs::path& p) {
+  Csv c;
+  std::stringstream ss(slurp(p));
+  std::string line;
+  if (std::getline(ss, line)) c.header = split(line);
+  while (std::getline(ss, line))
+    if (!line.empty()) c.rows.push_back(split(line));
+  return c;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("lahaut_compare_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+// Per backend, the rows in step order.
+std::map<std::string, std::vector<std::vector<std::string>>> by_backend(const Csv& c) {
+  std::map<std::string, std::vector<std::vector<std::string>>> out;
+  const int b = c.col("backend");
+  for (const auto& r : c.rows) out[r[b]].push_back(r);
+  return out;
+}
+
+// Runs a scripted flight and checks what every flight must show; returns the CSV.
+Csv fly(const std::string& args, const fs::path& dir, double seconds, int balloons) {
+  const CliResult r = run_lahaut("compare " + args + " --seconds " + std::to_string(seconds) + " --out " +
+                                 dir.string() + " --no-plot");
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_TRUE(fs::exists(dir / "summary.md"));
+  EXPECT_FALSE(fs::exists(dir / "compare.png"));  // --no-plot
+  const Csv csv = read_csv(dir / "compare.csv");
+  const auto runs = by_backend(csv);
+  EXPECT_EQ(runs.size(), 2u);
+  EXPECT_TRUE(runs.count("custom"));
+  EXPECT_TRUE(runs.count("bullet"));
+  const long steps = std::lround(seconds * 60.0);
+  const long third = std::lround(seconds / 3.0 * 60.0), release = std::lround(2.0 * seconds / 3.0 * 60.0);
+  const int step = csv.col("step"), y = csv.col("house_y"), x = csv.col("house_x"),
+            attached = csv.col("balloons_attached"), phase = csv.col("phase"), div = csv.col("diverged");
+  for (const auto& [name, rows] : runs) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(static_cast<long>(rows.size()), steps);
+    if (static_cast<long>(rows.size()) != steps) continue;
+    for (long i = 0; i < steps; ++i) EXPECT_EQ(std::stol(rows[i][step]), i);
+    EXPECT_EQ(rows[0][phase], "lift-off");
+    EXPECT_EQ(rows[third][phase], "boost");
+    EXPECT_EQ(rows[release][phase], "coast");
+    // Lift-off: the house rises in the first third.
+    EXPECT_GT(std::stod(rows[third - 1][y]), std::stod(rows[0][y]) + 0.2);
+    // Boost along +x in the second.
+    EXPECT_GT(std::stod(rows[release - 1][x]), std::stod(rows[third - 1][x]) + 0.05);
+    // A third of the balloons released at 2T/3, none before.
+    EXPECT_EQ(std::stoi(rows[release - 1][attached]), balloons);
+    const int left = balloons - (balloons + 1) / 3;
+    EXPECT_EQ(std::stoi(rows[release][attached]), left);
+    EXPECT_EQ(std::stoi(rows.back()[attached]), left);
+    EXPECT_EQ(rows.back()[div], "0");
+  }
+  return csv;
+}
+
+TEST(CompareCommand, SeedFlightOnBothBackends) {
+  const fs::path dir = fresh_dir("seed");
+  fly("--scene seed --balloons 9", dir, 6.0, 9);
+  const std::string md = slurp(dir / "summary.md");
+  for (const char* s : {"`custom`", "`bullet`", "## Speed", "## Accuracy", "## Stability", "Trajectories",
+                        "median ms per step", "9 / 6"})
+    EXPECT_NE(md.find(s), std::string::npos) << s;
+  fs::remove_all(dir);
+}
+
+TEST(CompareCommand, UpCanopyLiftsOffAndLetsAThirdGo) {
+  const fs::path dir = fresh_dir("up");
+  const Csv csv = fly("--scene up", dir, 3.0, 400);
+  // The two backends fly the same house: their altitudes agree to a fraction of a unit.
+  const auto runs = by_backend(csv);
+  const int y = csv.col("house_y");
+  const auto& c = runs.at("custom");
+  const auto& b = runs.at("bullet");
+  ASSERT_EQ(c.size(), b.size());
+  for (size_t i = 0; i < c.size(); i += 30) EXPECT_NEAR(std::stod(c[i][y]), std::stod(b[i][y]), 0.25) << i;
+  fs::remove_all(dir);
+}
+
+TEST(CompareCommand, PlotIsWrittenOrItsAbsenceSaid) {
+  const fs::path dir = fresh_dir("plot");
+  const CliResult r = run_lahaut("compare --scene seed --seconds 1.5 --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = slurp(dir / "summary.md");
+  if (fs::exists(dir / "compare.png")) {
+    EXPECT_GT(fs::file_size(dir / "compare.png"), 10000u);
+    EXPECT_NE(md.find("`compare.png`"), std::string::npos);
+  } else {
+    EXPECT_NE(md.find("Plot skipped"), std::string::npos) << md;
+  }
+  // A python without matplotlib (or none at all): the CSV and the summary, and a word on the plot.
+  const fs::path dir2 = fresh_dir("noplot");
+  const CliResult r2 =
+      run_lahaut("compare --scene seed --seconds 1 --python /nonexistent/python3 --out " + dir2.string());
+  EXPECT_EQ(r2.exit_code, 0) << r2.err;
+  EXPECT_TRUE(fs::exists(dir2 / "compare.csv"));
+  EXPECT_FALSE(fs::exists(dir2 / "compare.png"));
+  EXPECT_NE(slurp(dir2 / "summary.md").find("Plot skipped"), std::string::npos);
+  EXPECT_NE(r2.out.find("Plot skipped"), std::string::npos);
+  fs::remove_all(dir);
+  fs::remove_all(dir2);
+}
+
+TEST(CompareCommand, BadInputIsRefused) {
+  EXPECT_EQ(run_lahaut("compare --scene seed").exit_code, 2);  // --out is required
+  EXPECT_EQ(run_lahaut("compare --scene nosuchscene --out /tmp/x").exit_code, 2);
+  EXPECT_EQ(run_lahaut("compare --scene seed --seconds -1 --out /tmp/x").exit_code, 2);
+  EXPECT_EQ(run_lahaut("compare --scene seed --backend bullet --out /tmp/x").exit_code, 2);  // both, always
+}
+
+TEST(BenchCommand, WithPlainRunsTheUntunedBulletAndGivesTheRatio) {
+  const CliResult r = run_lahaut("bench --scene seed --balloons 20 --steps 20 --warmup 5 --backend bullet --with-plain");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("bullet-plain"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("bullet-plain/bullet time ratio"), std::string::npos) << r.out;
+  const CliResult one = run_lahaut("bench --scene seed --steps 5 --warmup 0 --backend bullet-plain");
+  EXPECT_EQ(one.exit_code, 0) << one.err;
+  // Not offered to the other commands.
+  EXPECT_EQ(run_lahaut("step --scene seed --backend bullet-plain").exit_code, 2);
+}
+
+}  // namespace

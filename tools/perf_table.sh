@@ -1,0 +1,145 @@
+#!/usr/bin/env bash
+# Regenerates the performance table and plot of docs/performance.md:
+#   `lahaut bench` on both backends for the film scene at 10, 100, 1,000, 10,297 and 20,622
+#   balloons (each count with its own lift, so that it holds the house at the film's y* = 10:
+#   lift = 4 e^(10/20) / n), and on the liftoff scene (20,622 balloons lifting the house off).
+# Writes docs/perf/perf_table.csv (one row per scene and backend), docs/images/performance.png,
+# and the table between the perf-table markers of docs/performance.md.
+#
+# Usage: tools/perf_table.sh            (STEPS=600 WARMUP=60 THREADS=1 by default)
+#        LAHAUT=path/to/lahaut STEPS=300 tools/perf_table.sh
+# Run it last, on a quiet machine: it takes a few minutes (Bullet's larger runs dominate).
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+LAHAUT="${LAHAUT:-$ROOT/build/perf/app/lahaut}"
+STEPS="${STEPS:-600}"
+WARMUP="${WARMUP:-60}"
+THREADS="${THREADS:-1}"
+PY=/usr/bin/python3
+OUT="$ROOT/docs/perf"
+mkdir -p "$OUT" "$ROOT/docs/images"
+[ -x "$LAHAUT" ] || { echo "no lahaut at $LAHAUT (build it: cmake --build build/perf --target lahaut)" >&2; exit 1; }
+
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+
+run() {  # run NAME SCENE
+  echo "bench $1 ..." >&2
+  "$LAHAUT" bench --scene "$2" --backend both --steps "$STEPS" --warmup "$WARMUP" \
+    --threads "$THREADS" --json > "$tmp/$1.json" || true  # a diverged backend still reports
+}
+
+for n in 10 100 1000 10297 20622; do
+  lift="$($PY -c "import math; print(repr(4 * math.exp(10 / 20) / $n))")"
+  cat > "$tmp/film_$n.toml" <<TOML
+extends = "$ROOT/assets/scenes/film.toml"
+name = "film_$n"
+description = "film with $n balloons, lift 4 e^0.5 / $n: the house held at y = 10"
+[balloons]
+count = $n
+lift = $lift
+TOML
+  run "film_$n" "$tmp/film_$n.toml"
+done
+run liftoff liftoff
+
+uname -a > "$tmp/machine.txt"
+grep -m1 "model name" /proc/cpuinfo >> "$tmp/machine.txt" || true
+uptime >> "$tmp/machine.txt"
+
+"$PY" - "$tmp" "$OUT/perf_table.csv" "$ROOT/docs/images/performance.png" "$ROOT/docs/performance.md" \
+  "$STEPS" "$WARMUP" "$THREADS" <<'PY'
+import csv, json, os, sys
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+tmp, csv_path, png_path, md_path, steps, warmup, threads = sys.argv[1:8]
+runs = [f"film_{n}" for n in (10, 100, 1000, 10297, 20622)] + ["liftoff"]
+rows = []
+for name in runs:
+    path = os.path.join(tmp, name + ".json")
+    if not os.path.exists(path) or os.path.getsize(path) == 0:
+        continue
+    j = json.load(open(path))
+    for backend, r in j["backends"].items():
+        rows.append({
+            "scene": "liftoff" if name == "liftoff" else "film",
+            "balloons": r["balloons"], "backend": backend,
+            "median_ms": r["median_ms"], "p95_ms": r["p95_ms"],
+            "steps_per_second": r["steps_per_second"],
+            "peak_resident_mb": r["peak_resident_mb"],
+            "max_string_stretch": r["max_string_stretch"],
+            "max_penetration_ratio": r["max_penetration_ratio"],
+            "diverged": r["diverged"], "state_hash": r["state_hash"],
+            "bullet_over_custom": j.get("bullet_over_custom", ""),
+        })
+with open(csv_path, "w", newline="") as f:
+    w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+    w.writeheader()
+    w.writerows(rows)
+
+def cell(scene, n, backend, key):
+    for r in rows:
+        if r["scene"] == scene and r["balloons"] == n and r["backend"] == backend:
+            return r[key]
+    return None
+
+lines = ["| scene | balloons | custom median ms | custom p95 ms | bullet median ms | bullet p95 ms "
+         "| bullet / custom | custom stretch | custom penetration | peak RSS MB |",
+         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+for scene, n in [("film", 10), ("film", 100), ("film", 1000), ("film", 10297), ("film", 20622),
+                 ("liftoff", 20622)]:
+    c, b = cell(scene, n, "custom", "median_ms"), cell(scene, n, "bullet", "median_ms")
+    if c is None:
+        continue
+    def f(x, d=2):
+        return "-" if x is None else f"{x:.{d}f}"
+    ratio = f(b / c) if (b is not None and c) else "-"
+    bd = " (diverged)" if cell(scene, n, "bullet", "diverged") else ""
+    lines.append(f"| {scene} | {n:,} | {f(c)} | {f(cell(scene, n, 'custom', 'p95_ms'))} | {f(b)}{bd} "
+                 f"| {f(cell(scene, n, 'bullet', 'p95_ms'))} | {ratio} "
+                 f"| {100 * cell(scene, n, 'custom', 'max_string_stretch'):.2f}% "
+                 f"| {100 * cell(scene, n, 'custom', 'max_penetration_ratio'):.2f}% "
+                 f"| {f(cell(scene, n, 'custom', 'peak_resident_mb'), 0)} |")
+machine = open(os.path.join(tmp, "machine.txt")).read().strip().splitlines()
+lines.append("")
+lines.append(f"{steps} measured steps after {warmup} of warm-up, dt = 1/60, {threads} thread(s); "
+             f"`lahaut bench` on {machine[1].split(':')[-1].strip() if len(machine) > 1 else 'this machine'}"
+             f" (load when it ran: {machine[-1].split('load average:')[-1].strip()}). Penetration is of "
+             "the smaller radius; peak RSS is the process's, after both backends ran.")
+table = "\n".join(lines)
+print(table)
+
+md = open(md_path).read()
+start, end = "<!-- perf-table:start -->", "<!-- perf-table:end -->"
+if start in md and end in md:
+    a, b = md.index(start) + len(start), md.index(end)
+    md = md[:a] + "\n" + table + "\n" + md[b:]
+    open(md_path, "w").write(md)
+
+fig, ax = plt.subplots(figsize=(7, 4.5))
+for backend, style in (("custom", "o-"), ("bullet", "s--")):
+    pts = sorted((r["balloons"], r["median_ms"]) for r in rows if r["scene"] == "film" and r["backend"] == backend)
+    if pts:
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], style, label=f"{backend}, film (median)")
+    lo = [r for r in rows if r["scene"] == "liftoff" and r["backend"] == backend]
+    if lo:
+        ax.plot([lo[0]["balloons"]], [lo[0]["median_ms"]], "^" if backend == "custom" else "v",
+                markersize=9, label=f"{backend}, liftoff")
+ax.axhline(8.0, color="grey", lw=0.8, ls=":")
+ax.text(12, 8.4, "8 ms: the film goal", color="grey", fontsize=8)
+ax.axhline(16.7, color="grey", lw=0.8, ls=":")
+ax.text(12, 17.5, "16.7 ms: the lift-off goal", color="grey", fontsize=8)
+ax.set_xscale("log")
+ax.set_yscale("log")
+ax.set_xlabel("balloons")
+ax.set_ylabel("ms per step (dt = 1/60)")
+ax.set_title("Lahaut: one step of the film scene against balloon count")
+ax.grid(True, which="both", alpha=0.3)
+ax.legend(fontsize=8)
+fig.tight_layout()
+fig.savefig(png_path, dpi=120)
+PY
+echo "wrote $OUT/perf_table.csv, docs/images/performance.png, docs/performance.md's table" >&2
