@@ -6,6 +6,7 @@ option(LAHAUT_APP "Build the lahaut command" ON)
 option(LAHAUT_GUI "Build the renderer and the sandbox (GLFW, epoxy, assimp, imgui)" ON)
 option(LAHAUT_TESTS "Build the GoogleTest suite" ON)
 option(LAHAUT_BENCH "Build the Google Benchmark microbenchmarks" ON)
+option(LAHAUT_FUZZ "Build the libFuzzer targets in fuzz/ (clang; tools/fuzz.sh)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -15,6 +16,23 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra)
+if(LAHAUT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LAHAUT_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Everything instrumented for coverage and checked; fuzz/ links libFuzzer's main into its targets.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  # toml++ header-only (not Debian's libtomlplusplus.so), so the TOML parser is instrumented too.
+  add_library(lahaut_toml_header_only INTERFACE)
+  target_compile_definitions(lahaut_toml_header_only INTERFACE TOML_HEADER_ONLY=1)
+  # toml++ 3.3.0 (Debian's) reaches __builtin_unreachable in is_non_ascii_horizontal_whitespace for
+  # code points U+00A1..U+0499 (upstream marzer/tomlplusplus#295, fixed by #305, not in Debian yet):
+  # not checked in the files that include toml++, so the fuzzer goes on past it.
+  target_compile_options(lahaut_toml_header_only INTERFACE -fno-sanitize=unreachable)
+  add_library(tomlplusplus::tomlplusplus ALIAS lahaut_toml_header_only)
+endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
@@ -42,4 +60,8 @@ if(LAHAUT_TESTS)
 endif()
 if(LAHAUT_BENCH)
   add_subdirectory(bench)
+endif()
+if(LAHAUT_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()

@@ -20,8 +20,10 @@ int run_cli(std::vector<std::string> args) {
   lahaut::cli::add_gui_commands(app, exit_code);
 #endif
   try {
-    std::vector<std::string> reversed(args.rbegin(), args.rend() - 1);  // CLI11 wants them reversed, without argv[0]
-    app.parse(reversed);
+    // As argc/argv, so that CLI11's messages (unknown arguments) list them in the order typed.
+    std::vector<const char*> argv;
+    for (const std::string& a : args) argv.push_back(a.c_str());
+    app.parse(static_cast<int>(argv.size()), argv.data());
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     std::cerr << "lahaut: " << e.what() << " (see lahaut --help)\n";

@@ -23,6 +23,7 @@ struct Controls {
 
 struct StepStats {
   double step_ms = 0.0;             // wall time of the last step
+  double step_cpu_ms = 0.0;         // CPU time of the stepping thread in the last step
   double max_string_stretch = 0.0;  // max over attached strings of |knot - anchor| / length - 1, >= 0
   double max_penetration = 0.0;     // deepest balloon-balloon overlap after the step (scene units)
   double max_penetration_ratio = 0.0;  // the same divided by the radius of the smaller sphere involved
@@ -53,6 +54,12 @@ class Backend {
   // Threads a step may use (`lahaut bench --threads`); a backend that cannot use more ignores
   // it. The custom backend's results do not depend on it.
   virtual void set_threads(int /*threads*/) {}
+  // The whole state of the world, scene and live parameters included: restore_state of these
+  // bytes (on any backend object of the same kind, built or not) continues exactly as this one
+  // would, bit for bit (docs/robustness.md says how each backend does it). restore_state throws
+  // StateError (state_io.hpp) on bytes it cannot take, leaving the backend as it was.
+  virtual std::vector<uint8_t> save_state() const = 0;
+  virtual void restore_state(const std::vector<uint8_t>& state) = 0;
 };
 
 // "custom" or "bullet"; throws std::invalid_argument for any other name.

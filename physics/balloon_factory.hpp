@@ -31,6 +31,9 @@ class BalloonFactory {
   std::vector<BalloonInit> initial();
   // One balloon for "add": spawn_height above the chimney, thrown up and out.
   BalloonInit spawn(const Vec3& house_position);
+  // Where the random draws stand (Backend::save_state / restore_state).
+  uint64_t rng_state() const { return rng_.state(); }
+  void set_rng_state(uint64_t s) { rng_.set_state(s); }
 
   // Spacing of the layout's candidate lattice, in radii of the largest balloon.
   static constexpr double kLatticeStep = 0.6;

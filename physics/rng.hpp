@@ -18,6 +18,9 @@ class Rng {
   double uniform() { return (next() >> 11) * (1.0 / 9007199254740992.0); }  // [0, 1)
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   int below(int n) { return static_cast<int>(next() % static_cast<uint64_t>(n)); }
+  // The whole generator, for saving and restoring a world's state.
+  uint64_t state() const { return state_; }
+  void set_state(uint64_t s) { state_ = s; }
 
  private:
   uint64_t state_;

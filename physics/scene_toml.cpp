@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <charconv>
 #include <climits>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -231,9 +232,18 @@ class Assigner {
     out = number(n, name);
   }
 
+  // "count = 1e9" is a float in TOML: say how to write it as an integer.
+  [[noreturn]] void not_integer(const toml::node& n, const std::string& name) const {
+    const auto f = n.as_floating_point();
+    if (f && std::isfinite(f->get()) && std::floor(f->get()) == f->get() && std::abs(f->get()) < 1e18)
+      fail(where(n), q(name) + " must be an integer, got float " + scene_keys::format_double(f->get()) +
+                         " (write " + std::to_string(static_cast<long long>(f->get())) + ")");
+    wrong(n, name, "an integer");
+  }
+
   void set(int& out, const toml::node& n, const Key&, const std::string& name) const {
     auto v = n.as_integer();
-    if (!v) wrong(n, name, "an integer");
+    if (!v) not_integer(n, name);
     const int64_t x = v->get();
     if (x < INT_MIN || x > INT_MAX)
       fail(where(n), q(name) + " = " + std::to_string(x) + " is out of range (at most " +
@@ -258,7 +268,7 @@ class Assigner {
       out = x;
       return;
     }
-    wrong(n, name, "an integer");
+    not_integer(n, name);
   }
 
   void set(bool& out, const toml::node& n, const Key&, const std::string& name) const {

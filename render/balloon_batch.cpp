@@ -2,8 +2,8 @@
 
 #include <epoxy/gl.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -43,22 +43,23 @@ std::vector<BalloonInstance> balloon_instances(const WorldSnapshot& s, int* skip
   return out;
 }
 
-BalloonBatch::BalloonBatch(const MeshData& mesh, const MeshData& shadow_mesh) : mesh_(mesh), shadow_mesh_(shadow_mesh) {
+BalloonBatch::BalloonBatch(const MeshData& mesh, const MeshData& low_mesh) : mesh_(mesh), low_mesh_(low_mesh) {
   glGenBuffers(1, &instance_vbo_);
-  // A second VAO over the low mesh's buffers: GL 3.3 has no base instance, so the low level of
-  // detail reads the instance buffer from an offset of its own.
   glGenVertexArrays(1, &low_vao_);
   glBindVertexArray(low_vao_);
-  shadow_mesh_.attach_vertices();
+  low_mesh_.attach_vertices();
+  glGenVertexArrays(1, &impostor_vao_);
   glBindVertexArray(0);
   attach_instances(mesh_.vao(), 0);
-  attach_instances(shadow_mesh_.vao(), 0);
+  attach_instances(low_mesh_.vao(), 0);  // the shadow pass: every mesh-level balloon
   attach_instances(low_vao_, 0);
+  attach_instances(impostor_vao_, 0);
 }
 
 BalloonBatch::~BalloonBatch() {
   glDeleteBuffers(1, &instance_vbo_);
   glDeleteVertexArrays(1, &low_vao_);
+  glDeleteVertexArrays(1, &impostor_vao_);
 }
 
 void BalloonBatch::attach_instances(unsigned vao, size_t first_instance) const {
@@ -79,52 +80,77 @@ void BalloonBatch::attach_instances(unsigned vao, size_t first_instance) const {
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
+int BalloonBatch::first(BalloonLevel level) const {
+  int n = 0;
+  for (int l = 0; l < static_cast<int>(level); ++l) n += level_count_[l];
+  return n;
+}
+
 void BalloonBatch::upload(const WorldSnapshot& snapshot, FrameStats& stats, const glm::vec3& eye,
-                          float pixels_per_unit, float lod_pixels) {
+                          float pixels_per_unit, const LodThresholds& lod) {
   int skipped = 0;
-  detailed_ = 0;
   scratch_ = balloon_instances(snapshot, &skipped);
   count_ = static_cast<int>(scratch_.size());
-  // Detailed ones first, then the low ones.
-  sorted_.clear();
-  for (int pass = 0; pass < 2; ++pass)
-    for (const BalloonInstance& b : scratch_) {
-      const glm::vec3 centre(b.model[3]);
-      const float radius = glm::length(glm::vec3(b.model[0]));
-      const float pixels = radius * pixels_per_unit / std::max(glm::length(centre - eye), 1e-3f);
-      if ((pixels > lod_pixels) == (pass == 0)) sorted_.push_back(b);
-      if (pass == 0 && pixels > lod_pixels) ++detailed_;
-    }
-  scratch_.swap(sorted_);
-  stats.balloons_drawn = count_;
-  stats.balloons_skipped = skipped;
+  // Sorted by level (detailed, low, impostors), and front to back within a level, so the depth
+  // test rejects the hidden fragments of a dense canopy before they are shaded.
+  order_.resize(scratch_.size());
+  level_count_.fill(0);
+  for (size_t i = 0; i < scratch_.size(); ++i) {
+    const glm::vec3 centre(scratch_[i].model[3]);
+    const float radius = glm::length(glm::vec3(scratch_[i].model[0]));
+    const float distance = glm::length(centre - eye);
+    const BalloonLevel level = balloon_level(projected_pixels(radius, distance, pixels_per_unit), lod);
+    order_[i] = {static_cast<int>(level), distance, static_cast<int>(i)};
+    ++level_count_[static_cast<int>(level)];
+  }
+  std::sort(order_.begin(), order_.end(), [](const SortKey& a, const SortKey& b) {
+    return a.level != b.level ? a.level < b.level : a.distance < b.distance;
+  });
+  sorted_.resize(scratch_.size());
+  for (size_t k = 0; k < order_.size(); ++k) sorted_[k] = scratch_[order_[k].index];
+
   glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
-  const size_t bytes = scratch_.size() * sizeof(BalloonInstance);
-  if (scratch_.size() > capacity_) {
-    capacity_ = std::max<size_t>(scratch_.size(), capacity_ * 2);
+  if (sorted_.size() > capacity_) {
+    capacity_ = std::max<size_t>(sorted_.size(), capacity_ * 2);
     glBufferData(GL_ARRAY_BUFFER, capacity_ * sizeof(BalloonInstance), nullptr, GL_STREAM_DRAW);
   }
-  if (bytes > 0) glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, scratch_.data());
+  if (!sorted_.empty()) glBufferSubData(GL_ARRAY_BUFFER, 0, sorted_.size() * sizeof(BalloonInstance), sorted_.data());
   glBindBuffer(GL_ARRAY_BUFFER, 0);
-  attach_instances(low_vao_, static_cast<size_t>(detailed_));
-  stats.balloons_detailed = detailed_;
+  attach_instances(low_vao_, static_cast<size_t>(first(BalloonLevel::kLowMesh)));
+  attach_instances(impostor_vao_, static_cast<size_t>(first(BalloonLevel::kImpostor)));
+  stats.balloons_drawn = count_;
+  stats.balloons_skipped = skipped;
+  stats.balloons_detailed = at_level(BalloonLevel::kMesh);
+  stats.balloons_impostor = at_level(BalloonLevel::kImpostor);
 }
 
-void BalloonBatch::draw(FrameStats& stats) const {
+void BalloonBatch::draw_meshes(FrameStats& stats) const {
   if (count_ == 0) return;
-  // Both levels are always issued (an empty one draws nothing), so the number of draw calls
-  // does not depend on the count, nor on how near the camera is.
   mesh_.bind();
-  gl::draw_elements_instanced(stats, GL_TRIANGLES, static_cast<GLsizei>(mesh_.index_count()), 0, detailed_);
+  gl::draw_elements_instanced(stats, GL_TRIANGLES, static_cast<GLsizei>(mesh_.index_count()), 0,
+                              at_level(BalloonLevel::kMesh));
   glBindVertexArray(low_vao_);
-  gl::draw_elements_instanced(stats, GL_TRIANGLES, static_cast<GLsizei>(shadow_mesh_.index_count()), 0,
-                              count_ - detailed_);
+  gl::draw_elements_instanced(stats, GL_TRIANGLES, static_cast<GLsizei>(low_mesh_.index_count()), 0,
+                              at_level(BalloonLevel::kLowMesh));
 }
 
-void BalloonBatch::draw_shadow(FrameStats& stats) const {
+void BalloonBatch::draw_impostors(FrameStats& stats) const {
   if (count_ == 0) return;
-  shadow_mesh_.bind();
-  shadow_mesh_.draw_instanced(stats, count_);
+  glBindVertexArray(impostor_vao_);
+  gl::draw_arrays_instanced(stats, GL_TRIANGLE_STRIP, 0, 4, at_level(BalloonLevel::kImpostor));
+}
+
+void BalloonBatch::draw_shadow_meshes(FrameStats& stats) const {
+  if (count_ == 0) return;
+  low_mesh_.bind();  // issued even when empty, like the colour pass's levels
+  gl::draw_elements_instanced(stats, GL_TRIANGLES, static_cast<GLsizei>(low_mesh_.index_count()), 0,
+                              count_ - at_level(BalloonLevel::kImpostor));
+}
+
+void BalloonBatch::draw_shadow_impostors(FrameStats& stats) const {
+  if (count_ == 0) return;
+  glBindVertexArray(impostor_vao_);
+  gl::draw_arrays_instanced(stats, GL_TRIANGLE_STRIP, 0, 8, at_level(BalloonLevel::kImpostor));
 }
 
 }  // namespace lahaut::render

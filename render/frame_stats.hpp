@@ -10,9 +10,11 @@ struct FrameStats {
   int draw_calls = 0;         // all glDraw* calls of the frame, shadow pass included
   int shadow_draw_calls = 0;  // of which in the shadow pass
   int balloons_drawn = 0;     // balloon instances (finite ones)
-  int balloons_detailed = 0;  // of which drawn with the detailed mesh (the rest: the low one)
+  int balloons_detailed = 0;  // of which drawn with the detailed mesh
+  int balloons_impostor = 0;  // of which drawn as impostors (the rest: the low mesh)
   int balloons_skipped = 0;   // non-finite instances left out
   int string_segments = 0;
+  int strings_thinned = 0;    // far strings left out (render/string_lod.hpp)
   int curtain_triangles = 0;
   int birds_drawn = 0;        // bird instances (one instanced draw, another in the shadow pass)
   int billboards_drawn = 0;   // smoke and flame quads (one instanced draw)

@@ -7,11 +7,15 @@
 #include <assimp/Importer.hpp>
 #include <glm/common.hpp>
 #include <cctype>
+#include <cmath>
+#include <fstream>
 #include <map>
+#include <string_view>
 
 #include "render/assets.hpp"
 #include "render/mesh_data.hpp"
 #include "render/render_error.hpp"
+#include "render/texture.hpp"
 
 namespace lahaut::render {
 
@@ -49,6 +53,16 @@ fs::path resolve_texture(const fs::path& mesh_file, const std::string& name) {
   return {};
 }
 
+// A texture that is there must decode: refused now, naming the mesh that names it, rather than
+// later when it is uploaded (a 512x512 PNG decodes in a few milliseconds).
+void check_texture(const fs::path& mesh_file, const fs::path& texture) {
+  try {
+    (void)load_image(texture);
+  } catch (const RenderError& e) {
+    throw RenderError(std::string(e.what()) + "; named by " + mesh_file.string());
+  }
+}
+
 Material read_material(const aiMaterial* m, const fs::path& file) {
   Material out;
   aiString name;
@@ -61,6 +75,7 @@ Material read_material(const aiMaterial* m, const fs::path& file) {
   if (m->Get(AI_MATKEY_OPACITY, f) == AI_SUCCESS) out.opacity = std::clamp(f, 0.0f, 1.0f);
   aiString tex;
   if (m->GetTexture(aiTextureType_DIFFUSE, 0, &tex) == AI_SUCCESS) out.texture = resolve_texture(file, tex.C_Str());
+  if (!out.texture.empty()) check_texture(file, out.texture);
   out.glass = lower(out.name).find("glass") != std::string::npos || out.opacity < 0.99f;
   if (out.glass && out.opacity >= 0.99f) out.opacity = 0.25f;
   return out;
@@ -72,13 +87,16 @@ struct Group {
 };
 
 void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, std::map<unsigned, Group>& groups,
-             const std::vector<bool>& glass_meshes) {
+             const std::vector<bool>& glass_meshes, size_t& ignored) {
   const aiMatrix4x4 transform = parent * node->mTransformation;
   aiMatrix3x3 normal_matrix(transform);
   normal_matrix.Inverse().Transpose();
   for (unsigned i = 0; i < node->mNumMeshes; ++i) {
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[i]];
-    if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+    if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) {
+      ignored += mesh->mNumFaces;
+      continue;
+    }
     // An object called "glass" is glass whatever its material: keep it in a group of its own.
     const unsigned key = mesh->mMaterialIndex + (glass_meshes[node->mMeshes[i]] ? 1000000u : 0u);
     Group& g = groups[key];
@@ -97,11 +115,38 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) continue;
+      if (face.mNumIndices != 3) {
+        ++ignored;
+        continue;
+      }
       for (int k = 0; k < 3; ++k) g.indices.push_back(base + face.mIndices[k]);
     }
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], transform, groups, glass_meshes);
+  for (unsigned c = 0; c < node->mNumChildren; ++c)
+    collect(scene, node->mChildren[c], transform, groups, glass_meshes, ignored);
+}
+
+// assimp 5.2.4's PLY reader loops forever on a header that never ends (found by fuzz/mesh_load_fuzz):
+// a .ply file whose first 64 KiB hold no line "end_header" is refused before assimp sees it.
+bool ply_without_end_header(const fs::path& file) {
+  if (lower(file.extension().string()) != ".ply") return false;
+  std::ifstream in(file, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  const std::string_view line = "\nend_header";
+  for (size_t at = head.find(line); at != std::string::npos; at = head.find(line, at + 1)) {
+    const size_t end = at + line.size();
+    if (end == head.size() || head[end] == '\n' || head[end] == '\r') return false;
+  }
+  return true;
+}
+
+bool has_empty_face(const aiScene& scene) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m)
+    for (unsigned f = 0; f < scene.mMeshes[m]->mNumFaces; ++f)
+      if (scene.mMeshes[m]->mFaces[f].mNumIndices == 0) return true;
+  return false;
 }
 
 }  // namespace
@@ -110,10 +155,15 @@ MeshData load_mesh(const fs::path& file, const MeshLoadOptions& options) {
   const std::string what = "cannot load mesh " + file.string() + ": ";
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw RenderError(what + "file not found");
+  if (ply_without_end_header(file)) throw RenderError(what + "PLY header without end_header (truncated?)");
   Assimp::Importer importer;
   unsigned flags = aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_SortByPType;
   if (options.join_vertices) flags |= aiProcess_JoinIdenticalVertices;
-  const aiScene* scene = importer.ReadFile(file.string(), flags);
+  // Read, then post-process: assimp 5.2.4 aborts (ai_assert in its triangulation) on a face with no
+  // vertices, which a malformed PLY yields (found by fuzz/mesh_load_fuzz), so those are refused first.
+  const aiScene* scene = importer.ReadFile(file.string(), 0);
+  if (scene != nullptr && has_empty_face(*scene)) throw RenderError(what + "a face with no vertices");
+  if (scene != nullptr) scene = importer.ApplyPostProcessing(flags);
   if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || scene->mRootNode == nullptr) {
     std::string reason = importer.GetErrorString();
     if (const auto nl = reason.find('\n'); nl != std::string::npos) reason.resize(nl);
@@ -123,7 +173,8 @@ MeshData load_mesh(const fs::path& file, const MeshLoadOptions& options) {
   for (unsigned i = 0; i < scene->mNumMeshes; ++i)
     glass_meshes[i] = lower(scene->mMeshes[i]->mName.C_Str()).find("glass") != std::string::npos;
   std::map<unsigned, Group> groups;
-  collect(scene, scene->mRootNode, aiMatrix4x4(), groups, glass_meshes);
+  size_t ignored = 0;  // points and lines: a face of fewer than 3 corners, as a cut file ends
+  collect(scene, scene->mRootNode, aiMatrix4x4(), groups, glass_meshes, ignored);
 
   MeshData out;
   out.source = file.string();
@@ -143,7 +194,16 @@ MeshData load_mesh(const fs::path& file, const MeshLoadOptions& options) {
     for (uint32_t i : g.indices) out.indices.push_back(base + i);
     out.parts.push_back(std::move(part));
   }
-  if (out.indices.empty()) throw RenderError(what + "no triangles in the file");
+  if (scene->mNumMeshes == 0) throw RenderError(what + "no mesh in the file (is it a mesh?)");
+  if (out.indices.empty()) throw RenderError(what + "no triangles in the file, only points or lines");
+  if (ignored > 0)
+    warn("mesh " + file.string() + ": " + std::to_string(ignored) +
+         " points or lines ignored, only triangles are drawn (a face cut short: a truncated file?)");
+  for (size_t i = 0; i < out.vertices.size(); ++i) {
+    const glm::vec3& p = out.vertices[i].position;
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw RenderError(what + "vertex " + std::to_string(i) + " is not finite (nan or inf)");
+  }
   out.compute_bounds();
   return out;
 }

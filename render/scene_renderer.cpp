@@ -19,6 +19,7 @@
 #include "render/shadow_map.hpp"
 #include "render/sky_box.hpp"
 #include "render/string_batch.hpp"
+#include "render/string_lod.hpp"
 
 namespace lahaut::render {
 
@@ -109,6 +110,7 @@ struct SceneRenderer::Impl {
   RendererOptions options;
   Stage stage;
   ShaderProgram lit, pipe, balloon, shadow, shadow_instanced, line;
+  ShaderProgram impostor, impostor_shadow;  // far balloons (balloon_batch, balloon_lod)
   ShaderProgram bird, bird_shadow, billboard;  // the animation layer (bird_batch, billboard_batch)
   std::optional<BirdBatch> birds;
   std::optional<BillboardBatch> billboards;
@@ -117,6 +119,7 @@ struct SceneRenderer::Impl {
   bool user_house = false;
   std::optional<BalloonBatch> balloons;
   StringBatch strings;
+  WorldSnapshot drawn_strings;  // the snapshot's strings less the thinned far ones, reused
   CurtainMesh curtains;
   std::optional<SkyBox> sky;
   std::optional<ShadowMap> shadow_map;
@@ -157,7 +160,11 @@ struct SceneRenderer::Impl {
       if (!house->parts()[i].material.glass) house->draw_part(st, i);
     shadow_instanced.use();
     shadow_instanced.set("u_light_matrix", shadow_map->light_matrix());
-    balloons->draw_shadow(st);
+    balloons->draw_shadow_meshes(st);
+    impostor_shadow.use();
+    impostor_shadow.set("u_light_matrix", shadow_map->light_matrix());
+    impostor_shadow.set("u_towards_sun", f.towards_sun);
+    balloons->draw_shadow_impostors(st);
     if (birds->count() > 0) {
       bird_shadow.use();
       bird_shadow.set("u_light_matrix", shadow_map->light_matrix());
@@ -274,10 +281,20 @@ struct SceneRenderer::Impl {
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   }
 
-  void draw_balloons(FrameStats& st, const FrameState& f, const Lighting& L) {
+  // The mesh levels, then the impostors (their quads face the camera: no culling). alpha < 1:
+  // a ghost over a scene already drawn, without shadows (the map holds the other scene's).
+  void draw_balloons(FrameStats& st, const FrameState& f, const Lighting& L, float alpha = 1.0f) {
     glEnable(GL_CULL_FACE);
     use_with_frame(balloon, f, L);
-    balloons->draw(st);
+    balloon.set("u_alpha", alpha);
+    if (alpha < 1.0f) balloon.set("u_shadows_on", 0);
+    balloons->draw_meshes(st);
+    glDisable(GL_CULL_FACE);
+    use_with_frame(impostor, f, L);
+    impostor.set("u_alpha", alpha);
+    if (alpha < 1.0f) impostor.set("u_shadows_on", 0);
+    impostor.set("u_camera_up", glm::vec3(f.view[0][1], f.view[1][1], f.view[2][1]));
+    balloons->draw_impostors(st);
   }
 
   void draw_curtains(FrameStats& st, const FrameState& f, const Lighting& L) {
@@ -293,11 +310,33 @@ struct SceneRenderer::Impl {
   }
 
   // Thin and pale, a little transparent; drawn over the sky so they blend with it.
-  void draw_strings(FrameStats& st, const FrameState& f, const Lighting& L) {
+  void draw_strings(FrameStats& st, const FrameState& f, const Lighting& L, float alpha = 1.0f) {
     use_with_frame(line, f, L);
     line.set("u_color", glm::vec3(0.70f, 0.68f, 0.62f));
-    line.set("u_alpha", 0.45f);
+    line.set("u_alpha", 0.45f * alpha);
     strings.draw(st);
+  }
+
+  // The balloons (all three levels) and the strings (far ones thinned) of a snapshot, uploaded.
+  void upload_canopy(const WorldSnapshot& s, FrameStats& st, const Camera& camera, const Viewport& vp) {
+    const float ppu = pixels_per_unit(vp.height, camera.fov_y_deg);
+    balloons->upload(s, st, camera.eye, ppu, {options.balloon_lod_pixels, options.balloon_impostor_pixels});
+    st.strings_thinned = thin_far_strings(
+        s, camera.eye, ppu, {options.balloon_impostor_pixels, options.far_strings_keep_one_in}, drawn_strings);
+    strings.upload(drawn_strings, st);
+  }
+
+  FrameState frame_state(const WorldSnapshot& s, const Camera& camera, const Viewport& vp, const Lighting& L) const {
+    const float aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(1, vp.height));
+    FrameState f;
+    f.view = camera.view();
+    f.projection = camera.projection(aspect);
+    f.view_proj = f.projection * f.view;
+    f.house_model = house_model(s);
+    f.eye = camera.eye;
+    f.towards_sun = glm::normalize(L.towards_sun);
+    f.fog = sky->horizon_color();
+    return f;
   }
 };
 
@@ -309,6 +348,8 @@ SceneRenderer::SceneRenderer(const RendererOptions& options) : impl_(std::make_u
   r.balloon = ShaderProgram::from_assets("balloon", "balloon");
   r.shadow = ShaderProgram::from_assets("shadow", "shadow");
   r.shadow_instanced = ShaderProgram::from_assets("shadow_instanced", "shadow");
+  r.impostor = ShaderProgram::from_assets("impostor", "impostor");
+  r.impostor_shadow = ShaderProgram::from_assets("impostor_shadow", "shadow");
   r.line = ShaderProgram::from_assets("line", "line");
   r.bird = ShaderProgram::from_assets("bird", "bird");
   r.bird_shadow = ShaderProgram::from_assets("bird_shadow", "shadow");
@@ -362,21 +403,9 @@ void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, co
   GLint target_fbo = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_fbo);
 
-  const float aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(1, vp.height));
-  FrameState f;
-  f.view = camera.view();
-  f.projection = camera.projection(aspect);
-  f.view_proj = f.projection * f.view;
-  f.house_model = r.house_model(snapshot);
-  f.eye = camera.eye;
-  f.towards_sun = glm::normalize(lighting_.towards_sun);
-  f.fog = r.sky->horizon_color();
-
+  const FrameState f = r.frame_state(snapshot, camera, vp, lighting_);
   r.ensure_ground();
-  const float pixels_per_unit =
-      static_cast<float>(vp.height) / (2.0f * std::tan(glm::radians(camera.fov_y_deg) * 0.5f));
-  r.balloons->upload(snapshot, stats_, camera.eye, pixels_per_unit, r.options.balloon_lod_pixels);
-  r.strings.upload(snapshot, stats_);
+  r.upload_canopy(snapshot, stats_, camera, vp);
   r.curtains.upload(snapshot, stats_);
   r.birds->upload(anim, stats_);
   r.billboards->upload(anim, camera.eye, stats_);
@@ -425,6 +454,33 @@ void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, co
   glUseProgram(0);
   glActiveTexture(GL_TEXTURE0);
   stats_.cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void SceneRenderer::draw_ghost(const WorldSnapshot& snapshot, const Camera& camera, const Viewport& vp, float alpha) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Impl& r = *impl_;
+  const double before_ms = stats_.cpu_ms;
+  const FrameState f = r.frame_state(snapshot, camera, vp, lighting_);
+  r.upload_canopy(snapshot, stats_, camera, vp);
+  glViewport(vp.x, vp.y, vp.width, vp.height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(vp.x, vp.y, vp.width, vp.height);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_SCISSOR_TEST);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  r.draw_balloons(stats_, f, lighting_, alpha);  // front to back: the nearest layer of the ghost wins
+  glDepthMask(GL_FALSE);
+  r.draw_strings(stats_, f, lighting_, alpha);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glBindVertexArray(0);
+  glUseProgram(0);
+  stats_.cpu_ms = before_ms + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace lahaut::render

@@ -44,8 +44,12 @@ struct RendererOptions {
   std::filesystem::path bird_up_mesh, bird_down_mesh;
   int shadow_map_size = 2048;
   // Balloons whose radius covers more pixels than this get the detailed mesh, the others the
-  // low one (llvmpipe: 0.9 s -> 0.4 s a frame for `up` at 1280x720; no visible difference).
+  // low one (llvmpipe: 0.9 s -> 0.4 s a frame for `up` at 1280x720; no visible difference);
+  // those at or below balloon_impostor_pixels an impostor (render/balloon_lod.hpp; 0: none).
   float balloon_lod_pixels = 40.0f;
+  float balloon_impostor_pixels = 12.0f;
+  // The strings of balloons that far are drawn one in this many (render/string_lod.hpp; 1: all).
+  int far_strings_keep_one_in = 4;
   bool shadows = true;
 };
 
@@ -82,6 +86,10 @@ class SceneRenderer {
   // instanced draw, blended last). Without it: the placeholder pipes, no birds, no particles.
   void draw(const WorldSnapshot& snapshot, const Camera& camera, const Viewport& viewport,
             const AnimSnapshot* anim = nullptr);
+  // A ghost over what is drawn in the viewport now (after draw()): another snapshot's balloons
+  // and strings, blended at `alpha`, unshadowed, against their own depth (the viewport's depth
+  // is cleared first, so the ghost shows through the scene under it). Adds to stats().
+  void draw_ghost(const WorldSnapshot& snapshot, const Camera& camera, const Viewport& viewport, float alpha = 0.45f);
   const FrameStats& stats() const { return stats_; }
 
   const std::string& house_source() const;    // file or "procedural ..."

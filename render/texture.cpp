@@ -4,6 +4,7 @@
 #include <stb_image.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <string>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -53,14 +54,28 @@ float anisotropy() {
 
 }  // namespace
 
+namespace {
+
+// stb_image's terse reasons, in words a user can act on.
+std::string decode_failure(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) return "file not found";
+  if (std::filesystem::file_size(file, ec) == 0) return "empty file";
+  const std::string why = stbi_failure_reason() != nullptr ? stbi_failure_reason() : "";
+  if (why == "unknown image type") return "not an image (no PNG, JPEG, BMP, TGA, GIF, HDR or PNM header)";
+  if (why == "outofdata" || why == "bad zlib header" || why.rfind("bad ", 0) == 0)
+    return "truncated or corrupt image (" + why + ")";
+  if (why == "outofmem" || why == "too large") return "image too large (" + why + ")";
+  return why.empty() ? "unreadable" : why;
+}
+
+}  // namespace
+
 Image load_image(const std::filesystem::path& file) {
   int w = 0, h = 0, channels = 0;
   stbi_set_flip_vertically_on_load(0);
   unsigned char* data = stbi_load(file.string().c_str(), &w, &h, &channels, 3);
-  if (data == nullptr) {
-    const char* why = stbi_failure_reason();
-    throw RenderError("cannot load texture " + file.string() + ": " + (why != nullptr ? why : "unreadable"));
-  }
+  if (data == nullptr) throw RenderError("cannot load texture " + file.string() + ": " + decode_failure(file));
   Image img{w, h, std::vector<uint8_t>(data, data + static_cast<size_t>(w) * h * 3)};
   stbi_image_free(data);
   return img;

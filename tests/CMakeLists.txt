@@ -3,6 +3,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Under the asan preset, a test whose processes open an X display and a GL context (Mesa's
+# llvmpipe) runs with LeakSanitizer off: the driver, unloaded at exit, leaks 112 bytes in two
+# callocs that no suppression can name (its module is gone by the time LSan reports).
+# AddressSanitizer's other checks and UBSan stay on. Release builds ignore the variable.
+set(LAHAUT_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1:check_initialization_order=1")
+
 function(lahaut_tests folder)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
   foreach(src ${test_sources})

@@ -6,7 +6,8 @@
 # Writes docs/perf/perf_table.csv (one row per scene and backend), docs/images/performance.png,
 # and the table between the perf-table markers of docs/performance.md.
 #
-# Usage: tools/perf_table.sh            (STEPS=600 WARMUP=60 THREADS=1 by default)
+# Usage: tools/perf_table.sh            (STEPS=600 WARMUP=60 THREADS=1 BIG_BULLET_STEPS=120
+#                                        PLAIN_STEPS=60 by default)
 #        LAHAUT=path/to/lahaut STEPS=300 tools/perf_table.sh
 # Run it last, on a quiet machine: it takes a few minutes (Bullet's larger runs dominate).
 set -euo pipefail
@@ -16,6 +17,10 @@ LAHAUT="${LAHAUT:-$ROOT/build/perf/app/lahaut}"
 STEPS="${STEPS:-600}"
 WARMUP="${WARMUP:-60}"
 THREADS="${THREADS:-1}"
+# Bullet takes about half a second a step at 10,000 balloons and plain Bullet as much at 1,000:
+# fewer measured steps for those (the medians settle well within them).
+BIG_BULLET_STEPS="${BIG_BULLET_STEPS:-120}"
+PLAIN_STEPS="${PLAIN_STEPS:-60}"
 PY=/usr/bin/python3
 OUT="$ROOT/docs/perf"
 mkdir -p "$OUT" "$ROOT/docs/images"
@@ -24,10 +29,10 @@ mkdir -p "$OUT" "$ROOT/docs/images"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
-run() {  # run NAME SCENE
-  echo "bench $1 ..." >&2
-  "$LAHAUT" bench --scene "$2" --backend both --steps "$STEPS" --warmup "$WARMUP" \
-    --threads "$THREADS" --json > "$tmp/$1.json" || true  # a diverged backend still reports
+run() {  # run NAME SCENE BACKEND STEPS: writes NAME_BACKEND.json
+  echo "bench $1 $3 ($4 steps) ..." >&2
+  "$LAHAUT" bench --scene "$2" --backend "$3" --steps "$4" --warmup "$WARMUP" \
+    --threads "$THREADS" --json > "$tmp/$1_$3.json" || true  # a diverged backend still reports
 }
 
 for n in 10 100 1000 10297 20622; do
@@ -40,9 +45,17 @@ description = "film with $n balloons, lift 4 e^0.5 / $n: the house held at y = 1
 count = $n
 lift = $lift
 TOML
-  run "film_$n" "$tmp/film_$n.toml"
+  if [ "$n" -le 1000 ]; then
+    # Both backends in one run (their ratio from the same run), and plain Bullet beside them.
+    run "film_$n" "$tmp/film_$n.toml" both "$STEPS"
+    run "film_$n" "$tmp/film_$n.toml" bullet-plain "$PLAIN_STEPS"
+  else
+    run "film_$n" "$tmp/film_$n.toml" custom "$STEPS"
+    run "film_$n" "$tmp/film_$n.toml" bullet "$BIG_BULLET_STEPS"
+  fi
 done
-run liftoff liftoff
+run liftoff liftoff custom "$STEPS"
+run liftoff liftoff bullet "$BIG_BULLET_STEPS"
 
 uname -a > "$tmp/machine.txt"
 grep -m1 "model name" /proc/cpuinfo >> "$tmp/machine.txt" || true
@@ -58,23 +71,25 @@ import matplotlib.pyplot as plt
 tmp, csv_path, png_path, md_path, steps, warmup, threads = sys.argv[1:8]
 runs = [f"film_{n}" for n in (10, 100, 1000, 10297, 20622)] + ["liftoff"]
 rows = []
+def runs_of(name):  # every bench of this scene: name_both.json, name_custom.json, ...
+    for b in ("both", "custom", "bullet", "bullet-plain"):
+        path = os.path.join(tmp, f"{name}_{b}.json")
+        if os.path.exists(path) and os.path.getsize(path) > 0:
+            yield json.load(open(path))
+
 for name in runs:
-    path = os.path.join(tmp, name + ".json")
-    if not os.path.exists(path) or os.path.getsize(path) == 0:
-        continue
-    j = json.load(open(path))
-    for backend, r in j["backends"].items():
-        rows.append({
-            "scene": "liftoff" if name == "liftoff" else "film",
-            "balloons": r["balloons"], "backend": backend,
-            "median_ms": r["median_ms"], "p95_ms": r["p95_ms"],
-            "steps_per_second": r["steps_per_second"],
-            "peak_resident_mb": r["peak_resident_mb"],
-            "max_string_stretch": r["max_string_stretch"],
-            "max_penetration_ratio": r["max_penetration_ratio"],
-            "diverged": r["diverged"], "state_hash": r["state_hash"],
-            "bullet_over_custom": j.get("bullet_over_custom", ""),
-        })
+    for j in runs_of(name):
+        for backend, r in j["backends"].items():
+            rows.append({
+                "scene": "liftoff" if name == "liftoff" else "film",
+                "balloons": r["balloons"], "backend": backend, "steps": r["measured_steps"],
+                "median_ms": r["median_ms"], "p95_ms": r["p95_ms"], "cpu_median_ms": r["cpu_median_ms"],
+                "steps_per_second": r["steps_per_second"],
+                "peak_resident_mb": r["peak_resident_mb"], "world_mb": r["world_mb"],
+                "max_string_stretch": r["max_string_stretch"],
+                "max_penetration_ratio": r["max_penetration_ratio"],
+                "diverged": r["diverged"], "state_hash": r["state_hash"],
+            })
 with open(csv_path, "w", newline="") as f:
     w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
     w.writeheader()
@@ -86,29 +101,45 @@ def cell(scene, n, backend, key):
             return r[key]
     return None
 
-lines = ["| scene | balloons | custom median ms | custom p95 ms | bullet median ms | bullet p95 ms "
-         "| bullet / custom | custom stretch | custom penetration | peak RSS MB |",
-         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+def num(x, d=2):
+    return "-" if x is None else f"{x:,.{d}f}"
+
+def pct(x):
+    return "-" if x is None else f"{100 * x:.2f}%"
+
+def ratio(a, b):
+    return num(a / b) if (a is not None and b) else "-"
+
+lines = ["| scene | balloons | custom ms (cpu) | custom p95 | bullet ms (cpu) | bullet / custom "
+         "| plain Bullet ms | plain / bullet | stretch custom, bullet | penetration custom, bullet "
+         "| memory custom, bullet MB |",
+         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
 for scene, n in [("film", 10), ("film", 100), ("film", 1000), ("film", 10297), ("film", 20622),
                  ("liftoff", 20622)]:
-    c, b = cell(scene, n, "custom", "median_ms"), cell(scene, n, "bullet", "median_ms")
+    c, b, p = (cell(scene, n, k, "median_ms") for k in ("custom", "bullet", "bullet-plain"))
     if c is None:
         continue
-    def f(x, d=2):
-        return "-" if x is None else f"{x:.{d}f}"
-    ratio = f(b / c) if (b is not None and c) else "-"
     bd = " (diverged)" if cell(scene, n, "bullet", "diverged") else ""
-    lines.append(f"| {scene} | {n:,} | {f(c)} | {f(cell(scene, n, 'custom', 'p95_ms'))} | {f(b)}{bd} "
-                 f"| {f(cell(scene, n, 'bullet', 'p95_ms'))} | {ratio} "
-                 f"| {100 * cell(scene, n, 'custom', 'max_string_stretch'):.2f}% "
-                 f"| {100 * cell(scene, n, 'custom', 'max_penetration_ratio'):.2f}% "
-                 f"| {f(cell(scene, n, 'custom', 'peak_resident_mb'), 0)} |")
+    lines.append(
+        f"| {scene} | {n:,} | {num(c)} ({num(cell(scene, n, 'custom', 'cpu_median_ms'))}) "
+        f"| {num(cell(scene, n, 'custom', 'p95_ms'))} "
+        f"| {num(b)} ({num(cell(scene, n, 'bullet', 'cpu_median_ms'))}){bd} | {ratio(b, c)} "
+        f"| {num(p)} | {ratio(p, b)} "
+        f"| {pct(cell(scene, n, 'custom', 'max_string_stretch'))}, {pct(cell(scene, n, 'bullet', 'max_string_stretch'))} "
+        f"| {pct(cell(scene, n, 'custom', 'max_penetration_ratio'))}, {pct(cell(scene, n, 'bullet', 'max_penetration_ratio'))} "
+        f"| {num(cell(scene, n, 'custom', 'world_mb'), 0)}, {num(cell(scene, n, 'bullet', 'world_mb'), 0)} |")
 machine = open(os.path.join(tmp, "machine.txt")).read().strip().splitlines()
 lines.append("")
-lines.append(f"{steps} measured steps after {warmup} of warm-up, dt = 1/60, {threads} thread(s); "
-             f"`lahaut bench` on {machine[1].split(':')[-1].strip() if len(machine) > 1 else 'this machine'}"
-             f" (load when it ran: {machine[-1].split('load average:')[-1].strip()}). Penetration is of "
-             "the smaller radius; peak RSS is the process's, after both backends ran.")
+steps_of = lambda backend, big: next((r["steps"] for r in rows if r["backend"] == backend
+                                     and (r["balloons"] > 1000) == big), "-")
+lines.append(f"Medians of `lahaut bench`, wall time (in brackets: CPU time of the stepping thread, "
+             f"which a loaded machine inflates less), after {warmup} steps of warm-up; dt = 1/60, "
+             f"{threads} thread(s). Measured steps: custom {steps}; Bullet {steps_of('bullet', False)} "
+             f"up to 1,000 balloons (in the same run as custom), {steps_of('bullet', True)} above; "
+             f"plain Bullet {steps_of('bullet-plain', False)}. Penetration is of the smaller radius; "
+             "memory is what the world added to the process's resident set. "
+             f"Machine: {machine[1].split(':')[-1].strip() if len(machine) > 1 else 'this one'}, "
+             f"load average when it ran: {machine[-1].split('load average:')[-1].strip()}.")
 table = "\n".join(lines)
 print(table)
 
@@ -120,7 +151,7 @@ if start in md and end in md:
     open(md_path, "w").write(md)
 
 fig, ax = plt.subplots(figsize=(7, 4.5))
-for backend, style in (("custom", "o-"), ("bullet", "s--")):
+for backend, style in (("custom", "o-"), ("bullet", "s--"), ("bullet-plain", "x:")):
     pts = sorted((r["balloons"], r["median_ms"]) for r in rows if r["scene"] == "film" and r["backend"] == backend)
     if pts:
         ax.plot([p[0] for p in pts], [p[1] for p in pts], style, label=f"{backend}, film (median)")

@@ -99,8 +99,9 @@ def main():
     twin.set_ylim(0, 1.15 * max(first["n"] + [1]))
     twin.set_ylabel("balloons attached", color="#2ca02c", fontsize=9)
     twin.tick_params(axis="y", colors="#2ca02c", labelsize=8)
-    twin.legend(fontsize=9, loc="lower right")
-    ax.legend(fontsize=9, loc="center right")
+    lines, labels = ax.get_legend_handles_labels()
+    more, more_labels = twin.get_legend_handles_labels()
+    ax.legend(lines + more, labels + more_labels, fontsize=9, loc="lower center")
     # Phase names once, on the altitude panel.
     lo, hi = ax.get_ylim()
     for name, start, end in spans:

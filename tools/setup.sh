@@ -8,7 +8,7 @@ packages=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   libglfw3-dev libassimp-dev libimgui-dev libepoxy-dev libstb-dev
   xvfb xauth xdotool ffmpeg mesa-utils libgl1-mesa-dri
-  python3-matplotlib clang
+  python3-matplotlib clang libclang-rt-14-dev
 )
 
 missing=()

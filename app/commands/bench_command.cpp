@@ -4,8 +4,10 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 #include "commands/commands.hpp"
+#include "commands/pending_file.hpp"
 #include "commands/scene_options.hpp"
 #include "physics/scene_error.hpp"
 #include "sim/process_memory.hpp"
@@ -27,7 +29,7 @@ struct BenchOptions {
 };
 
 nlohmann::json bench_one(const SceneSpec& spec, const std::string& backend, const BenchOptions& o,
-                         std::ofstream* csv) {
+                         std::ostream* csv) {
   const uint64_t rss_before = resident_bytes();
   Simulation sim(spec, backend);
   // Simulation hands out its backend read-only; the thread count is no state of the world (the
@@ -35,12 +37,12 @@ nlohmann::json bench_one(const SceneSpec& spec, const std::string& backend, cons
   const_cast<Backend&>(sim.backend()).set_threads(o.threads);
   for (int i = 0; i < o.warmup && !sim.diverged(); ++i) sim.step();
   RunSummary summary;
-  std::vector<double> ms;
-  ms.reserve(o.steps);
+  std::vector<double> ms, cpu;
+  ms.reserve(o.steps), cpu.reserve(o.steps);
   for (int i = 0; i < o.steps && !sim.diverged(); ++i) {
     sim.step();
     const StepStats s = sim.stats();
-    summary.observe(s);
+    cpu.push_back(s.step_cpu_ms);
     ms.push_back(s.step_ms);
     if (csv) *csv << backend << ',' << i << ',' << s.step_ms << ',' << s.max_string_stretch << ',' << s.max_penetration_ratio << '\n';
   }
@@ -50,6 +52,8 @@ nlohmann::json bench_one(const SceneSpec& spec, const std::string& backend, cons
   j["warmup"] = o.warmup;
   j["median_ms"] = med;
   j["p95_ms"] = percentile(ms, 0.95);
+  // The backend's step in CPU time of the stepping thread (a loaded machine inflates it less).
+  j["cpu_median_ms"] = median(cpu);
   j["steps_per_second"] = med > 0.0 ? 1000.0 / med : 0.0;
   j["resident_mb"] = resident_bytes() / 1048576.0;
   j["world_mb"] = (resident_bytes() > rss_before ? resident_bytes() - rss_before : 0) / 1048576.0;
@@ -61,7 +65,7 @@ nlohmann::json bench_one(const SceneSpec& spec, const std::string& backend, cons
 
 void print_row(const nlohmann::json& j) {
   std::cout << std::fixed << std::setprecision(3) << std::setw(7) << j["backend"].get<std::string>() << "  median "
-            << j["median_ms"].get<double>() << " ms  p95 " << j["p95_ms"].get<double>() << " ms  "
+            << j["median_ms"].get<double>() << " ms (cpu " << j["cpu_median_ms"].get<double>() << ")  p95 " << j["p95_ms"].get<double>() << " ms  "
             << std::setprecision(1) << j["steps_per_second"].get<double>() << " steps/s  rss "
             << j["resident_mb"].get<double>() << " MB  stretch " << std::setprecision(3)
             << 100.0 * j["max_string_stretch"].get<double>() << " %  penetration "
@@ -79,10 +83,10 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--backend", o->which, "custom, bullet or both (or bullet-plain: Bullet untuned)")
       ->check(CLI::IsMember({"custom", "bullet", "both", "bullet-plain"}))
       ->capture_default_str();
-  cmd->add_option("--steps", o->steps, "measured steps")->check(CLI::Range(1, 10000000))->capture_default_str();
-  cmd->add_option("--warmup", o->warmup, "steps run before measuring")->check(CLI::Range(0, 10000000))->capture_default_str();
+  cmd->add_option("--steps", o->steps, "measured steps")->check(in_range(1, 10000000))->capture_default_str();
+  cmd->add_option("--warmup", o->warmup, "steps run before measuring")->check(in_range(0, 10000000))->capture_default_str();
   cmd->add_option("--threads", o->threads, "threads a step may use (custom: 1 or 2; the 8 ms goal is for 1)")
-      ->check(CLI::Range(1, 2))
+      ->check(in_range(1, 2))
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_option("--csv", o->csv, "write backend, step, ms, stretch, penetration per measured step");
@@ -90,11 +94,10 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                 "also run bullet-plain (Bullet with its defaults) and print the bullet-plain/bullet ratio");
   cmd->callback([o, &exit_code] {
     const SceneSpec spec = load_scene(o->scene);
-    std::ofstream csv;
+    std::optional<PendingStream> csv;  // renamed onto --csv only once complete
     if (!o->csv.empty()) {
-      csv.open(o->csv);
-      if (!csv) throw SceneError(o->csv + ": cannot write the CSV file");
-      csv << "backend,step,ms,max_string_stretch,max_penetration_ratio\n";
+      csv.emplace(o->csv);
+      csv->out() << "backend,step,ms,max_string_stretch,max_penetration_ratio\n";
     }
     std::vector<std::string> backends;
     if (o->which == "both") backends = {"custom", "bullet"};
@@ -110,7 +113,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
     out["warmup"] = o->warmup;
     out["backends"] = nlohmann::json::object();
     for (const auto& b : backends) {
-      nlohmann::json r = bench_one(spec, b, *o, csv.is_open() ? &csv : nullptr);
+      nlohmann::json r = bench_one(spec, b, *o, csv ? &csv->out() : nullptr);
       if (!o->json) print_row(r);
       if (r["diverged"].get<bool>()) exit_code = kDiverged;
       out["backends"][b] = std::move(r);
@@ -127,6 +130,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
         std::cout << "bullet-plain/bullet time ratio " << std::setprecision(2) << out["plain_over_bullet"].get<double>()
                   << "\n";
     }
+    if (csv) csv->commit();
     if (o->json) std::cout << out.dump(2) << "\n";
   });
 }

@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "commands/commands.hpp"
+#include "commands/pending_file.hpp"
 #include "commands/scene_options.hpp"
 #include "physics/forces.hpp"
 #include "physics/scene_error.hpp"
@@ -298,7 +299,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   add_scene_options(*cmd, o->scene, "up");
   cmd->remove_option(cmd->get_option("--backend"));
   cmd->add_option("--seconds", o->seconds, "simulated seconds T (lift-off to T/3, boost to 2T/3, then release)")
-      ->check(CLI::Range(0.1, 1e6))
+      ->check(in_range(0.1, 1e6))
       ->capture_default_str();
   cmd->add_option("--out", o->out, "directory for compare.csv, summary.md and compare.png")->required();
   cmd->add_flag("--with-plain", o->with_plain, "also fly bullet-plain, Bullet used with its defaults");
@@ -307,12 +308,12 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--plot-script", o->plot_script, "plot script (default: the repository's tools/plot_compare.py)");
   cmd->callback([o, &exit_code] {
     const SceneSpec spec = load_scene(o->scene);
+    step_count(o->seconds, spec);  // refuses a run of absurdly many steps
     const std::filesystem::path dir(o->out);
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
+    OutputDirectory out_dir(dir);
     const std::filesystem::path csv_path = dir / "compare.csv";
-    std::ofstream csv(csv_path);
-    if (!csv) throw SceneError(csv_path.string() + ": cannot write the CSV file");
+    PendingStream csv_file(csv_path);  // each file renamed into place once complete
+    std::ostream& csv = csv_file.out();
     csv << std::setprecision(9);
     write_csv_header(csv);
 
@@ -341,12 +342,17 @@ void add_compare_command(CLI::App& app, int& exit_code) {
       }
       if (!any) break;
     }
-    csv.close();
+    csv_file.commit();
 
-    const std::string plot_note = plot(*o, csv_path, dir / "compare.png", spec.name);
-    std::ofstream md(dir / "summary.md");
-    if (!md) throw SceneError((dir / "summary.md").string() + ": cannot write the summary");
-    write_summary(md, spec, script, o->seconds, runs, plot_note);
+    PendingFile png(dir / "compare.png");
+    std::string plot_note = plot(*o, csv_path, png.temp_path(), spec.name);
+    if (std::filesystem::exists(png.temp_path()))
+      if (const std::string why = png.commit(); !why.empty())
+        plot_note = "Plot not written (" + png.path().string() + ": " + why + ").";
+    PendingStream md(dir / "summary.md");
+    write_summary(md.out(), spec, script, o->seconds, runs, plot_note);
+    md.commit();
+    out_dir.keep();
 
     std::cout << "lahaut compare: scene " << spec.name << ", " << spec.balloons.count << " balloons, " << o->seconds
               << " s\n";

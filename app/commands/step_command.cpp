@@ -3,11 +3,15 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 #include "commands/commands.hpp"
+#include "commands/pending_file.hpp"
 #include "commands/scene_options.hpp"
 #include "physics/scene_error.hpp"
+#include "physics/state_io.hpp"
 #include "sim/run_summary.hpp"
+#include "sim/state_file.hpp"
 
 namespace lahaut::cli {
 
@@ -18,7 +22,27 @@ struct StepOptions {
   double seconds = 10.0;
   std::string csv;
   bool json = false;
+  std::string save_state;  // written after the run
+  std::string load_state;  // the run starts from it instead of a new scene
 };
+
+// The simulation a run starts from: the scene built new, or the state of --load-state (which
+// carries its own scene, live parameters and backend).
+std::unique_ptr<Simulation> start_simulation(const StepOptions& o, const CLI::App& cmd) {
+  if (o.load_state.empty()) return std::make_unique<Simulation>(load_scene(o.scene), o.scene.backend);
+  for (const char* opt : {"--scene", "--backend", "--balloons", "--birds", "--seed", "--dt"})
+    if (cmd.count(opt) > 0)
+      throw SceneError(std::string("--load-state: the state carries its own scene and backend; ") +
+                       opt + " cannot change them");
+  const std::vector<uint8_t> bytes = read_state_file(o.load_state);
+  auto sim = std::make_unique<Simulation>(SceneSpec{}, "custom");
+  try {
+    sim->restore_state(bytes);
+  } catch (const StateError& e) {
+    throw SceneError(o.load_state + ": " + e.what());
+  }
+  return sim;
+}
 
 void write_csv_header(std::ostream& out) {
   out << "time,house_x,house_y,house_z,house_vx,house_vy,house_vz,balloons_attached,balloons_free,"
@@ -54,26 +78,30 @@ void add_step_command(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<StepOptions>();
   CLI::App* cmd = app.add_subcommand("step", "step a scene headless and print its summary");
   add_scene_options(*cmd, opts->scene, "seed");
-  cmd->add_option("--seconds", opts->seconds, "simulated seconds")->check(CLI::Range(0.0, 1e7))->capture_default_str();
+  cmd->add_option("--seconds", opts->seconds, "simulated seconds")->check(in_range(0.0, 1e7))->capture_default_str();
   cmd->add_option("--csv", opts->csv, "write one row per step to this file");
   cmd->add_flag("--json", opts->json, "print one JSON object instead of the summary");
-  cmd->callback([opts, &exit_code] {
-    const SceneSpec spec = load_scene(opts->scene);
-    std::ofstream csv;
+  cmd->add_option("--save-state", opts->save_state,
+                  "write the whole state to this file after the run (--load-state continues it)");
+  cmd->add_option("--load-state", opts->load_state,
+                  "start from a state written by --save-state (its scene and backend) and step --seconds more");
+  cmd->callback([opts, cmd, &exit_code] {
+    const std::unique_ptr<Simulation> started = start_simulation(*opts, *cmd);
+    Simulation& sim = *started;
+    const long steps = step_count(opts->seconds, sim.spec());
+    std::optional<PendingStream> csv;  // renamed onto --csv only once complete
     if (!opts->csv.empty()) {
-      csv.open(opts->csv);
-      if (!csv) throw SceneError(opts->csv + ": cannot write the CSV file");
-      csv << std::setprecision(9);
-      write_csv_header(csv);
+      csv.emplace(opts->csv);
+      csv->out() << std::setprecision(9);
+      write_csv_header(csv->out());
     }
-    Simulation sim(spec, opts->scene.backend);
     RunSummary summary;
-    const long steps = std::lround(opts->seconds / spec.dt);
     for (long i = 0; i < steps && !sim.diverged(); ++i) {
       sim.step();
-      summary.observe(sim.stats());
-      if (csv.is_open()) write_csv_row(csv, sim);
+      if (csv) write_csv_row(csv->out(), sim);
     }
+    if (csv) csv->commit();
+    if (!opts->save_state.empty()) write_state_file(opts->save_state, sim.save_state());
     const nlohmann::json j = summary.to_json(sim);
     if (opts->json)
       std::cout << j.dump(2) << "\n";

@@ -16,6 +16,7 @@ void after_rebuild(SandboxState& s) {
   if (s.paused_by_divergence) s.paused = false;
   s.paused_by_divergence = false;
   s.divergence_popup = false;
+  s.before_change = Checkpoint{};  // the world it undid into is gone
 }
 
 }  // namespace
@@ -111,6 +112,7 @@ void perform_pending(SandboxState& s) {
 }
 
 void apply_tunables(SandboxState& s) {
+  checkpoint_before_change(s);
   s.tunables.scene.birds.count = s.tunables.anim.flock.count;  // one bird count, two specs
   s.sim->apply_live_params(s.tunables.scene);
   s.sim->set_anim_params(s.tunables.anim);
@@ -131,6 +133,7 @@ bool load_scene_into(SandboxState& s, const std::string& name_or_path) {
     s.load_error.clear();
     s.stage_changed = s.frame_requested = true;
     s.history.clear();
+    s.checkpoint = Checkpoint{};  // of the scene that was
     after_rebuild(s);
     s.status = "loaded " + spec.name + " (" + std::to_string(spec.balloons.count) + " balloons)";
     return true;

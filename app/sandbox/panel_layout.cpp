@@ -1,4 +1,5 @@
-// Placement of the sandbox's windows: the side window, the stats corner, the status bar.
+// Placement of the sandbox's windows: the side window, the stats corner, the status bar, the
+// divergence dialog.
 #include <imgui.h>
 
 #include <algorithm>
@@ -29,6 +30,7 @@ void draw_panels(SandboxState& s, const Layout& l) {
                                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
     if (ImGui::Begin("Lahaut sandbox", nullptr, side)) {
       if (ImGui::CollapsingHeader("Controls", ImGuiTreeNodeFlags_DefaultOpen)) draw_controls(s);
+      if (ImGui::CollapsingHeader("Checkpoint")) draw_checkpoint_panel(s);
       if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) draw_view_toggles(s);
       if (ImGui::CollapsingHeader("Scene"))
         draw_scene_loader(s);
@@ -56,6 +58,8 @@ void draw_panels(SandboxState& s, const Layout& l) {
   }
   draw_status_bar(s, l);
   draw_divergence_dialog(s);
+  // A drag (or a typed value) ends when nothing is held: the next change is a new one.
+  if (!ImGui::IsAnyItemActive()) s.editing = false;
 }
 
 }  // namespace lahaut::sandbox

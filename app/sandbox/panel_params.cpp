@@ -1,7 +1,9 @@
 // The parameter panels (House, Balloons, Strings, Air, Curtains, Thrust, Time), drawn from
 // param_table, then Flock and Exhaust from anim_param_table: one slider per row, its tooltip,
 // and a reset to the scene as loaded per panel. A change goes to the simulation at once through
-// apply_live_params and set_anim_params (no rebuild; the flock's bird count re-spawns it).
+// set_param (param_edit.hpp: a typed value that is not finite is refused, one out of range
+// clamped, and the reason shown in red above the panels); no rebuild, the bird count re-spawns
+// the flock.
 #include <imgui.h>
 
 #include <algorithm>
@@ -9,16 +11,18 @@
 
 #include "sandbox/anim_param_table.hpp"
 #include "sandbox/panels.hpp"
+#include "sandbox/param_edit.hpp"
 
 namespace lahaut::sandbox {
 
 namespace {
 
-bool slider(const ParamRow& r, Tunables& t, Tunables& d) {
-  double& v = r.ref(t);
-  const double def = r.ref(d);
-  // The scene's own value always fits on the slider, even outside the usual range.
-  const double lo = std::min(r.min, def), hi = std::max(r.max, def);
+// A slider edits a copy; set_param checks it (a typed nan, inf or absurd value never reaches
+// the simulation) and hands it on.
+void slider(const ParamRow& r, SandboxState& s) {
+  double v = r.ref(s.tunables);
+  const double def = r.ref(s.defaults);
+  const double lo = slider_low(r, s.defaults), hi = slider_high(r, s.defaults);
   ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp;
   if (r.logarithmic) flags |= ImGuiSliderFlags_Logarithmic;
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
@@ -30,20 +34,20 @@ bool slider(const ParamRow& r, Tunables& t, Tunables& d) {
     ImGui::SetTooltip("%s\n\n%s, scene value %g. Ctrl+click to type a value.", r.tooltip,
                       where.c_str(), def);
   }
-  return changed;
+  if (changed) set_param(s, r, v);
 }
 
-bool anim_slider(const AnimParamRow& r, Tunables& t, Tunables& d) {
-  float& v = r.ref(t);
-  const float def = r.ref(d);
-  const float lo = std::min(r.min, def), hi = std::max(r.max, def);
+void anim_slider(const AnimParamRow& r, SandboxState& s) {
+  float v = r.ref(s.tunables);
+  const float def = r.ref(s.defaults);
+  const float lo = slider_low(r, s.defaults), hi = slider_high(r, s.defaults);
   ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp;
   if (r.logarithmic) flags |= ImGuiSliderFlags_Logarithmic;
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
   const bool changed = ImGui::SliderFloat(r.label, &v, lo, hi, r.format, flags);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("%s\n\nanimation layer, scene value %g. Ctrl+click to type a value.", r.tooltip, def);
-  return changed;
+  if (changed) set_anim_param(s, r, v);
 }
 
 // Flock and Exhaust: the animation layer's parameters.
@@ -56,14 +60,15 @@ bool draw_anim_panels(SandboxState& s) {
     if (!ImGui::CollapsingHeader(header.c_str())) continue;
     ImGui::PushID(name.c_str());
     if (panel == "Flock") {
-      int& n = s.tunables.anim.flock.count;
+      int n = s.tunables.anim.flock.count;
       ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
-      if (ImGui::SliderInt("birds", &n, 0, 2000, "%d", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic))
-        changed = true;
+      if (ImGui::SliderInt("birds", &n, 0, kMaxSliderBirds, "%d",
+                           ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic))
+        set_bird_count(s, n);
       item_tooltip("Birds in the flock (scene key birds.count; --birds N). Changing it re-spawns the flock.");
     }
     for (const AnimParamRow& r : anim_param_rows())
-      if (r.panel == panel) changed |= anim_slider(r, s.tunables, s.defaults);
+      if (r.panel == panel) anim_slider(r, s);
     ImGui::BeginDisabled(!modified);
     if (ImGui::Button("reset to scene values")) {
       reset_anim_panel(panel, s.tunables, s.defaults);
@@ -80,6 +85,11 @@ bool draw_anim_panels(SandboxState& s) {
 
 void draw_param_panels(SandboxState& s) {
   bool changed = false;
+  if (!s.param_error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4{1.0f, 0.45f, 0.4f, 1.0f});
+    ImGui::TextWrapped("%s", s.param_error.c_str());
+    ImGui::PopStyleColor();
+  }
   for (std::string_view panel : param_panels()) {
     const std::string name(panel);
     const bool modified = panel_changed(panel, s.tunables, s.defaults);
@@ -88,7 +98,7 @@ void draw_param_panels(SandboxState& s) {
     if (!ImGui::CollapsingHeader(header.c_str())) continue;
     ImGui::PushID(name.c_str());
     for (const ParamRow& r : param_rows())
-      if (r.panel == panel) changed |= slider(r, s.tunables, s.defaults);
+      if (r.panel == panel) slider(r, s);
     ImGui::BeginDisabled(!modified);
     if (ImGui::Button("reset to scene values")) {
       reset_panel(panel, s.tunables, s.defaults);

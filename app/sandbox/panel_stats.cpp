@@ -1,5 +1,6 @@
 // The Stats corner: frame rate, physics cost, balloons, the house's altitude and speed, the
-// worst string stretch and balloon penetration, each with a plot of the last ~10 s. Two
+// worst string stretch and balloon penetration, each with a plot of the last ~10 s; the
+// renderer's and the frame's milliseconds; with the comparison on, both backends side by side. Two
 // columns, small plots: it overlays the scene and should hide little of it.
 #include <imgui.h>
 
@@ -33,6 +34,45 @@ void cell(const Series& series, const char* id, float floor_max, ImVec4 colour, 
   plot(series, id, floor_max, colour);
 }
 
+// Both backends of the comparison, one column each (custom, then bullet).
+void draw_compare_stats(const SandboxState& s) {
+  const Simulation& twin = *s.compare.twin.sim();
+  const SplitSides sides = split_sides(*s.sim, twin);
+  const Simulation* sims[2] = {sides.left, sides.right};
+  double ms[2];
+  for (int k = 0; k < 2; ++k) ms[k] = sims[k] == s.sim.get() ? s.physics_ms : s.compare.twin.physics_ms();
+  ImGui::Separator();
+  if (!ImGui::BeginTable("##compare", 3, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) return;
+  ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthFixed);
+  for (const Simulation* sim : sims) ImGui::TableSetupColumn(sim->backend_name().c_str());
+  ImGui::TableHeadersRow();
+  const auto row = [](const char* name, const char* tip) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(name);
+    item_tooltip(tip);
+  };
+  StepStats st[2] = {sims[0]->stats(), sims[1]->stats()};
+  row("ms/step", "Wall time of one physics step (mean over the last frame's steps)");
+  for (int k = 0; k < 2; ++k) ImGui::TableNextColumn(), ImGui::Text("%.2f", ms[k]);
+  row("altitude", "Height of the house's base");
+  for (int k = 0; k < 2; ++k) ImGui::TableNextColumn(), ImGui::Text("%.2f", sims[k]->snapshot().house_position.y);
+  row("stretch", "Worst attached string after the last step: |knot - anchor| / length - 1");
+  for (int k = 0; k < 2; ++k) ImGui::TableNextColumn(), ImGui::Text("%.2f%%", 100.0 * st[k].max_string_stretch);
+  row("overlap", "Deepest balloon-balloon overlap after the last step (scene units)");
+  for (int k = 0; k < 2; ++k) ImGui::TableNextColumn(), ImGui::Text("%.3f", st[k].max_penetration);
+  row("contacts", "Balloon-balloon sphere pairs in contact");
+  for (int k = 0; k < 2; ++k) ImGui::TableNextColumn(), ImGui::Text("%d", st[k].contacts);
+  row("diverged", "Whether the backend has diverged (its view then keeps the last sane state)");
+  for (int k = 0; k < 2; ++k) {
+    ImGui::TableNextColumn();
+    if (st[k].diverged) ImGui::TextColored({1.0f, 0.45f, 0.4f, 1.0f}, "DIVERGED");
+    else ImGui::TextDisabled("no");
+    if (st[k].diverged) item_tooltip(st[k].divergence.c_str());
+  }
+  ImGui::EndTable();
+}
+
 }  // namespace
 
 void draw_stats(SandboxState& s) {
@@ -46,7 +86,8 @@ void draw_stats(SandboxState& s) {
       blue{0.45f, 0.7f, 1.0f, 1.0f}, red{1.0f, 0.45f, 0.4f, 1.0f};
 
   if (!ImGui::BeginTable("##stats", 2, ImGuiTableFlags_SizingStretchSame)) return;
-  cell(h[H::kFps], "##fps", 30.0f, green, "Frames drawn per wall second", "%.0f fps", s.fps);
+  cell(h[H::kFps], "##fps", 30.0f, green, "Frames drawn per wall second",
+       s.fps < 10.0 ? "%.1f fps" : "%.0f fps", s.fps);
   cell(h[H::kStepMs], "##ms", 0.5f, amber,
        "Wall time of one physics step (mean over the last frame's steps)", "%.2f ms/step",
        s.physics_ms);
@@ -63,12 +104,18 @@ void draw_stats(SandboxState& s) {
        "Deepest balloon-balloon overlap after the last step (scene units)", "overlap %.3f",
        st.max_penetration);
   ImGui::TableNextColumn();
+  ImGui::Text("draw %.1f ms", s.draw_ms);
+  item_tooltip("CPU time of the renderer's calls this frame (the GL may still be working after them)");
+  ImGui::Text("frame %.1f ms", s.frame_ms);
+  item_tooltip("Wall time of the last frame: events, physics steps, panels, drawing and the buffer swap");
+  ImGui::TableNextColumn();
   ImGui::TextDisabled("t %.2f s", s.sim->time());
   ImGui::TextDisabled("%d step%s/frame", s.steps_last_frame, s.steps_last_frame == 1 ? "" : "s");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Fixed steps of %.4g s taken this frame; plots cover the last %.0f s",
                       s.sim->spec().dt, StatsHistory::kSamples * StatsHistory::kPeriod);
   ImGui::EndTable();
+  if (s.compare.mode != CompareMode::kOff && s.compare.twin.sim() != nullptr) draw_compare_stats(s);
 }
 
 }  // namespace lahaut::sandbox

@@ -1,5 +1,8 @@
-// The View section: show / hide each part of the scene, and the camera's follow mode.
+// The View section: show / hide each part of the scene, the backend comparison (off, split,
+// ghost: compare_view.hpp), and the camera's follow mode.
 #include <imgui.h>
+
+#include <string>
 
 #include "sandbox/panels.hpp"
 
@@ -51,6 +54,25 @@ void draw_view_toggles(SandboxState& s) {
     ImGui::Checkbox("flames", &v.flames);
     item_tooltip("Draw the boost flames (arrow keys fire the motor)");
     ImGui::EndTable();
+  }
+  // The comparison: the other backend runs the same scene with the same controls.
+  int mode = static_cast<int>(s.compare.mode);
+  ImGui::TextUnformatted("compare backends");
+  item_tooltip("Run the other backend beside this one, stepped in lockstep with the same controls "
+               "(--compare split|ghost); the Stats panel shows both");
+  ImGui::SameLine();
+  ImGui::RadioButton("off", &mode, static_cast<int>(CompareMode::kOff));
+  ImGui::SameLine();
+  ImGui::RadioButton("split", &mode, static_cast<int>(CompareMode::kSplit));
+  item_tooltip("Split screen: custom left, bullet right, one camera");
+  ImGui::SameLine();
+  ImGui::RadioButton("ghost", &mode, static_cast<int>(CompareMode::kGhost));
+  item_tooltip("The other backend's balloons and strings drawn translucent over this one");
+  if (mode != static_cast<int>(s.compare.mode)) {
+    s.compare.mode = static_cast<CompareMode>(mode);
+    s.frame_requested = true;  // the split view frames for half the width
+    s.status = std::string("compare: ") + compare_mode_name(s.compare.mode) +
+               (s.compare.mode == CompareMode::kOff ? "" : " (the other backend starts from the scene's start)");
   }
   if (ImGui::Checkbox("follow the house [F]", &s.follow))
     s.status = s.follow ? "camera follows the house" : "camera stays put";

@@ -24,7 +24,8 @@ void draw_param_panels(SandboxState& state);  // House, Balloons, ..., Time: fro
 void draw_key_help();
 void draw_stats(SandboxState& state);  // numbers and plots of the last ~10 s
 void draw_status_bar(SandboxState& state, const Layout& layout);
-void draw_divergence_dialog(SandboxState& state);
+void draw_divergence_dialog(SandboxState& state);  // what diverged; reset or undo the change
+void draw_checkpoint_panel(SandboxState& state);   // save / restore a checkpoint
 
 // The tooltip of the last item (ImGui 1.86 has no SetItemTooltip).
 void item_tooltip(const char* text);

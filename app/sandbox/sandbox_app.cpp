@@ -26,6 +26,7 @@
 #include "sandbox/orbit_controller.hpp"
 #include "sandbox/panels.hpp"
 #include "sandbox/sandbox_state.hpp"
+#include "sandbox/scene_view.hpp"
 #include "sandbox/screenshot.hpp"
 
 namespace lahaut::sandbox {
@@ -71,6 +72,7 @@ class SandboxApp {
     install_input(context_->window(), &inputs_);
     imgui_ = std::make_unique<ImGuiLayer>(context_->window());
     max_steps_ = std::max(1, static_cast<int>(std::ceil(kMaxFrameSeconds / state_.sim->spec().dt)));
+    state_.compare.mode = o.compare;
   }
 
   int run() {
@@ -89,6 +91,7 @@ class SandboxApp {
           glfwWindowShouldClose(window) || g_stop_signal != 0 || quit_time_reached();
       draw_frame(wall_dt, last_frame);
       glfwSwapBuffers(window);
+      state_.frame_ms = 1e3 * (glfwGetTime() - frame_start);  // the frame's work, not the cap's wait
       if (last_frame) break;
       cap_frame_rate(frame_start);
     }
@@ -115,6 +118,8 @@ class SandboxApp {
     // The state before this frame's steps: what is drawn if one of them diverges.
     if (!sim.diverged()) last_good_ = sim.snapshot();
     const long before = sim.steps();
+    if (s.compare.mode != CompareMode::kOff) s.compare.twin.follow(sim);
+    else s.compare.twin.clear();
     if (!s.paused) {
       sim.advance(std::min(wall_dt, kMaxFrameSeconds), s.tunables.time_scale, max_steps_);
     } else {
@@ -124,8 +129,8 @@ class SandboxApp {
     }
     const long taken = sim.steps() - before;  // advance counts no-op steps of a diverged world
     s.steps_last_frame = static_cast<int>(taken);
+    if (s.compare.mode != CompareMode::kOff) s.compare.twin.step(static_cast<int>(taken));
     if (taken > 0) {
-      s.summary.observe(sim.stats());
       simulated_seconds_ += static_cast<double>(taken) * sim.spec().dt;
       const auto& ms = sim.step_ms();
       const size_t k = std::min<size_t>(ms.size(), static_cast<size_t>(taken));
@@ -204,7 +209,7 @@ class SandboxApp {
     vp.width = std::max(1, fb_w - vp.x);
     vp.height = std::max(1, fb_h - vp.y);
     inputs_.viewport_height = std::max(1, static_cast<int>(vp.height / scale));
-    const float aspect = static_cast<float>(vp.width) / static_cast<float>(vp.height);
+    const float aspect = view_aspect(vp, state_.compare.mode);
 
     // A diverged world is not drawn (its numbers are garbage): the last sane state stays up.
     const WorldSnapshot& snapshot = state_.sim->diverged() ? last_good_ : state_.sim->snapshot();
@@ -219,9 +224,7 @@ class SandboxApp {
     glViewport(0, 0, fb_w, fb_h);
     glClearColor(0.09f, 0.10f, 0.12f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    filter_snapshot(snapshot, state_.view, drawn_);
-    filter_anim(state_.sim->anim_snapshot(), state_.view, drawn_anim_);
-    renderer_->draw(drawn_, orbit_.camera(), vp, &drawn_anim_);
+    state_.draw_ms = scene_view_.draw(*renderer_, state_, snapshot, orbit_.camera(), vp, scale, fb_h);
     glViewport(0, 0, fb_w, fb_h);
     imgui_->end_frame();
 
@@ -251,7 +254,9 @@ class SandboxApp {
     if (!options_.stats_on_exit.empty()) {
       std::ofstream out(options_.stats_on_exit);
       if (!out) throw std::runtime_error(options_.stats_on_exit + ": cannot write the stats file");
-      out << state_.summary.to_json(*state_.sim).dump(2) << "\n";
+      nlohmann::json j = state_.summary.to_json(*state_.sim);
+      if (state_.compare.mode != CompareMode::kOff) j["compare"] = compare_json(state_.compare, *state_.sim);
+      out << j.dump(2) << "\n";
     }
     if (!options_.screenshot_on_exit.empty())
       write_png(options_.screenshot_on_exit, last_size_.first, last_size_.second, last_pixels_);
@@ -266,8 +271,7 @@ class SandboxApp {
   OrbitController orbit_;
   InputTargets inputs_;
   WorldSnapshot last_good_;  // the snapshot before the last frame's steps
-  WorldSnapshot drawn_;      // the snapshot as drawn (hidden parts left out), reused
-  AnimSnapshot drawn_anim_;  // the animation layer as drawn (birds, pipes, smoke, flames)
+  SceneView scene_view_;     // the scene as drawn: hidden parts left out, the comparison
   int max_steps_ = 15;
   int fps_frames_ = 0;
   double fps_since_ = -1.0;

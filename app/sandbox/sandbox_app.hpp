@@ -5,6 +5,7 @@
 #include <string>
 
 #include "physics/scene_spec.hpp"
+#include "sandbox/compare_view.hpp"
 
 namespace lahaut::sandbox {
 
@@ -23,6 +24,7 @@ struct SandboxOptions {
   bool vsync = true;
   std::string house_mesh, balloon_mesh;  // user meshes for the renderer (empty: the generated ones)
   std::string bird_up_mesh, bird_down_mesh;
+  CompareMode compare = CompareMode::kOff;  // both backends side by side or one over the other
 };
 
 // Runs until the window closes or quit_after is reached. Returns 0, or 3 (kDiverged) when the

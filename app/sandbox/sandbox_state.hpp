@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "sandbox/checkpoint.hpp"
+#include "sandbox/compare_view.hpp"
 #include "sandbox/key_bindings.hpp"
 #include "sandbox/param_table.hpp"
 #include "sandbox/stats_history.hpp"
@@ -38,12 +40,19 @@ struct SandboxState {
 
   std::string load_text;   // the "Load scene" field
   std::string load_error;  // the last SceneError of a load, shown under the field
+  std::string param_error;  // a typed slider value refused or clamped (param_edit.hpp), shown in red
   std::string status;      // the status line's message (last action, screenshot file, ...)
 
   RunSummary summary;  // since the last rebuild, for --stats-on-exit
+  Checkpoint checkpoint;     // saved by hand (the Checkpoint section)
+  Checkpoint before_change;  // before the last parameter change ("Undo last change")
+  bool editing = false;      // a parameter is being changed (one drag is one change)
   StatsHistory history;
   double fps = 0.0;
   double physics_ms = 0.0;  // mean wall ms per step over the last frame's steps
+  double draw_ms = 0.0;     // CPU ms of the renderer's draw calls this frame (SceneRenderer::stats)
+  double frame_ms = 0.0;    // wall ms of the last frame: events, steps, panels, drawing, swap
+  CompareState compare;     // the other backend beside this one (compare_view.hpp)
   int steps_last_frame = 0;
 
   std::vector<Action> pending;  // asked by panels and keys, done by perform() before the next step

@@ -1,5 +1,5 @@
 // The status bar along the bottom (scene, backend, time, state, the last message: a saved
-// screenshot, a load error) and the dialog that a divergence opens.
+// screenshot, a load error).
 #include <imgui.h>
 
 #include "sandbox/panels.hpp"
@@ -38,32 +38,6 @@ void draw_status_bar(SandboxState& s, const Layout& l) {
   }
   ImGui::End();
   ImGui::PopStyleVar(2);
-}
-
-void draw_divergence_dialog(SandboxState& s) {
-  if (s.divergence_popup) {
-    ImGui::OpenPopup("The simulation diverged");
-    s.divergence_popup = false;
-  }
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos({display.x * 0.5f, display.y * 0.5f}, ImGuiCond_Appearing, {0.5f, 0.5f});
-  if (ImGui::BeginPopupModal("The simulation diverged", nullptr,
-                             ImGuiWindowFlags_AlwaysAutoResize)) {
-    const StepStats st = s.sim->stats();
-    ImGui::TextUnformatted("The backend stopped: its state is no longer finite or sane.");
-    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.0f);
-    ImGui::TextColored({1.0f, 0.5f, 0.4f, 1.0f}, "%s",
-                       st.divergence.empty() ? "(no detail)" : st.divergence.c_str());
-    ImGui::PopTextWrapPos();
-    ImGui::TextDisabled("Try a smaller dt, softer springs, or fewer balloons.");
-    if (ImGui::Button("Reset the scene", {160.0f, 0.0f})) {
-      s.request(Action::kReset);
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Stay paused", {120.0f, 0.0f})) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  }
 }
 
 }  // namespace lahaut::sandbox

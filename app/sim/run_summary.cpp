@@ -5,12 +5,6 @@
 
 namespace lahaut {
 
-void RunSummary::observe(const StepStats& s) {
-  max_stretch_ = std::max(max_stretch_, s.max_string_stretch);
-  max_penetration_ = std::max(max_penetration_, s.max_penetration);
-  max_penetration_ratio_ = std::max(max_penetration_ratio_, s.max_penetration_ratio);
-}
-
 std::string hex64(uint64_t v) {
   char buf[19];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
@@ -35,9 +29,9 @@ nlohmann::json RunSummary::to_json(const Simulation& sim) const {
   j["house_velocity"] = vec(snap.house_velocity);
   j["balloons_attached"] = st.balloons_attached;
   j["balloons_free"] = st.balloons_free;
-  j["max_string_stretch"] = max_stretch_;
-  j["max_penetration"] = max_penetration_;
-  j["max_penetration_ratio"] = max_penetration_ratio_;
+  j["max_string_stretch"] = sim.maxima().string_stretch;
+  j["max_penetration"] = sim.maxima().penetration;
+  j["max_penetration_ratio"] = sim.maxima().penetration_ratio;
   j["final_string_stretch"] = st.max_string_stretch;
   j["final_penetration"] = st.max_penetration;
   j["strings_awake"] = st.strings_awake;

@@ -1,5 +1,5 @@
 // RunSummary: what a run amounts to (the keys of `lahaut step --json`, also written by the
-// sandbox's --stats-on-exit), accumulated step by step.
+// sandbox's --stats-on-exit).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -11,18 +11,8 @@ namespace lahaut {
 
 class RunSummary {
  public:
-  // Call after every step.
-  void observe(const StepStats& s);
-  // The summary of the run so far.
+  // The summary of the run so far (its maxima are the Simulation's, kept at every step).
   nlohmann::json to_json(const Simulation& sim) const;
-
-  double max_string_stretch() const { return max_stretch_; }
-  double max_penetration() const { return max_penetration_; }
-
- private:
-  double max_stretch_ = 0.0;
-  double max_penetration_ = 0.0;
-  double max_penetration_ratio_ = 0.0;
 };
 
 std::string hex64(uint64_t v);

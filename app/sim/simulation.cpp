@@ -46,6 +46,7 @@ void Simulation::rebuild() {
   pending_ = Controls{};
   steps_ = 0;
   step_ms_.clear();
+  maxima_ = RunMaxima{};
   rebuild_anim();
 }
 
@@ -93,7 +94,9 @@ void Simulation::step() {
   backend_->step(spec_.dt, pending_);
   pending_.add_balloons = pending_.release_balloons = 0;
   backend_->snapshot(snapshot_);
-  step_ms_.push_back(backend_->stats().step_ms);
+  const StepStats st = backend_->stats();
+  step_ms_.push_back(st.step_ms);
+  maxima_.observe(st);
   ++steps_;
   const auto t0 = std::chrono::steady_clock::now();
   anim_.step(spec_.dt, snapshot_);

@@ -11,6 +11,7 @@
 #include "physics/backend.hpp"
 #include "physics/scene_spec.hpp"
 #include "physics/snapshot.hpp"
+#include "sim/run_maxima.hpp"
 
 namespace lahaut {
 
@@ -42,6 +43,14 @@ class Simulation {
   void set_spec(SceneSpec spec);                  // rebuild with a new scene
   void apply_live_params(const SceneSpec& spec);  // sliders: no rebuild
 
+  // The whole state: the scene with its live parameters, the backend and its state
+  // (Backend::save_state), the steps, the queued controls, the run's maxima. Restoring continues
+  // exactly where it was saved, bit for bit, on the backend it was saved on (switching to it).
+  // The animation layer (flock, exhaust) is not part of it: it starts again. restore_state
+  // throws StateError on bytes it cannot take and leaves the simulation as it was.
+  std::vector<uint8_t> save_state() const;
+  void restore_state(const std::vector<uint8_t>& state);
+
   const SceneSpec& spec() const { return spec_; }
   const Backend& backend() const { return *backend_; }
   const std::string& backend_name() const { return backend_name_; }
@@ -52,6 +61,8 @@ class Simulation {
   double time() const { return backend_->time(); }
   // Wall milliseconds of every step since the last rebuild.
   const std::vector<double>& step_ms() const { return step_ms_; }
+  // The worst stretch and overlap of every step since the last rebuild.
+  const RunMaxima& maxima() const { return maxima_; }
 
   // The animation layer (flock, exhaust), stepped after each physics step from its snapshot
   // (the motor boosts while the thrust is non-zero). Its time is not in step_ms().
@@ -73,6 +84,7 @@ class Simulation {
   double accumulator_ = 0.0;
   long steps_ = 0;
   std::vector<double> step_ms_;
+  RunMaxima maxima_;
   anim::AnimSpec anim_spec_;
   anim::AnimWorld anim_;
   AnimSnapshot anim_snapshot_;

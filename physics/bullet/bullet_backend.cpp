@@ -13,6 +13,7 @@
 #include "bullet_convert.hpp"
 #include "bullet_scene.hpp"
 #include "forces.hpp"
+#include "step_clock.hpp"
 
 namespace lahaut {
 
@@ -64,10 +65,12 @@ void BulletBackend::build(const SceneSpec& spec) {
   bullet::create_curtains(*s);
   bullet::compute_stats(*s);
   scene_ = std::move(s);
+  log_.start(spec);
 }
 
 void BulletBackend::update_params(const SceneSpec& spec) {
   if (!scene_) return;
+  log_.record_params(spec);
   bullet::Scene& s = *scene_;
   SceneSpec& cur = s.spec;
   cur.gravity = spec.gravity;
@@ -102,9 +105,11 @@ void BulletBackend::update_params(const SceneSpec& spec) {
 }
 
 void BulletBackend::step(double dt, const Controls& controls) {
-  if (!scene_ || scene_->stats.diverged || !(dt > 0.0)) return;
+  if (!scene_) return;
+  log_.record_step(dt, controls);
+  if (scene_->stats.diverged || !(dt > 0.0)) return;
   bullet::Scene& s = *scene_;
-  const auto start = std::chrono::steady_clock::now();
+  const StepClock clock;
 
   const int substeps = std::max(1, s.spec.substeps);
   const double h = dt / substeps;
@@ -135,8 +140,8 @@ void BulletBackend::step(double dt, const Controls& controls) {
   bullet::remove_expired_balloons(s);
   bullet::update_sleep(s);
   bullet::compute_stats(s);
-  s.stats.step_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  s.stats.step_ms = clock.wall_ms();
+  s.stats.step_cpu_ms = clock.thread_cpu_ms();
 }
 
 void BulletBackend::snapshot(WorldSnapshot& out) const {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "backend.hpp"
+#include "bullet_replay_log.hpp"
 #include "bullet_tuning.hpp"
 
 namespace lahaut {
@@ -32,11 +33,16 @@ class BulletBackend : public Backend {
   StepStats stats() const override;
   uint64_t state_hash() const override;
   double time() const override;
+  // The scene and the controls since it was built; restoring builds it again and replays them
+  // (bullet_replay_log.hpp says why): it takes as long as those steps took.
+  std::vector<uint8_t> save_state() const override;
+  void restore_state(const std::vector<uint8_t>& state) override;
 
  private:
   bullet::Tuning tuning_;
   std::string name_;
   std::unique_ptr<bullet::Scene> scene_;  // null until build()
+  bullet::ReplayLog log_;
 };
 
 }  // namespace lahaut

@@ -42,7 +42,10 @@ void update_sleep(Scene& s) {
     const bool sleeping = b->body->getActivationState() == ISLAND_SLEEPING;
     any = any || sleeping;
     const int rope_state = sleeping ? ISLAND_SLEEPING : ACTIVE_TAG;
-    if (b->rope->getActivationState() != rope_state) b->rope->forceActivationState(rope_state);
+    if (b->rope->getActivationState() == rope_state) continue;
+    b->rope->forceActivationState(rope_state);
+    if (sleeping)  // at rest with its balloon (Bullet zeroes a sleeping body's velocity too)
+      for (int i = 0; i < b->rope->m_nodes.size(); ++i) b->rope->m_nodes[i].m_v.setZero();
   }
   if (any && !s.asleep) s.asleep_at = base;  // where the house was when the first ones slept
   s.asleep = any;

@@ -2,11 +2,13 @@
 // check that stops the simulation with a message naming the part that blew up.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <utility>
 
 #include "bullet_convert.hpp"
 #include "bullet_scene.hpp"
+#include "divergence.hpp"
 
 namespace lahaut::bullet {
 
@@ -19,21 +21,34 @@ std::string bad_state(const btVector3& x, const btVector3& v) {
     return {};  // NaN compares false: falls through to the checks below
   if (!finite(x)) return "non-finite position";
   if (!finite(v)) return "non-finite velocity";
-  if (x.length() > kMaxDistance) return "position beyond " + std::to_string(kMaxDistance);
-  if (v.length() > kMaxSpeed)
-    return "speed " + std::to_string(v.length()) + " beyond " + std::to_string(kMaxSpeed);
+  char buf[64];
+  if (x.length() > kMaxDistance) {
+    std::snprintf(buf, sizeof buf, "position beyond %g", kMaxDistance);
+    return buf;
+  }
+  if (v.length() > kMaxSpeed) {
+    std::snprintf(buf, sizeof buf, "speed %.4g beyond %g", double(v.length()), kMaxSpeed);
+    return buf;
+  }
   return {};
+}
+
+// Marks the scene diverged: "part: why at t = ... s; the parameters". Returns true.
+bool diverge(Scene& s, const std::string& part, const std::string& why) {
+  const int substeps = std::max(1, s.spec.substeps);
+  char at[48];
+  std::snprintf(at, sizeof at, " at t = %.3f s; ", s.time);
+  s.stats.diverged = true;
+  s.stats.divergence =
+      part + ": " + why + at + divergence_parameters(s.spec, s.h * substeps, substeps, part);
+  return true;
 }
 
 template <class Part>
 bool check_nodes(Scene& s, const btSoftBody& body, const Part& part) {
   for (int j = 0; j < body.m_nodes.size(); ++j) {
     const std::string why = bad_state(body.m_nodes[j].m_x, body.m_nodes[j].m_v);
-    if (!why.empty()) {
-      s.stats.diverged = true;
-      s.stats.divergence = part() + " node " + std::to_string(j) + ": " + why;
-      return true;
-    }
+    if (!why.empty()) return diverge(s, part() + " node " + std::to_string(j), why);
   }
   return false;
 }
@@ -48,11 +63,7 @@ double node_energy(const btSoftBody& body, double particle_mass) {
 }  // namespace
 
 bool check_divergence(Scene& s) {
-  auto fail = [&](const std::string& part, const std::string& why) {
-    s.stats.diverged = true;
-    s.stats.divergence = part + ": " + why;
-    return true;
-  };
+  auto fail = [&](const std::string& part, const std::string& why) { return diverge(s, part, why); };
   std::string why =
       bad_state(s.house->getWorldTransform().getOrigin(), s.house->getLinearVelocity());
   if (!why.empty()) return fail("house", why);
@@ -63,7 +74,7 @@ bool check_divergence(Scene& s) {
     if (!why.empty()) return fail(part(), why);
     const btVector3 w = b.body->getAngularVelocity();
     if (!(w.length2() <= kMaxSpeed * kMaxSpeed)) return fail(part(), "angular velocity out of bounds");
-    if (check_nodes(s, *b.rope, [&part] { return part() + " string"; })) return true;
+    if (check_nodes(s, *b.rope, [i] { return "string " + std::to_string(i); })) return true;
   }
   for (size_t i = 0; i < s.curtains.size(); ++i) {
     auto part = [i] { return "curtain " + std::to_string(i); };
@@ -83,6 +94,7 @@ void compute_stats(Scene& s) {
   st.contacts = 0;
 
   const Vec3 house = house_base(s);
+  int most_stretched = -1;
   double ke = 0.0;
   if (!s.spec.house.fixed) ke += 0.5 * s.spec.house.mass * s.house->getLinearVelocity().length2();
   for (const auto& bp : s.balloons) {
@@ -91,7 +103,11 @@ void compute_stats(Scene& s) {
       ++st.balloons_attached;
       const Vec3 d = to_vec(knot_position(b)) - (house + b.init.anchor);
       const double len = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-      st.max_string_stretch = std::max(st.max_string_stretch, len / b.init.string_length - 1.0);
+      const double stretch = len / b.init.string_length - 1.0;
+      if (stretch > st.max_string_stretch) {
+        st.max_string_stretch = stretch;
+        most_stretched = static_cast<int>(&bp - s.balloons.data());
+      }
     } else {
       ++st.balloons_free;
     }
@@ -108,6 +124,12 @@ void compute_stats(Scene& s) {
   }
   for (const Curtain& c : s.curtains) ke += node_energy(*c.cloth, s.spec.curtains.particle_mass);
   st.kinetic_energy = ke;
+  if (!st.diverged && !std::isfinite(ke)) diverge(s, "world", "kinetic energy non-finite");
+  if (!st.diverged && st.max_string_stretch > kMaxStringStretch) {
+    char why[64];
+    std::snprintf(why, sizeof why, "stretched to %.3g times its length", st.max_string_stretch + 1.0);
+    diverge(s, "string " + std::to_string(most_stretched), why);
+  }
 
   // Overlaps of balloon spheres, from the current poses of the pairs the broadphase found close
   // (one manifold per child pair: gather the balloon pairs once each).

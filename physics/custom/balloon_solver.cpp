@@ -13,6 +13,10 @@ namespace {
 
 constexpr double kTouch = 0.01;        // of a radius: closer than this counts as touching
 constexpr double kTetherTouch = 1e-4;  // of the reach: taut within this
+// A released balloon turns upright gradually (buoyancy acts on the big sphere, weight lower
+// down: a restoring torque): its axis closes this fraction of the way per second. Snapping it
+// upright in one substep would swing the small sphere through its neighbours.
+constexpr double kUprightRate = 3.0;
 
 inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
@@ -25,9 +29,10 @@ struct Box {
     far_lo = lo - Vec3{reach};
     far_hi = hi + Vec3{reach};
   }
+  // Above the roof first: where a canopy's balloons are.
   bool far(const Vec3& c) const {
-    return c.x < far_lo.x || c.y < far_lo.y || c.z < far_lo.z || c.x > far_hi.x || c.y > far_hi.y ||
-           c.z > far_hi.z;
+    return c.y > far_hi.y || c.x < far_lo.x || c.x > far_hi.x || c.z < far_lo.z || c.z > far_hi.z ||
+           c.y < far_lo.y;
   }
 };
 
@@ -69,7 +74,7 @@ void BalloonSolver::gather_layout(const BalloonSet& b) {
   reach_.resize(n), offset_.resize(n), length_.resize(n), knot_.resize(n);
   attached_.resize(n), balloon_.resize(n);
   ls_.resize(n), big_.resize(n), small_.resize(n);
-  r_max_ = 0.0;
+  r_max_ = offset_max_ = 0.0;
   for (int s = 0; s < n_; ++s) {
     balloon_[s] = s;
     anchor_[s] = b.anchor[s];
@@ -80,6 +85,7 @@ void BalloonSolver::gather_layout(const BalloonSet& b) {
     big_[s] = b.radius[s];
     small_[s] = b.small_radius[s];
     r_max_ = std::max(r_max_, b.radius[s]);
+    offset_max_ = std::max(offset_max_, b.offset[s]);
   }
   layout_valid_ = true;
   list_valid_ = false;
@@ -253,10 +259,14 @@ void BalloonSolver::project_positions(const HouseFrame& house, double h) {
 
 void BalloonSolver::world_velocities(const HouseFrame& house, int lo, int hi, double move_h) {
   const Box box(house, r_max_ + 1.0);
+  const Box around(house, r_max_ + 1.0 + offset_max_);  // for the balloon's centre p
   for (int s = lo; s < hi; ++s) {
     Vec3 v = v_[s];
     const Vec3 p = p_[s];
-    for (int k = 0; k < 2; ++k) {
+    // Both spheres lie within offset + big radius of p: most balloons of a canopy are clear of
+    // the ground and the house by more, and skip the sphere tests.
+    const bool near = p.y - offset_[s] - big_[s] <= house.ground + kTouch * big_[s] || !around.far(p);
+    for (int k = 0; k < 2 && near; ++k) {
       const Vec3 c = k == 0 ? p : p + ls_[s];
       const double r = k == 0 ? big_[s] : small_[s];
       if (c.y - r - house.ground <= kTouch * r && v.y < 0.0) v.y = 0.0;
@@ -293,10 +303,21 @@ void BalloonSolver::world_positions(const HouseFrame& house, double h, bool axes
   // (inelastic at most), as the contacts do: see contacts.hpp.
   const double inv_h = h > 0.0 ? 1.0 / h : 0.0;
   const Box box(house, r_max_ + 1.0);
+  const Box around(house, r_max_ + 1.0 + offset_max_);  // for the balloon's centre p
   sum = vsum = Vec3{0.0};
   for (int s = lo; s < hi; ++s) {
     Vec3 p = p_[s], v = v_[s];
-    for (int k = 0; k < 2; ++k) {
+    if (axes && !attached_[s]) {
+      // A free balloon turns upright (kUprightRate) before the ground and the house push its
+      // spheres out; an attached one leans along its string, known once the tether is done.
+      const Vec3 w = u_[s] + std::min(1.0, kUprightRate * h) * (Vec3{0.0, 1.0, 0.0} - u_[s]);
+      const double l = std::sqrt(dot(w, w));
+      u_[s] = l > 1e-6 ? w / l : Vec3{0.0, 1.0, 0.0};
+      ls_[s] = -u_[s] * offset_[s];
+    }
+    // As in world_velocities: most balloons are clear of the ground and the house.
+    const bool near = p.y - offset_[s] - big_[s] <= house.ground || !around.far(p);
+    for (int k = 0; k < 2 && near; ++k) {
       const double r = k == 0 ? big_[s] : small_[s];
       const double below = house.ground + r - (k == 0 ? p.y : p.y + ls_[s].y);
       if (below > 0.0) {
@@ -304,7 +325,7 @@ void BalloonSolver::world_positions(const HouseFrame& house, double h, bool axes
         if (v.y < 0.0) v.y += std::min(below * inv_h, -v.y);
       }
     }
-    for (int k = 0; k < 2; ++k) {
+    for (int k = 0; k < 2 && near; ++k) {
       const Vec3 c = k == 0 ? p : p + ls_[s];
       if (box.far(c)) continue;
       Vec3 nrm;
@@ -337,15 +358,11 @@ void BalloonSolver::world_positions(const HouseFrame& house, double h, bool axes
       const Vec3 w = (p - p0_[s]) * inv_h;
       if (dot(w, w) < dot(v, v)) v = w;
     }
-    if (axes) {
-      // Attached balloons lean along their string (from the anchor to the centre); free ones
-      // float upright.
-      Vec3 u{0.0, 1.0, 0.0};
-      if (attached_[s]) {
-        const Vec3 d = p - (house.position + anchor_[s]);
-        const double l = std::sqrt(dot(d, d));
-        if (l > 1e-12) u = d / l;
-      }
+    if (axes && attached_[s]) {
+      // Attached balloons lean along their string (from the anchor to the centre).
+      const Vec3 d = p - (house.position + anchor_[s]);
+      const double l = std::sqrt(dot(d, d));
+      const Vec3 u = l > 1e-12 ? d / l : Vec3{0.0, 1.0, 0.0};
       u_[s] = u;
       ls_[s] = -u * offset_[s];
     }

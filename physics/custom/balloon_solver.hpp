@@ -19,6 +19,7 @@
 #include "custom/contacts.hpp"
 #include "custom/worker.hpp"
 #include "scene_spec.hpp"
+#include "state_io.hpp"
 
 namespace lahaut::custom {
 
@@ -58,6 +59,10 @@ class BalloonSolver {
   // depend on it.
   void set_worker(Worker* worker) { worker_ = worker; }
   int64_t rebuilds() const { return rebuilds_; }
+  // Everything that carries over from one step to the next (the slots' order, the contact list
+  // and what it was built from), for CustomBackend::save_state; balloon_solver_state.cpp.
+  void save(StateWriter& w) const;
+  void load(StateReader& r);
 
   // Gauss-Seidel sweeps per substep: velocities (impulses) then positions (projection).
   static constexpr int kVelocityIterations = 1;  // at least 1: its last world pass moves
@@ -110,7 +115,7 @@ class BalloonSolver {
   Vec3 centroid_{0.0};       // of the slots' positions as they are
   Vec3 mean_v_{0.0};         // of their velocities at the end of the last substep
   double allowed_ = 0.0;     // how far a sphere may move from built_ before the list is stale
-  double r_max_ = 0.0;
+  double r_max_ = 0.0, offset_max_ = 0.0;
   int64_t rebuilds_ = 0;
   SpatialHash grid_;
   // Scratch.

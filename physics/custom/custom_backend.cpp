@@ -1,5 +1,6 @@
 // CustomBackend: building the world, live parameters, and the order of one step.
 #include "custom/custom_backend.hpp"
+#include "step_clock.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -27,6 +28,7 @@ void CustomBackend::build(const SceneSpec& spec) {
   factory_.reset();
   factory_.emplace(spec_);
   time_ = 0.0;
+  last_dt_ = 0.0;
   steps_ = 0;
   thrust_ = Vec3{0.0};
   house_ = custom::HouseState{};
@@ -122,11 +124,12 @@ void CustomBackend::substep(double h, const Vec3& thrust) {
 
 void CustomBackend::step(double dt, const Controls& controls) {
   if (stats_.diverged) {
-    stats_.step_ms = 0.0;
+    stats_.step_ms = stats_.step_cpu_ms = 0.0;
     return;
   }
-  const auto t0 = std::chrono::steady_clock::now();
+  const StepClock clock;
   thrust_ = controls.thrust;
+  last_dt_ = dt;
 
   remove_expired();
   for (int k = 0; k < controls.release_balloons; ++k) release_balloon();
@@ -151,8 +154,8 @@ void CustomBackend::step(double dt, const Controls& controls) {
   ++steps_;
 
   measure(0.0);
-  stats_.step_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  stats_.step_ms = clock.wall_ms();
+  stats_.step_cpu_ms = clock.thread_cpu_ms();
 }
 
 }  // namespace lahaut

@@ -14,6 +14,7 @@
 
 #include "backend.hpp"
 #include "balloon_factory.hpp"
+#include "divergence.hpp"
 #include "custom/balloon_set.hpp"
 #include "custom/balloon_solver.hpp"
 #include "custom/curtains.hpp"
@@ -41,6 +42,9 @@ class CustomBackend : public Backend {
   StepStats stats() const override { return stats_; }
   uint64_t state_hash() const override;
   double time() const override { return time_; }
+  // Every array, bit for bit (custom_state.cpp).
+  std::vector<uint8_t> save_state() const override;
+  void restore_state(const std::vector<uint8_t>& state) override;
   // 1 or 2: a second thread takes half of the balloons' slot passes, of the contact sweeps
   // (the pairs of one half of the canopy, while the caller does the other half's, then the pairs
   // across on one thread) and of the awake strings; the results are the same either way.
@@ -67,6 +71,8 @@ class CustomBackend : public Backend {
   // A speed beyond this (scene units per second) or a position beyond kMaxDistance is divergence.
   static constexpr double kMaxSpeed = 1e4;
   static constexpr double kMaxDistance = 1e7;
+  // An attached string stretched beyond this (|knot - anchor| / length - 1) is divergence.
+  static constexpr double kMaxStretch = kMaxStringStretch;
 
  private:
   void substep(double h, const Vec3& thrust);
@@ -75,6 +81,8 @@ class CustomBackend : public Backend {
   void remove_expired();
   void measure(double step_ms);
   std::string find_divergence() const;
+  std::string find_overstretched() const;
+  std::string divergence_report(const char* part, int index, const char* why) const;
   custom::HouseFrame house_frame() const;
 
   SceneSpec spec_;
@@ -88,6 +96,7 @@ class CustomBackend : public Backend {
   std::vector<uint8_t> keep_;
   Vec3 thrust_{0.0};
   double time_ = 0.0;
+  double last_dt_ = 0.0;  // of the last step, for the divergence message
   int64_t steps_ = 0;
   int n_attached_ = 0;  // during a step
   StepStats stats_;

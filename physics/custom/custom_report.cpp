@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "custom/custom_backend.hpp"
+#include "divergence.hpp"
 #include "state_hash.hpp"
 
 namespace lahaut {
@@ -14,7 +15,11 @@ inline bool finite(const Vec3& a) {
   return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
 }
 // Nothing non-finite goes to readers: a diverged part is drawn at the origin instead.
-inline glm::vec3 out(const Vec3& a) { return finite(a) ? glm::vec3(a) : glm::vec3(0.0f); }
+// (A finite double beyond the float range would still become inf: checked after the cast.)
+inline glm::vec3 out(const Vec3& a) {
+  const glm::vec3 f(a);
+  return std::isfinite(f.x) && std::isfinite(f.y) && std::isfinite(f.z) ? f : glm::vec3(0.0f);
+}
 
 // Rotates +y onto the unit vector u: half-way quaternion (1 + y.u, y x u), normalised.
 glm::quat up_to(const Vec3& u) {
@@ -38,34 +43,51 @@ const char* unsound(const Vec3& p, const Vec3& v, double max_speed, double max_d
 
 }  // namespace
 
+// "balloon 3: why at step 40 (t = 0.667 s); strings.stiffness = ..." (index < 0: no index).
+std::string CustomBackend::divergence_report(const char* part, int index, const char* why) const {
+  char buf[200];
+  if (index >= 0)
+    std::snprintf(buf, sizeof buf, "%s %d: %s at step %lld (t = %.3f s); ", part, index, why,
+                  static_cast<long long>(steps_), time_);
+  else
+    std::snprintf(buf, sizeof buf, "%s: %s at step %lld (t = %.3f s); ", part, why,
+                  static_cast<long long>(steps_), time_);
+  const double dt = last_dt_ > 0.0 ? last_dt_ : spec_.dt;
+  return buf + divergence_parameters(spec_, dt, substeps(dt), part);
+}
+
+std::string CustomBackend::find_overstretched() const {
+  for (int i = 0; i < balloons_.size(); ++i) {
+    if (!balloons_.attached[i]) continue;
+    const Vec3 d = balloons_.knot(i) - balloons_.anchor_world(i, house_.p);
+    const double stretch = std::sqrt(norm2(d)) / balloons_.length[i] - 1.0;
+    if (stretch > kMaxStretch) {
+      char why[96];
+      std::snprintf(why, sizeof why, "stretched to %.3g times its length", stretch + 1.0);
+      return divergence_report("string", i, why);
+    }
+  }
+  return {};
+}
+
 std::string CustomBackend::find_divergence() const {
-  char buf[160];
-  auto report = [&](const char* part, int index, const char* why) {
-    if (index >= 0)
-      std::snprintf(buf, sizeof buf, "%s %d: %s at step %lld (t = %.3f s)", part, index, why,
-                    static_cast<long long>(steps_), time_);
-    else
-      std::snprintf(buf, sizeof buf, "%s: %s at step %lld (t = %.3f s)", part, why,
-                    static_cast<long long>(steps_), time_);
-    return std::string(buf);
-  };
   const char* why = unsound(house_.p, house_.v, kMaxSpeed, kMaxDistance);
-  if (*why) return report("house", -1, why);
+  if (*why) return divergence_report("house", -1, why);
   for (int i = 0; i < balloons_.size(); ++i)
     if (*(why = unsound(balloons_.p[i], balloons_.v[i], kMaxSpeed, kMaxDistance)))
-      return report("balloon", i, why);
+      return divergence_report("balloon", i, why);
   const int n = strings_.particles();
   for (int s = 0; s < strings_.size(); ++s)
     for (int k = 0; k < n; ++k)
       if (*(why =
                 unsound(strings_.points(s)[k], strings_.velocities(s)[k], kMaxSpeed, kMaxDistance)))
-        return report("string", s, why);
+        return divergence_report("string", s, why);
   const int per = curtains_.per_curtain();
   for (int c = 0; c < curtains_.count(); ++c)
     for (int k = 0; k < per; ++k) {
       const size_t i = static_cast<size_t>(c) * per + k;
       if (*(why = unsound(curtains_.x[i], curtains_.v[i], kMaxSpeed, kMaxDistance)))
-        return report("curtain", c, why);
+        return divergence_report("curtain", c, why);
     }
   return {};
 }
@@ -98,24 +120,14 @@ void CustomBackend::measure(double step_ms) {
     v2_sum += v2, p2_sum += p2;
     v2_max = std::max(v2_max, v2), p2_max = std::max(p2_max, p2);
   };
+  // The strings' figures were taken while they stepped.
+  const custom::StringSet::Figures sf = strings_.figures();
   const int n = strings_.particles();
   const double ms = spec_.strings.particle_mass;
-  int asleep = 0;
-  for (int s = 0; s < strings_.size(); ++s) {
-    const Vec3* p = strings_.points(s);
-    const Vec3* v = strings_.velocities(s);
-    if (!strings_.awake[s]) {
-      // Collapsed: its particles ride with the anchor; only the ends are current.
-      ++asleep;
-      visit(p[0], v[0]);
-      visit(p[n - 1], v[n - 1]);
-      continue;
-    }
-    const double before = v2_sum;
-    for (int k = 0; k < n; ++k) visit(p[k], v[k]);
-    ke += 0.5 * ms * (v2_sum - before);
-  }
-  ke += 0.5 * ms * n * norm2(house_.v) * asleep;
+  ke += 0.5 * ms * sf.awake_v2;
+  ke += 0.5 * ms * n * norm2(house_.v) * sf.asleep;  // collapsed: its particles ride with the anchor
+  v2_sum += sf.v2_sum, p2_sum += sf.x2_sum;
+  v2_max = std::max(v2_max, sf.v2_max), p2_max = std::max(p2_max, sf.x2_max);
   const double before = v2_sum;
   for (size_t k = 0; k < curtains_.x.size(); ++k) visit(curtains_.x[k], curtains_.v[k]);
   ke += 0.5 * curtains_.particle_mass() * (v2_sum - before);
@@ -125,7 +137,12 @@ void CustomBackend::measure(double step_ms) {
 
   if (!sound || !std::isfinite(ke)) {
     std::string why = find_divergence();
-    if (why.empty()) why = "kinetic energy non-finite";
+    if (why.empty()) why = divergence_report("world", -1, "kinetic energy non-finite");
+    st.diverged = true;
+    st.divergence = std::move(why);
+  } else if (st.max_string_stretch > kMaxStretch) {
+    std::string why = find_overstretched();
+    if (why.empty()) why = divergence_report("string", -1, "stretched beyond the divergence bound");
     st.diverged = true;
     st.divergence = std::move(why);
   }

@@ -12,6 +12,7 @@ inline double norm2(const Vec3& a) { return a.x * a.x + a.y * a.y + a.z * a.z; }
 }  // namespace
 
 void StringSet::reset(const StringSpec& spec, int capacity) {
+  figures_fresh_ = false;
   n_ = std::max(2, spec.particles);
   capacity_ = capacity;
   params_ = spec;
@@ -38,6 +39,7 @@ void StringSet::set_params(const StringSpec& spec) {
 
 void StringSet::add(const Vec3& anchor, const Vec3& knot, const Vec3& anchor_v,
                     const Vec3& knot_v) {
+  figures_fresh_ = false;
   x.resize(x.size() + n_);
   v.resize(v.size() + n_);
   awake.push_back(1);
@@ -63,11 +65,13 @@ void StringSet::expand(int s, const Vec3& anchor, const Vec3& anchor_v, const Ve
 
 void StringSet::release(int s, const Vec3& anchor, const Vec3& anchor_v, const Vec3& knot,
                         const Vec3& knot_v) {
+  figures_fresh_ = false;
   if (!awake[s]) expand(s, anchor, anchor_v, knot, knot_v);
   free_end[s] = 1;
 }
 
 void StringSet::compact(const std::vector<uint8_t>& keep) {
+  figures_fresh_ = false;
   size_t w = 0;
   for (size_t r = 0; r < keep.size(); ++r) {
     if (!keep[r]) continue;
@@ -116,6 +120,7 @@ void StringSet::step(double h, const Vec3& gravity, const HouseState& house,
   // Sleeping strings first (ends only, or wake), released ones on their own; the awake pinned
   // strings are gathered and solved kBatch at a time.
   batch_.clear();
+  Figures fig[3];  // the sleeping and released strings, and the two halves of the batches
   for (int s = 0; s < ns; ++s) {
     if (!awake[s]) {
       Vec3* px = points(s);
@@ -131,35 +136,62 @@ void StringSet::step(double h, const Vec3& gravity, const HouseState& house,
         // Collapsed: only the two ends, which follow their owners.
         px[0] = anchor, pv[0] = house.v;
         px[n - 1] = knot, pv[n - 1] = knot_v;
+        fig[0].add(px[0], pv[0]), fig[0].add(px[n - 1], pv[n - 1]);
+        ++fig[0].asleep;
         continue;
       }
       // Re-expand between where the ends were, then step as usual.
       expand(s, px[0], house.v, px[n - 1], knot_v);
     }
     if (free_end[s])
-      step_hanging(s, h, gravity, balloons);
+      step_hanging(s, h, gravity, balloons, fig[0]);
     else
       batch_.push_back(s);
   }
   // The awake pinned strings, in batches; two threads take half of the batches each (strings
   // are independent: the same arithmetic either way).
   const size_t batches = (batch_.size() + kBatch - 1) / kBatch;
-  auto run = [&](size_t first, size_t last, Vec3* scratch) {
+  auto run = [&](size_t first, size_t last, Vec3* scratch, Figures& f) {
     for (size_t k = first; k < last; ++k) {
       const size_t i = k * kBatch;
       step_pinned(batch_.data() + i, static_cast<int>(std::min<size_t>(kBatch, batch_.size() - i)),
-                  h, gravity, house, balloons, scratch);
+                  h, gravity, house, balloons, scratch, f);
     }
   };
+  // Two halves whether or not there is a second thread, so that the sums come out the same.
   if (worker_)
-    worker_->both([&] { run(0, batches / 2, rhs_.data()); },
-                  [&] { run(batches / 2, batches, rhs2_.data()); });
+    worker_->both([&] { run(0, batches / 2, rhs_.data(), fig[1]); },
+                  [&] { run(batches / 2, batches, rhs2_.data(), fig[2]); });
   else
-    run(0, batches, rhs_.data());
+    run(0, batches / 2, rhs_.data(), fig[1]), run(batches / 2, batches, rhs_.data(), fig[2]);
+  figures_ = fig[0];
+  figures_.merge(fig[1]);
+  figures_.merge(fig[2]);
+  figures_fresh_ = true;
+}
+
+StringSet::Figures StringSet::figures() const {
+  if (figures_fresh_) return figures_;
+  Figures f;
+  for (int s = 0; s < size(); ++s) {
+    const Vec3* px = points(s);
+    const Vec3* pv = velocities(s);
+    if (!awake[s]) {
+      f.add(px[0], pv[0]), f.add(px[n_ - 1], pv[n_ - 1]);
+      ++f.asleep;
+      continue;
+    }
+    for (int k = 0; k < n_; ++k) {
+      f.add(px[k], pv[k]);
+      f.awake_v2 += norm2(pv[k]);
+    }
+  }
+  return f;
 }
 
 void StringSet::step_pinned(const int* ids, int count, double h, const Vec3& gravity,
-                            const HouseState& house, const BalloonSet& balloons, Vec3* rhs) {
+                            const HouseState& house, const BalloonSet& balloons, Vec3* rhs,
+                            Figures& fig) {
   const double m = params_.particle_mass, c = params_.damping, k = params_.stiffness;
   const double cx = m / (h * h) + m * c / h, cv = m / h;
   const Vec3 mg = m * gravity;
@@ -198,6 +230,10 @@ void StringSet::step_pinned(const int* ids, int count, double h, const Vec3& gra
     px[0] = anchor[b];
     pv[n - 1] = (knot[b] - px[n - 1]) * inv_h;
     px[n - 1] = knot[b];
+    for (int i = 0; i < n; ++i) {
+      fig.add(px[i], pv[i]);
+      fig.awake_v2 += norm2(pv[i]);
+    }
     awake_time[s] += h;
     // At rest relative to the anchor for long enough: collapse to the two ends.
     if (awake_time[s] >= params_.sleep_age && max_rel2 < sleep_v2) {
@@ -207,7 +243,8 @@ void StringSet::step_pinned(const int* ids, int count, double h, const Vec3& gra
   }
 }
 
-void StringSet::step_hanging(int s, double h, const Vec3& gravity, const BalloonSet& balloons) {
+void StringSet::step_hanging(int s, double h, const Vec3& gravity, const BalloonSet& balloons,
+                             Figures& fig) {
   const double m = params_.particle_mass, c = params_.damping, k = params_.stiffness;
   const double cx = m / (h * h) + m * c / h, cv = m / h;
   const Vec3 mg = m * gravity;
@@ -227,6 +264,10 @@ void StringSet::step_hanging(int s, double h, const Vec3& gravity, const Balloon
   }
   pv[n - 1] = (knot - px[n - 1]) * inv_h;
   px[n - 1] = knot;
+  for (int i = 0; i < n; ++i) {
+    fig.add(px[i], pv[i]);
+    fig.awake_v2 += norm2(pv[i]);
+  }
   awake_time[s] += h;
 }
 

@@ -36,6 +36,26 @@ class StringSet {
   // The second thread to share the awake strings with (nullptr: none). Not owned.
   void set_worker(Worker* worker) { worker_ = worker; }
 
+  // What a step leaves: sums and maxima over the particles that are current (all of an awake
+  // string, the two ends of a sleeping one), for the kinetic energy and the divergence check.
+  struct Figures {
+    double awake_v2 = 0.0;  // sum of |v|^2 over the awake strings' particles
+    double v2_sum = 0.0, v2_max = 0.0, x2_sum = 0.0, x2_max = 0.0;  // every current particle
+    int asleep = 0;
+    void add(const Vec3& x, const Vec3& v) {
+      const double v2 = v.x * v.x + v.y * v.y + v.z * v.z, x2 = x.x * x.x + x.y * x.y + x.z * x.z;
+      v2_sum += v2, x2_sum += x2;
+      v2_max = v2 > v2_max ? v2 : v2_max, x2_max = x2 > x2_max ? x2 : x2_max;
+    }
+    void merge(const Figures& o) {
+      awake_v2 += o.awake_v2, v2_sum += o.v2_sum, x2_sum += o.x2_sum, asleep += o.asleep;
+      v2_max = o.v2_max > v2_max ? o.v2_max : v2_max, x2_max = o.x2_max > x2_max ? o.x2_max : x2_max;
+    }
+  };
+  // The last step's figures, measured while it stepped (no second pass over the particles);
+  // computed now if nothing has stepped since the strings changed.
+  Figures figures() const;
+
   int size() const { return static_cast<int>(awake.size()); }
   int particles() const { return n_; }
   int awake_count() const;
@@ -63,8 +83,8 @@ class StringSet {
  private:
   void refactor(double h);
   void step_pinned(const int* ids, int count, double h, const Vec3& gravity, const HouseState& house,
-                   const BalloonSet& balloons, Vec3* rhs);
-  void step_hanging(int s, double h, const Vec3& gravity, const BalloonSet& balloons);
+                   const BalloonSet& balloons, Vec3* rhs, Figures& fig);
+  void step_hanging(int s, double h, const Vec3& gravity, const BalloonSet& balloons, Figures& fig);
   void expand(int s, const Vec3& anchor, const Vec3& anchor_v, const Vec3& knot,
               const Vec3& knot_v);
 
@@ -77,6 +97,8 @@ class StringSet {
   std::vector<Vec3> rhs_, rhs2_;  // scratch of the two threads
   Worker* worker_ = nullptr;
   std::vector<int> batch_;  // awake pinned strings of this step
+  Figures figures_;
+  bool figures_fresh_ = false;
 };
 
 }  // namespace lahaut::custom

@@ -4,10 +4,31 @@ foreach(src ${test_sources})
   get_filename_component(stem ${src} NAME_WE)
   add_executable(${stem} ${src})
   # lahaut_anim: the sandbox headers tested here include the animation layer's spec.
-  target_link_libraries(${stem} PRIVATE lahaut_physics lahaut_anim GTest::gtest_main)
+  # lahaut_sim: the Simulation driven directly (the soak, saving and restoring its state).
+  target_link_libraries(${stem} PRIVATE lahaut_sim lahaut_physics lahaut_anim GTest::gtest_main)
   target_include_directories(${stem} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(${stem} PRIVATE LAHAUT_EXE="$<TARGET_FILE:lahaut>"
                                             LAHAUT_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
   add_dependencies(${stem} lahaut)
-  gtest_discover_tests(${stem} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
+  # The sandbox's logic on the real simulation: its sources that include no ImGui, GLFW or GL
+  # (actions, typed slider values, ...), compiled in.
+  if(stem MATCHES "^sandbox_robustness")
+    file(GLOB sandbox_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/sandbox/*.cpp)
+    foreach(f ${sandbox_sources})
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${f})  # re-read when it changes
+      file(READ ${f} text)
+      if(NOT text MATCHES "#include [<\"](imgui|GLFW|epoxy)")
+        target_sources(${stem} PRIVATE ${f})
+      endif()
+    endforeach()
+    target_link_libraries(${stem} PRIVATE lahaut_sim)
+    if(TARGET lahaut_render)
+      target_link_libraries(${stem} PRIVATE lahaut_render)
+    endif()
+  endif()
+  if(stem MATCHES "^sandbox_gui")  # opens the sandbox's window under Xvfb
+    gtest_discover_tests(${stem} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app ENVIRONMENT "${LAHAUT_GL_TEST_ENV}")
+  else()
+    gtest_discover_tests(${stem} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
+  endif()
 endforeach()

@@ -99,7 +99,7 @@ TEST_F(RenderCommand, ADirectoryGetsANumberedSequenceAndAnMp4IsEncoded) {
 TEST_F(RenderCommand, BadInputIsOneLineAndExitCode2) {
   CommandRun r = run("--width 0 --out " + (dir_ / "x.png").string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("lahaut render: bad size 0x720"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--width: 0 is out of range"), std::string::npos) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
 
   r = run("--out /nonexistent_dir/x.png");

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "commands/pending_file.hpp"
 #include "render/image_io.hpp"
 #include "render/render_error.hpp"
 
@@ -43,18 +44,33 @@ std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
+// The temporary's rename onto the destination, as a RenderError when it fails.
+void commit(PendingFile& file) {
+  if (const std::string why = file.commit(); !why.empty())
+    throw RenderError("cannot write " + file.path().string() + ": " + why);
+}
+
 class PngFile final : public FrameSink {
  public:
-  PngFile(std::string out, int w, int h) : out_(std::move(out)), w_(w), h_(h) { check_file_writable(out_); }
+  PngFile(std::string out, int w, int h) : out_(std::move(out)), file_(out_), w_(w), h_(h) {
+    check_file_writable(out_);
+  }
   void write(const std::vector<uint8_t>& rgb) override { last_ = rgb; }
   void close() override {
-    if (!last_.empty()) render::write_png(out_, w_, h_, last_);
+    if (last_.empty()) return;
+    try {
+      render::write_png(file_.temp_path(), w_, h_, last_);
+    } catch (const RenderError&) {
+      throw RenderError("cannot write " + out_ + " (disk full or not writable); no file written");
+    }
+    commit(file_);
   }
   Kind kind() const override { return Kind::kPng; }
   std::string path() const override { return out_; }
 
  private:
   std::string out_;
+  PendingFile file_;  // the PNG goes under a temporary name, renamed once whole
   int w_, h_;
   std::vector<uint8_t> last_;
 };
@@ -84,7 +100,7 @@ class PngSequence final : public FrameSink {
 
 class Mp4Pipe final : public FrameSink {
  public:
-  Mp4Pipe(std::string out, int w, int h, double fps) : out_(std::move(out)) {
+  Mp4Pipe(std::string out, int w, int h, double fps) : out_(std::move(out)), file_(out_) {
     if (find_on_path("ffmpeg").empty())
       throw RenderError("ffmpeg not found on PATH: cannot write " + out_ +
                         " (install ffmpeg, or use --out DIR/ for PNG frames)");
@@ -95,7 +111,7 @@ class Mp4Pipe final : public FrameSink {
     char rate[32];
     std::snprintf(rate, sizeof rate, "%g", fps);
     command_ = "ffmpeg -loglevel error -f rawvideo -pix_fmt rgb24 -s " + std::to_string(w) + "x" + std::to_string(h) +
-               " -r " + rate + " -i - -pix_fmt yuv420p -y " + shell_quote(out_);
+               " -r " + rate + " -i - -pix_fmt yuv420p -y " + shell_quote(file_.temp_path().string());
   }
   ~Mp4Pipe() override {
     if (pipe_ != nullptr) pclose(pipe_);
@@ -113,13 +129,15 @@ class Mp4Pipe final : public FrameSink {
     if (pipe_ == nullptr) return;
     const int status = pclose(pipe_);
     pipe_ = nullptr;
-    if (failed_ || status != 0) throw RenderError("ffmpeg failed to write " + out_);
+    if (failed_ || status != 0) throw RenderError("ffmpeg failed to write " + out_ + "; no file written");
+    commit(file_);
   }
   Kind kind() const override { return Kind::kMp4; }
   std::string path() const override { return out_; }
 
  private:
   std::string out_, command_;
+  PendingFile file_;  // ffmpeg writes a temporary, renamed onto out_ once ffmpeg succeeded
   FILE* pipe_ = nullptr;
   bool failed_ = false;
 };

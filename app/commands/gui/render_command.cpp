@@ -57,19 +57,11 @@ std::string join(const std::vector<std::string>& v) {
 // Checks what CLI11 cannot say in one line of ours; throws RenderError.
 void validate(const RenderOptions& o) {
   using render::RenderError;
-  if (o.width < 16 || o.height < 16 || o.width > kMaxSide || o.height > kMaxSide)
-    throw RenderError("bad size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
-                      " (width and height must be 16.." + std::to_string(kMaxSide) + ")");
-  if (!(o.fps > 0.0 && o.fps <= 1000.0)) throw RenderError("bad --fps (expected 0 < F <= 1000)");
-  if (!(o.seconds >= 0.0 && o.seconds <= 1e6)) throw RenderError("bad --seconds (expected 0..1e6)");
-  if (o.frames && (*o.frames < 1 || *o.frames > 1000000)) throw RenderError("bad --frames (expected 1..1000000)");
-  if (!o.motor.empty() && (o.motor.size() != 3 || !std::all_of(o.motor.begin(), o.motor.end(), [](double v) {
-                             return std::isfinite(v);
-                           })))
-    throw RenderError("bad --motor (expected X,Y,Z: three finite numbers)");
+  // Sizes, rates and counts are checked by the options' in_range; --motor's count here.
+  if (!o.motor.empty() && o.motor.size() != 3) throw RenderError("--motor: expected X,Y,Z, three numbers");
   const auto& names = render::camera_preset_names();
   if (std::find(names.begin(), names.end(), o.camera) == names.end())
-    throw RenderError("unknown camera '" + o.camera + "' (expected " + join(names) + ")");
+    throw RenderError("--camera: unknown camera '" + o.camera + "' (expected " + join(names) + ")");
 }
 
 double process_cpu_ms() {
@@ -133,6 +125,7 @@ class Renderer {
 int run_render(const RenderOptions& o) {
   validate(o);
   const SceneSpec spec = load_scene(o.scene);
+  step_count(o.seconds + o.frames.value_or(0) / o.fps, spec);  // refuses a run of absurdly many steps
   std::unique_ptr<FrameSink> sink = FrameSink::open(o.out, o.width, o.height, o.fps);
   Renderer renderer(o, spec);  // fails fast (no display, bad asset) before the stepping
   Simulation sim(spec, o.scene.backend);
@@ -146,7 +139,6 @@ int run_render(const RenderOptions& o) {
     const long target_steps = std::lround(t / spec.dt);
     while (sim.steps() < target_steps && !sim.diverged()) {
       sim.step();
-      summary.observe(sim.stats());
     }
   };
   const double frame_dt = 1.0 / o.fps;
@@ -192,6 +184,8 @@ int run_render(const RenderOptions& o) {
     j["shadow_draw_calls"] = st.shadow_draw_calls;
     j["balloons_drawn"] = st.balloons_drawn;
     j["balloons_detailed"] = st.balloons_detailed;
+    j["balloons_impostor"] = st.balloons_impostor;
+    j["strings_thinned"] = st.strings_thinned;
     j["triangles"] = st.triangles;
     j["birds_drawn"] = st.birds_drawn;
     j["billboards_drawn"] = st.billboards_drawn;
@@ -216,15 +210,20 @@ void add_render_command(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "step a scene and draw it offscreen to a PNG, a PNG sequence or an MP4");
   add_scene_options(*cmd, opts->scene, "up");
-  cmd->add_option("--seconds", opts->seconds, "simulated seconds before the (last) frame")->capture_default_str();
+  cmd->add_option("--seconds", opts->seconds, "simulated seconds before the (last) frame")
+      ->check(in_range(0.0, 1e6))
+      ->capture_default_str();
   cmd->add_option("--out", opts->out, "FILE.png (last frame), DIR/ (frame_00000.png ...) or FILE.mp4")
       ->capture_default_str();
-  cmd->add_option("--width", opts->width, "image width in pixels")->capture_default_str();
-  cmd->add_option("--height", opts->height, "image height in pixels")->capture_default_str();
-  cmd->add_option("--fps", opts->fps, "frames per simulated second for sequences and --frames")->capture_default_str();
+  cmd->add_option("--width", opts->width, "image width in pixels")->check(in_range(16, kMaxSide))->capture_default_str();
+  cmd->add_option("--height", opts->height, "image height in pixels")->check(in_range(16, kMaxSide))->capture_default_str();
+  cmd->add_option("--fps", opts->fps, "frames per simulated second for sequences and --frames")
+      ->check(in_range(0.001, 1000.0))
+      ->capture_default_str();
   cmd->add_option("--camera", opts->camera, "camera preset: " + join(render::camera_preset_names()))
       ->capture_default_str();
-  cmd->add_option("--frames", opts->frames, "draw N frames after the stepping, one frame's time apart");
+  cmd->add_option("--frames", opts->frames, "draw N frames after the stepping, one frame's time apart")
+      ->check(in_range(1, 1000000));
   cmd->add_flag("--json", opts->json, "print a JSON object: frames, ms_per_frame_median, draw_calls, ... + the step summary");
   cmd->add_option("--house-mesh", opts->house_mesh, "draw this mesh as the house (scaled to the house's size)");
   cmd->add_option("--balloon-mesh", opts->balloon_mesh, "draw this mesh as the balloon (big sphere of radius 1)");
@@ -235,8 +234,9 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--boost", opts->boost, "fire the motor the whole run (thrust.max forward): the pipes open and shoot flames");
   cmd->add_option("--motor", opts->motor, "hold this thrust X,Y,Z the whole run (capped by thrust.max)")
       ->delimiter(',')
-      ->expected(3);
-  cmd->add_option("--samples", opts->samples, "MSAA samples")->check(CLI::Range(0, 16))->capture_default_str();
+      ->expected(3)
+      ->check(in_range(-1e6, 1e6));
+  cmd->add_option("--samples", opts->samples, "MSAA samples")->check(in_range(0, 16))->capture_default_str();
   cmd->callback([opts, &exit_code] {
     try {
       exit_code = run_render(*opts);

@@ -27,6 +27,7 @@ struct RunOptions {
   bool no_vsync = false;
   std::string house_mesh, balloon_mesh;
   std::vector<std::string> bird_meshes;  // UP,DOWN
+  std::string compare = "off";
 };
 
 }  // namespace
@@ -37,23 +38,23 @@ void add_run_command(CLI::App& app, int& exit_code) {
       "run", "open the interactive sandbox (the default when no subcommand is given)");
   add_scene_options(*cmd, opts->scene, "up");
   cmd->add_option("--width", opts->width, "window width")
-      ->check(CLI::Range(200, 8192))
+      ->check(in_range(200, 8192))
       ->capture_default_str();
   cmd->add_option("--height", opts->height, "window height")
-      ->check(CLI::Range(150, 8192))
+      ->check(in_range(150, 8192))
       ->capture_default_str();
   cmd->add_option("--quit-after", opts->quit_after,
                   "quit after this many simulated seconds (wall seconds while paused)")
-      ->check(CLI::Range(0.0, 1e7));
+      ->check(in_range(0.0, 1e7));
   cmd->add_option("--screenshot-on-exit", opts->screenshot_on_exit,
                   "save the last frame (panels included) to FILE.png");
   cmd->add_option("--stats-on-exit", opts->stats_on_exit,
                   "write the run's summary to FILE.json (the keys of step --json)");
   cmd->add_option("--fps-cap", opts->fps_cap, "most frames per second, 0 for none")
-      ->check(CLI::Range(0, 1000))
+      ->check(in_range(0, 1000))
       ->capture_default_str();
   cmd->add_option("--samples", opts->samples, "MSAA samples of the window")
-      ->check(CLI::Range(0, 16))
+      ->check(in_range(0, 16))
       ->capture_default_str();
   cmd->add_flag("--no-vsync", opts->no_vsync, "do not wait for the display's refresh");
   cmd->add_option("--house-mesh", opts->house_mesh,
@@ -64,6 +65,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   "draw this pair as the bird: UP,DOWN wing poses, same vertex order (scaled to the bird's span)")
       ->delimiter(',')
       ->expected(2);
+  cmd->add_option("--compare", opts->compare,
+                  "run the other backend beside this one: split (custom left, bullet right) or ghost (over it)")
+      ->check(CLI::IsMember({"off", "split", "ghost"}))
+      ->capture_default_str();
   cmd->callback([opts, &exit_code] {
     sandbox::SandboxOptions o;
     o.spec = load_scene(opts->scene);  // a bad scene throws SceneError: main prints it, exit 2
@@ -75,6 +80,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     o.screenshot_on_exit = opts->screenshot_on_exit;
     o.stats_on_exit = opts->stats_on_exit;
     o.fps_cap = opts->fps_cap;
+    o.compare = *sandbox::parse_compare_mode(opts->compare);
     o.samples = opts->samples;
     o.vsync = !opts->no_vsync;
     // The command line's meshes override the scene's [meshes] keys.

@@ -1,0 +1,41 @@
+// BulletBackend::save_state / restore_state: the replay record (bullet_replay_log.hpp) behind a
+// tag and the backend's name; restoring builds the recorded scene again and replays it.
+#include "bullet_backend.hpp"
+#include "state_io.hpp"
+
+namespace lahaut {
+namespace {
+
+constexpr uint32_t kStateVersion = 1;
+
+}  // namespace
+
+std::vector<uint8_t> BulletBackend::save_state() const {
+  StateWriter w;
+  w.tag("LHBT");
+  w.put(kStateVersion);
+  w.put(name_);
+  log_.save(w);
+  return std::move(w.bytes());
+}
+
+void BulletBackend::restore_state(const std::vector<uint8_t>& bytes) {
+  StateReader r(bytes);
+  r.expect("LHBT");
+  if (r.get<uint32_t>() != kStateVersion) throw StateError("state of another version of the bullet backend");
+  std::string name;
+  r.get(name);
+  if (name != name_) throw StateError("state of backend '" + name + "', not '" + name_ + "'");
+  const bullet::ReplayLog log = bullet::ReplayLog::load(r);
+  if (!r.done()) throw StateError("state malformed: bytes left over at the end");
+  build(log.built());
+  for (const bullet::ReplayLog::Entry& e : log.entries()) {
+    if (e.is_params()) {
+      update_params(log.params(e));
+      continue;
+    }
+    for (uint64_t k = 0; k < e.repeat; ++k) step(e.dt, e.controls);
+  }
+}
+
+}  // namespace lahaut

@@ -1,0 +1,121 @@
+// Bad input in the sandbox, through its own logic (app/sandbox/actions.cpp and param_edit.cpp,
+// compiled in) on the real simulation: a bad scene loaded, and a bad value typed into a slider
+// (ImGui's ctrl+click takes any text). The error text must be what the GUI shows (load_error,
+// param_error), and the running scene must go on stepping with finite values.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <string>
+
+#include "physics/scene_keys.hpp"
+#include "physics/scene_toml.hpp"
+#include "sandbox/param_edit.hpp"
+#include "sandbox/sandbox_state.hpp"
+
+namespace {
+
+using namespace lahaut;
+using namespace lahaut::sandbox;
+
+const ParamRow& row(std::string_view panel, std::string_view label) {
+  for (const ParamRow& r : param_rows())
+    if (r.panel == panel && r.label == label) return r;
+  throw std::runtime_error("no row " + std::string(label));
+}
+
+const AnimParamRow& anim_row(std::string_view panel, std::string_view label) {
+  for (const AnimParamRow& r : anim_param_rows())
+    if (r.panel == panel && r.label == label) return r;
+  throw std::runtime_error("no anim row " + std::string(label));
+}
+
+class SandboxBadInput : public ::testing::Test {
+ protected:
+  void SetUp() override { init_state(s_, resolve_scene("seed"), "custom", "seed"); }
+
+  // Steps the running scene and checks it went on: time advanced and the house is finite.
+  void expect_still_stepping(int steps = 30) {
+    const double t0 = s_.sim->time();
+    for (int i = 0; i < steps; ++i) s_.sim->step();
+    EXPECT_NEAR(s_.sim->time() - t0, steps * s_.sim->spec().dt, 1e-9);
+    EXPECT_FALSE(s_.sim->diverged()) << s_.sim->stats().divergence;
+    const Vec3 p = s_.sim->snapshot().house_position;
+    EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+  }
+
+  SandboxState s_;
+};
+
+TEST_F(SandboxBadInput, ABadSceneFileShowsItsErrorAndKeepsTheRunningScene) {
+  expect_still_stepping();
+  const std::string bad = std::string(LAHAUT_TEST_DATA) + "/scenes/nan_value.toml";
+  EXPECT_FALSE(load_scene_into(s_, bad));
+  EXPECT_EQ(s_.load_error, bad + ":4: 'air.density' must be finite, got nan");
+  EXPECT_NE(s_.status.find("kept seed"), std::string::npos) << s_.status;
+  EXPECT_EQ(s_.sim->spec().name, "seed");
+  EXPECT_EQ(s_.scene_source, "seed");
+  expect_still_stepping();
+  // A good scene afterwards loads and clears the error.
+  EXPECT_TRUE(load_scene_into(s_, "balloon"));
+  EXPECT_EQ(s_.load_error, "");
+  EXPECT_EQ(s_.sim->spec().name, "balloon");
+}
+
+TEST_F(SandboxBadInput, ASceneTooLargeForMemoryIsRefusedBeforeItIsBuilt) {
+  const std::string bad = std::string(LAHAUT_TEST_DATA) + "/scenes/huge_count.toml";
+  EXPECT_FALSE(load_scene_into(s_, bad));
+  EXPECT_NE(s_.load_error.find(bad + ":4: balloons.count = 1000000000 needs about"), std::string::npos)
+      << s_.load_error;
+  EXPECT_EQ(s_.load_error.find('\n'), std::string::npos);
+  expect_still_stepping();
+}
+
+TEST_F(SandboxBadInput, ATypedNanIsRefusedAndNeverReachesThePhysics) {
+  const ParamRow& lift = row("Balloons", "lift");
+  const double before = s_.sim->spec().balloons.lift;
+  EXPECT_FALSE(set_param(s_, lift, std::numeric_limits<double>::quiet_NaN()));
+  EXPECT_EQ(s_.param_error, "Balloons > lift: nan refused (not a finite number); kept " +
+                                scene_keys::format_double(before));
+  EXPECT_EQ(s_.sim->spec().balloons.lift, before);
+  EXPECT_EQ(s_.tunables.scene.balloons.lift, before);
+  EXPECT_FALSE(set_param(s_, row("Air", "wind x"), std::numeric_limits<double>::infinity()));
+  EXPECT_NE(s_.param_error.find("Air > wind x: inf refused"), std::string::npos) << s_.param_error;
+  EXPECT_TRUE(std::isfinite(s_.sim->spec().air.wind.x));
+  expect_still_stepping();
+}
+
+TEST_F(SandboxBadInput, ATypedAbsurdValueIsClampedToTheSlidersRange) {
+  const ParamRow& lift = row("Balloons", "lift");
+  EXPECT_TRUE(set_param(s_, lift, 1e308));
+  const double hi = slider_high(lift, s_.defaults);
+  EXPECT_EQ(s_.sim->spec().balloons.lift, hi);
+  EXPECT_EQ(s_.param_error, "Balloons > lift: 1e+308 is outside [0.001, " + scene_keys::format_double(hi) +
+                                "]; clamped to " + scene_keys::format_double(hi));
+  EXPECT_TRUE(set_param(s_, row("Balloons", "restitution"), -5.0));
+  EXPECT_EQ(s_.sim->spec().balloons.restitution, 0.0);
+  // A value in range clears the message.
+  EXPECT_TRUE(set_param(s_, lift, 1.0));
+  EXPECT_EQ(s_.param_error, "");
+  EXPECT_EQ(s_.sim->spec().balloons.lift, 1.0);
+  expect_still_stepping();
+}
+
+TEST_F(SandboxBadInput, TypedAnimationValuesAreCheckedToo) {
+  const AnimParamRow& cohesion = anim_row("Flock", "cohesion");
+  const float before = s_.sim->anim_spec().flock.cohesion;
+  EXPECT_FALSE(set_anim_param(s_, cohesion, std::numeric_limits<float>::quiet_NaN()));
+  EXPECT_NE(s_.param_error.find("Flock > cohesion: nan refused"), std::string::npos) << s_.param_error;
+  EXPECT_EQ(s_.sim->anim_spec().flock.cohesion, before);
+  EXPECT_TRUE(set_anim_param(s_, cohesion, 1e30f));
+  EXPECT_EQ(s_.sim->anim_spec().flock.cohesion, 2.0f);  // the row's top
+  EXPECT_NE(s_.param_error.find("clamped to 2"), std::string::npos) << s_.param_error;
+  EXPECT_TRUE(set_bird_count(s_, 1000000));
+  EXPECT_EQ(s_.sim->anim_spec().flock.count, kMaxSliderBirds);
+  EXPECT_NE(s_.param_error.find("Flock > birds: 1000000 is outside [0, 2000]"), std::string::npos)
+      << s_.param_error;
+  expect_still_stepping(10);
+}
+
+}  // namespace

@@ -1,0 +1,58 @@
+// Releasing balloons out of a packed canopy: the freed balloons turn upright and rise through
+// the others without being shot out of the pile. (A free balloon's axis used to snap upright in
+// one substep: its small sphere swung through its neighbours, the projection threw them apart,
+// and the release step showed overlaps of 60% of a radius and twenty times the kinetic energy.)
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "custom/custom_backend.hpp"
+#include "scenes/scenes.hpp"
+#include "test_util.hpp"
+
+namespace lahaut {
+namespace {
+
+TEST(CustomRelease, AThirdOfTheUpCanopyLetGoAtOnceStaysWithinTheOverlapBound) {
+  const SceneSpec s = up_scene();
+  CustomBackend b;
+  b.build(s);
+  test::run_for(b, 10.0, s.dt);  // lifted off and climbing, the canopy settled
+  const StepStats before = b.stats();
+  ASSERT_FALSE(before.diverged);
+  ASSERT_LT(before.max_penetration_ratio, 0.05);
+  const int released = (before.balloons_attached + 1) / 3;
+
+  b.step(s.dt, test::release(released));
+  const StepStats at = b.stats();
+  EXPECT_EQ(at.balloons_attached, before.balloons_attached - released);
+  EXPECT_EQ(at.balloons_free, released);
+  // No energy from nowhere: in one step, buoyancy can give the freed balloons only a little of
+  // their terminal speed (h (lift - weight) / m of it), so the total barely moves.
+  EXPECT_LT(at.kinetic_energy, 1.25 * before.kinetic_energy);
+
+  double worst = at.max_penetration_ratio;
+  test::run_for(b, 2.0, s.dt, {}, [&](const Backend& w) { worst = std::max(worst, w.stats().max_penetration_ratio); });
+  EXPECT_LT(worst, 0.05) << "the film-scale bound: overlaps under 5% of the smaller radius";
+  EXPECT_FALSE(b.stats().diverged);
+}
+
+TEST(CustomRelease, AFreeBalloonTurnsUprightGradually) {
+  SceneSpec s = balloon_scene();
+  s.air.wind = {3.0, 0.0, 0.0};  // the wind leans the tethered balloon along its string
+  CustomBackend b;
+  b.build(s);
+  test::run_for(b, 5.0, s.dt);
+  ASSERT_LT(b.balloons().u[0].y, 0.99) << "the balloon should lean in the wind";
+  b.step(s.dt, test::release(1));
+  const double lean = 1.0 - b.balloons().u[0].y;
+  // It closes kUprightRate (3/s) of the way per second: after one more step of 1/60 s it is
+  // still leaning by most of what it did, and after 3 s it is upright.
+  b.step(s.dt, {});
+  EXPECT_GT(1.0 - b.balloons().u[0].y, 0.5 * lean);
+  test::run_for(b, 3.0, s.dt);
+  EXPECT_GT(b.balloons().u[0].y, 0.999);
+}
+
+}  // namespace
+}  // namespace lahaut
