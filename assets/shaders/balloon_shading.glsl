@@ -8,12 +8,8 @@
 // One hardware 2x2 PCF tap of the sun's shadow map (sun_visibility takes 9): for balloons a
 // few pixels wide, where the softer edge cannot be seen and nine taps cost half the frame.
 float sun_visibility_one_tap(vec3 world_pos, vec3 n) {
-  if (u_shadows_on == 0) return 1.0;
-  float ndl = clamp(dot(n, u_towards_sun), 0.0, 1.0);
-  vec3 p = world_pos + n * u_shadow_world_texel * (1.0 + 2.0 * (1.0 - ndl));
-  vec4 ls = u_light_matrix * vec4(p, 1.0);
-  vec3 c = ls.xyz / ls.w * 0.5 + 0.5;
-  if (c.x <= 0.0 || c.x >= 1.0 || c.y <= 0.0 || c.y >= 1.0 || c.z >= 1.0) return 1.0;
+  vec3 c;
+  if (u_shadows_on == 0 || !sun_shadow_coord(world_pos, n, c)) return 1.0;
   return texture(u_shadow_map, vec3(c.xy, c.z - 0.0004));
 }
 

@@ -17,14 +17,19 @@ uniform float u_fog_density;
 uniform float u_exposure;
 
 // 1 lit, 0 in the sun's shadow; 3x3 taps of hardware 2x2 PCF.
-float sun_visibility(vec3 world_pos, vec3 n) {
-  if (u_shadows_on == 0) return 1.0;
+// Where world_pos falls in the sun's shadow map (xy) and its depth there (z); false outside it.
+bool sun_shadow_coord(vec3 world_pos, vec3 n, out vec3 c) {
   float ndl = clamp(dot(n, u_towards_sun), 0.0, 1.0);
   // Normal offset: grazing surfaces move further off themselves to avoid acne.
   vec3 p = world_pos + n * u_shadow_world_texel * (1.0 + 2.0 * (1.0 - ndl));
   vec4 ls = u_light_matrix * vec4(p, 1.0);
-  vec3 c = ls.xyz / ls.w * 0.5 + 0.5;
-  if (c.x <= 0.0 || c.x >= 1.0 || c.y <= 0.0 || c.y >= 1.0 || c.z >= 1.0) return 1.0;
+  c = ls.xyz / ls.w * 0.5 + 0.5;
+  return !(c.x <= 0.0 || c.x >= 1.0 || c.y <= 0.0 || c.y >= 1.0 || c.z >= 1.0);
+}
+
+float sun_visibility(vec3 world_pos, vec3 n) {
+  vec3 c;
+  if (u_shadows_on == 0 || !sun_shadow_coord(world_pos, n, c)) return 1.0;
   vec2 tap = vec2(u_shadow_texel * u_shadow_softness);
   float sum = 0.0;
   for (int x = -1; x <= 1; ++x)
