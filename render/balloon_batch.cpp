@@ -17,6 +17,8 @@ bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y
 
 constexpr GLuint kModelAttrib = 3;  // 3..6: the matrix's columns
 constexpr GLuint kColorAttrib = 7;
+// The egg holds the unit sphere; the low mesh's flat faces come within 0.928 of its centre.
+constexpr float kInnerRadius = 0.92f;
 
 }  // namespace
 
@@ -43,23 +45,35 @@ std::vector<BalloonInstance> balloon_instances(const WorldSnapshot& s, int* skip
   return out;
 }
 
+OcclusionSphere balloon_inner_sphere(const BalloonInstance& b) {
+  return {glm::vec3(b.model[3]), kInnerRadius * glm::length(glm::vec3(b.model[0]))};
+}
+
+OcclusionSphere balloon_bounding_sphere(const BalloonInstance& b) {
+  return {glm::vec3(b.model * glm::vec4(0.0f, -0.3775f, 0.0f, 1.0f)), 1.3775f * glm::length(glm::vec3(b.model[0]))};
+}
+
 BalloonBatch::BalloonBatch(const MeshData& mesh, const MeshData& low_mesh) : mesh_(mesh), low_mesh_(low_mesh) {
   glGenBuffers(1, &instance_vbo_);
   glGenVertexArrays(1, &low_vao_);
   glBindVertexArray(low_vao_);
   low_mesh_.attach_vertices();
+  glGenVertexArrays(1, &shadow_low_vao_);
+  glBindVertexArray(shadow_low_vao_);
+  low_mesh_.attach_vertices();
   glGenVertexArrays(1, &impostor_vao_);
+  glGenVertexArrays(1, &shadow_impostor_vao_);
   glBindVertexArray(0);
-  attach_instances(mesh_.vao(), 0);
-  attach_instances(low_mesh_.vao(), 0);  // the shadow pass: every mesh-level balloon
-  attach_instances(low_vao_, 0);
-  attach_instances(impostor_vao_, 0);
+  for (unsigned vao : {mesh_.vao(), low_vao_, impostor_vao_, shadow_low_vao_, shadow_impostor_vao_})
+    attach_instances(vao, 0);
 }
 
 BalloonBatch::~BalloonBatch() {
   glDeleteBuffers(1, &instance_vbo_);
   glDeleteVertexArrays(1, &low_vao_);
   glDeleteVertexArrays(1, &impostor_vao_);
+  glDeleteVertexArrays(1, &shadow_low_vao_);
+  glDeleteVertexArrays(1, &shadow_impostor_vao_);
 }
 
 void BalloonBatch::attach_instances(unsigned vao, size_t first_instance) const {
@@ -80,17 +94,28 @@ void BalloonBatch::attach_instances(unsigned vao, size_t first_instance) const {
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-int BalloonBatch::first(BalloonLevel level) const {
-  int n = 0;
-  for (int l = 0; l < static_cast<int>(level); ++l) n += level_count_[l];
-  return n;
+void BalloonBatch::cull(const BalloonCulling& c, FrameStats& stats) {
+  to_camera_.assign(scratch_.size(), 1);
+  to_sun_.assign(scratch_.size(), 1);
+  camera_culled_ = c.camera_on;
+  if (!c.camera_on && !c.sun_on) return;
+  inner_.resize(scratch_.size());
+  bound_.resize(scratch_.size());
+  for (size_t i = 0; i < scratch_.size(); ++i) {
+    inner_[i] = balloon_inner_sphere(scratch_[i]);
+    bound_[i] = balloon_bounding_sphere(scratch_[i]);
+  }
+  if (c.camera_on) stats.balloons_culled = camera_culler_.cull(c.camera, inner_, bound_, to_camera_);
+  if (c.sun_on)
+    stats.shadow_balloons_culled = sun_culler_.cull(parallel_occlusion_view(c.towards_sun, c.sun_buffer), inner_, bound_, to_sun_);
 }
 
 void BalloonBatch::upload(const WorldSnapshot& snapshot, FrameStats& stats, const glm::vec3& eye,
-                          float pixels_per_unit, const LodThresholds& lod) {
+                          float pixels_per_unit, const LodThresholds& lod, const BalloonCulling& culling) {
   int skipped = 0;
   scratch_ = balloon_instances(snapshot, &skipped);
   count_ = static_cast<int>(scratch_.size());
+  cull(culling, stats);
   // Sorted by level (detailed, low, impostors), and front to back within a level, so the depth
   // test rejects the hidden fragments of a dense canopy before they are shaded.
   order_.resize(scratch_.size());
@@ -106,8 +131,21 @@ void BalloonBatch::upload(const WorldSnapshot& snapshot, FrameStats& stats, cons
   std::sort(order_.begin(), order_.end(), [](const SortKey& a, const SortKey& b) {
     return a.level != b.level ? a.level < b.level : a.distance < b.distance;
   });
-  sorted_.resize(scratch_.size());
-  for (size_t k = 0; k < order_.size(); ++k) sorted_[k] = scratch_[order_[k].index];
+  sorted_.clear();
+  drawn_.fill(0);
+  for (int level = 0; level < kBalloonLevels; ++level) {
+    first_[level] = static_cast<int>(sorted_.size());
+    for (const SortKey& k : order_)
+      if (k.level == level && to_camera_[k.index] != 0) sorted_.push_back(scratch_[k.index]);
+    drawn_[level] = static_cast<int>(sorted_.size()) - first_[level];
+  }
+  shadow_first_ = static_cast<int>(sorted_.size());
+  for (const SortKey& k : order_)
+    if (k.level != static_cast<int>(BalloonLevel::kImpostor) && to_sun_[k.index] != 0) sorted_.push_back(scratch_[k.index]);
+  shadow_meshes_ = static_cast<int>(sorted_.size()) - shadow_first_;
+  for (const SortKey& k : order_)
+    if (k.level == static_cast<int>(BalloonLevel::kImpostor) && to_sun_[k.index] != 0) sorted_.push_back(scratch_[k.index]);
+  shadow_impostors_ = static_cast<int>(sorted_.size()) - shadow_first_ - shadow_meshes_;
 
   glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
   if (sorted_.size() > capacity_) {
@@ -116,8 +154,10 @@ void BalloonBatch::upload(const WorldSnapshot& snapshot, FrameStats& stats, cons
   }
   if (!sorted_.empty()) glBufferSubData(GL_ARRAY_BUFFER, 0, sorted_.size() * sizeof(BalloonInstance), sorted_.data());
   glBindBuffer(GL_ARRAY_BUFFER, 0);
-  attach_instances(low_vao_, static_cast<size_t>(first(BalloonLevel::kLowMesh)));
-  attach_instances(impostor_vao_, static_cast<size_t>(first(BalloonLevel::kImpostor)));
+  attach_instances(low_vao_, static_cast<size_t>(first_[1]));
+  attach_instances(impostor_vao_, static_cast<size_t>(first_[2]));
+  attach_instances(shadow_low_vao_, static_cast<size_t>(shadow_first_));
+  attach_instances(shadow_impostor_vao_, static_cast<size_t>(shadow_first_ + shadow_meshes_));
   stats.balloons_drawn = count_;
   stats.balloons_skipped = skipped;
   stats.balloons_detailed = at_level(BalloonLevel::kMesh);
@@ -127,30 +167,27 @@ void BalloonBatch::upload(const WorldSnapshot& snapshot, FrameStats& stats, cons
 void BalloonBatch::draw_meshes(FrameStats& stats) const {
   if (count_ == 0) return;
   mesh_.bind();
-  gl::draw_elements_instanced(stats, GL_TRIANGLES, static_cast<GLsizei>(mesh_.index_count()), 0,
-                              at_level(BalloonLevel::kMesh));
+  gl::draw_elements_instanced(stats, GL_TRIANGLES, static_cast<GLsizei>(mesh_.index_count()), 0, drawn_[0]);
   glBindVertexArray(low_vao_);
-  gl::draw_elements_instanced(stats, GL_TRIANGLES, static_cast<GLsizei>(low_mesh_.index_count()), 0,
-                              at_level(BalloonLevel::kLowMesh));
+  gl::draw_elements_instanced(stats, GL_TRIANGLES, static_cast<GLsizei>(low_mesh_.index_count()), 0, drawn_[1]);
 }
 
 void BalloonBatch::draw_impostors(FrameStats& stats) const {
   if (count_ == 0) return;
   glBindVertexArray(impostor_vao_);
-  gl::draw_arrays_instanced(stats, GL_TRIANGLE_STRIP, 0, 4, at_level(BalloonLevel::kImpostor));
+  gl::draw_arrays_instanced(stats, GL_TRIANGLE_STRIP, 0, 4, drawn_[2]);
 }
 
 void BalloonBatch::draw_shadow_meshes(FrameStats& stats) const {
   if (count_ == 0) return;
-  low_mesh_.bind();  // issued even when empty, like the colour pass's levels
-  gl::draw_elements_instanced(stats, GL_TRIANGLES, static_cast<GLsizei>(low_mesh_.index_count()), 0,
-                              count_ - at_level(BalloonLevel::kImpostor));
+  glBindVertexArray(shadow_low_vao_);  // issued even when empty, like the colour pass's levels
+  gl::draw_elements_instanced(stats, GL_TRIANGLES, static_cast<GLsizei>(low_mesh_.index_count()), 0, shadow_meshes_);
 }
 
 void BalloonBatch::draw_shadow_impostors(FrameStats& stats) const {
   if (count_ == 0) return;
-  glBindVertexArray(impostor_vao_);
-  gl::draw_arrays_instanced(stats, GL_TRIANGLE_STRIP, 0, 8, at_level(BalloonLevel::kImpostor));
+  glBindVertexArray(shadow_impostor_vao_);
+  gl::draw_arrays_instanced(stats, GL_TRIANGLE_STRIP, 0, 8, shadow_impostors_);
 }
 
 }  // namespace lahaut::render

@@ -5,7 +5,8 @@
 // that impostor.frag ray-casts as the balloon's egg, writing its true depth). The colour pass is
 // three draws (detailed, low, impostor), the shadow pass two (the low mesh for the mesh levels,
 // sun-facing octagons for the impostors), each level front to back. Non-finite instances are
-// left out.
+// left out, and so are the balloons others hide (render/occlusion_culler.hpp): from the camera in
+// the colour pass, from the sun in the shadow pass (a dense canopy shows only its outer layers).
 #pragma once
 
 #include <glm/mat4x4.hpp>
@@ -17,6 +18,7 @@
 #include "physics/snapshot.hpp"
 #include "render/balloon_lod.hpp"
 #include "render/gpu_mesh.hpp"
+#include "render/occlusion_culler.hpp"
 
 namespace lahaut::render {
 
@@ -28,6 +30,21 @@ struct BalloonInstance {
 // The instances of a snapshot's balloons; skipped counts the non-finite ones left out.
 std::vector<BalloonInstance> balloon_instances(const WorldSnapshot& snapshot, int* skipped = nullptr);
 
+// What upload() culls against; each view off: nothing culled from its pass.
+struct BalloonCulling {
+  bool camera_on = false;
+  OcclusionView camera;  // perspective, the viewport's aspect
+  bool sun_on = false;   // the shadow pass's
+  glm::vec3 towards_sun{0.0f, 1.0f, 0.0f};
+  int sun_buffer = 512;  // pixels a side of the sun's buffer
+};
+
+// The spheres the occlusion culler works with: inside every level (the egg holds the unit sphere
+// at the balloon's origin, the low mesh's faces a little less) and around the whole balloon,
+// knot included (balloon.obj spans y in [-1.755, 1]).
+OcclusionSphere balloon_inner_sphere(const BalloonInstance& b);
+OcclusionSphere balloon_bounding_sphere(const BalloonInstance& b);
+
 class BalloonBatch {
  public:
   BalloonBatch(const MeshData& mesh, const MeshData& low_mesh);
@@ -37,7 +54,7 @@ class BalloonBatch {
 
   // eye: the camera; pixels_per_unit: see balloon_lod.hpp. Fills the balloon counts of stats.
   void upload(const WorldSnapshot& snapshot, FrameStats& stats, const glm::vec3& eye, float pixels_per_unit,
-              const LodThresholds& lod);
+              const LodThresholds& lod, const BalloonCulling& culling = {});
   // Each level is always issued (an empty one draws nothing), so the number of draw calls
   // depends neither on the count nor on how near the camera is.
   void draw_meshes(FrameStats& stats) const;           // 2 draws; balloon.vert/frag bound
@@ -45,16 +62,28 @@ class BalloonBatch {
   void draw_shadow_meshes(FrameStats& stats) const;    // 1 draw; shadow_instanced.vert bound
   void draw_shadow_impostors(FrameStats& stats) const; // 1 draw; impostor_shadow.vert bound
   int count() const { return count_; }
+  // The camera's occlusion buffer of the last upload (what strings can be culled against), or
+  // null when that upload did not cull.
+  const OcclusionCuller* camera_occlusion() const { return camera_culled_ ? &camera_culler_ : nullptr; }
+  // Balloons at that level, drawn or culled.
   int at_level(BalloonLevel level) const { return level_count_[static_cast<int>(level)]; }
 
  private:
   void attach_instances(unsigned vao, size_t first_instance) const;
-  int first(BalloonLevel level) const;
+  void cull(const BalloonCulling& culling, FrameStats& stats);
   GpuMesh mesh_, low_mesh_;
   unsigned instance_vbo_ = 0;
   size_t capacity_ = 0;
   int count_ = 0;
   std::array<int, kBalloonLevels> level_count_{};
+  // The instance buffer: the colour pass's balloons by level, then the shadow pass's (mesh
+  // levels, impostors); what each draw reads starts at its first_ entry.
+  std::array<int, kBalloonLevels> drawn_{}, first_{};
+  int shadow_meshes_ = 0, shadow_impostors_ = 0, shadow_first_ = 0;
+  OcclusionCuller camera_culler_, sun_culler_;
+  bool camera_culled_ = false;
+  std::vector<OcclusionSphere> inner_, bound_;
+  std::vector<uint8_t> to_camera_, to_sun_;
   struct SortKey {
     int level;
     float distance;
@@ -66,6 +95,7 @@ class BalloonBatch {
   // whose instance attributes start at that level's first instance.
   unsigned low_vao_ = 0;       // the low mesh's vertices, instances from the low level on
   unsigned impostor_vao_ = 0;  // no vertices (gl_VertexID makes the quad), the impostor level
+  unsigned shadow_low_vao_ = 0, shadow_impostor_vao_ = 0;  // the same for the shadow pass's part
 };
 
 }  // namespace lahaut::render

@@ -13,7 +13,10 @@ struct FrameStats {
   int balloons_detailed = 0;  // of which drawn with the detailed mesh
   int balloons_impostor = 0;  // of which drawn as impostors (the rest: the low mesh)
   int balloons_skipped = 0;   // non-finite instances left out
-  int string_segments = 0;
+  int balloons_culled = 0;    // of the drawn ones, hidden by others or off screen: not in the colour pass
+  int shadow_balloons_culled = 0;  // hidden from the sun by others: not in the shadow pass
+  int string_segments = 0;    // drawn
+  int string_segments_culled = 0;  // hidden inside the canopy (render/occlusion_culler.hpp)
   int strings_thinned = 0;    // far strings left out (render/string_lod.hpp)
   int curtain_triangles = 0;
   int birds_drawn = 0;        // bird instances (one instanced draw, another in the shadow pass)

@@ -318,12 +318,28 @@ struct SceneRenderer::Impl {
   }
 
   // The balloons (all three levels) and the strings (far ones thinned) of a snapshot, uploaded.
-  void upload_canopy(const WorldSnapshot& s, FrameStats& st, const Camera& camera, const Viewport& vp) {
+  // Culling (render/occlusion_culler.hpp) needs the spheres inside and around the built-in
+  // balloon: none with a user's mesh. The camera's buffer has the viewport's pixels up to 720
+  // rows, half as many above (film at 1280x720: 69% culled at full size, 63% at half).
+  BalloonCulling culling(const Camera& camera, const Viewport& vp, const FrameState& f, bool for_shadows) const {
+    BalloonCulling c;
+    if (!options.occlusion_culling || !options.balloon_mesh.empty()) return c;
+    c.camera_on = true;
+    const int shrink = vp.height > 720 ? 2 : 1;
+    c.camera = perspective_occlusion_view(camera.eye, camera.target - camera.eye, camera.up, camera.fov_y_deg,
+                                          camera.near_plane, vp.width / shrink, vp.height / shrink);
+    c.sun_on = for_shadows && options.shadows;
+    c.towards_sun = f.towards_sun;
+    return c;
+  }
+
+  void upload_canopy(const WorldSnapshot& s, FrameStats& st, const Camera& camera, const Viewport& vp,
+                     const BalloonCulling& culling) {
     const float ppu = pixels_per_unit(vp.height, camera.fov_y_deg);
-    balloons->upload(s, st, camera.eye, ppu, {options.balloon_lod_pixels, options.balloon_impostor_pixels});
+    balloons->upload(s, st, camera.eye, ppu, {options.balloon_lod_pixels, options.balloon_impostor_pixels}, culling);
     st.strings_thinned = thin_far_strings(
         s, camera.eye, ppu, {options.balloon_impostor_pixels, options.far_strings_keep_one_in}, drawn_strings);
-    strings.upload(drawn_strings, st);
+    strings.upload(drawn_strings, st, balloons->camera_occlusion());
   }
 
   FrameState frame_state(const WorldSnapshot& s, const Camera& camera, const Viewport& vp, const Lighting& L) const {
@@ -385,6 +401,8 @@ SceneRenderer::~SceneRenderer() = default;
 
 void SceneRenderer::set_stage(const Stage& stage) { impl_->stage = stage; }
 
+void SceneRenderer::set_occlusion_culling(bool on) { impl_->options.occlusion_culling = on; }
+
 void SceneRenderer::set_pipe_profile(int pipe, const PipeProfile& radius_scale) {
   if (pipe < 0 || pipe > 1) return;
   for (int i = 0; i < kPipeRings; ++i)
@@ -405,7 +423,7 @@ void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, co
 
   const FrameState f = r.frame_state(snapshot, camera, vp, lighting_);
   r.ensure_ground();
-  r.upload_canopy(snapshot, stats_, camera, vp);
+  r.upload_canopy(snapshot, stats_, camera, vp, r.culling(camera, vp, f, true));
   r.curtains.upload(snapshot, stats_);
   r.birds->upload(anim, stats_);
   r.billboards->upload(anim, camera.eye, stats_);
@@ -461,7 +479,7 @@ void SceneRenderer::draw_ghost(const WorldSnapshot& snapshot, const Camera& came
   Impl& r = *impl_;
   const double before_ms = stats_.cpu_ms;
   const FrameState f = r.frame_state(snapshot, camera, vp, lighting_);
-  r.upload_canopy(snapshot, stats_, camera, vp);
+  r.upload_canopy(snapshot, stats_, camera, vp, r.culling(camera, vp, f, false));
   glViewport(vp.x, vp.y, vp.width, vp.height);
   glEnable(GL_SCISSOR_TEST);
   glScissor(vp.x, vp.y, vp.width, vp.height);

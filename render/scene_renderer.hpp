@@ -51,6 +51,9 @@ struct RendererOptions {
   // The strings of balloons that far are drawn one in this many (render/string_lod.hpp; 1: all).
   int far_strings_keep_one_in = 4;
   bool shadows = true;
+  // Balloons hidden behind other balloons (from the camera, and from the sun for the shadow
+  // map) are not drawn (render/occlusion_culler.hpp; the picture is the same).
+  bool occlusion_culling = true;
 };
 
 // A viewport of the bound framebuffer, in pixels.
@@ -77,6 +80,7 @@ class SceneRenderer {
   const Lighting& lighting() const { return lighting_; }
   // Exhaust pipes: 0 left (-x), 1 right (+x). Defaults to all ones.
   void set_pipe_profile(int pipe, const PipeProfile& radius_scale);
+  void set_occlusion_culling(bool on);  // RendererOptions::occlusion_culling, from the next frame
 
   // Draws into the framebuffer bound now (0 for a window, OffscreenTarget::fbo() offscreen),
   // clearing the viewport; leaves that framebuffer bound. Fills stats().

@@ -42,8 +42,18 @@ StringBatch::~StringBatch() {
   glDeleteBuffers(1, &vbo_);
 }
 
-void StringBatch::upload(const WorldSnapshot& snapshot, FrameStats& stats) {
-  const std::vector<glm::vec3> points = string_segments(snapshot);
+void StringBatch::upload(const WorldSnapshot& snapshot, FrameStats& stats, const OcclusionCuller* hidden) {
+  std::vector<glm::vec3> points = string_segments(snapshot);
+  if (hidden != nullptr) {
+    size_t kept = 0;
+    for (size_t k = 0; k + 1 < points.size(); k += 2) {
+      if (hidden->segment_hidden(points[k], points[k + 1])) continue;
+      points[kept++] = points[k];
+      points[kept++] = points[k + 1];
+    }
+    stats.string_segments_culled = static_cast<int>((points.size() - kept) / 2);
+    points.resize(kept);
+  }
   vertices_ = static_cast<int>(points.size());
   stats.string_segments = vertices_ / 2;
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);

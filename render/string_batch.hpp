@@ -7,6 +7,7 @@
 
 #include "physics/snapshot.hpp"
 #include "render/frame_stats.hpp"
+#include "render/occlusion_culler.hpp"
 
 namespace lahaut::render {
 
@@ -20,7 +21,9 @@ class StringBatch {
   StringBatch(const StringBatch&) = delete;
   StringBatch& operator=(const StringBatch&) = delete;
 
-  void upload(const WorldSnapshot& snapshot, FrameStats& stats);
+  // hidden: an occlusion buffer of this frame's camera; the segments it hides (inside the
+  // canopy) are left out (counted in stats.string_segments_culled).
+  void upload(const WorldSnapshot& snapshot, FrameStats& stats, const OcclusionCuller* hidden = nullptr);
   void draw(FrameStats& stats) const;
 
  private:

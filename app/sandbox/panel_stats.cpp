@@ -108,12 +108,23 @@ void draw_stats(SandboxState& s) {
   item_tooltip("CPU time of the renderer's calls this frame (the GL may still be working after them)");
   ImGui::Text("frame %.1f ms", s.frame_ms);
   item_tooltip("Wall time of the last frame: events, physics steps, panels, drawing and the buffer swap");
+  if (s.view.cull_hidden && s.sim->stats().balloons_attached + s.sim->stats().balloons_free > 0) {
+    ImGui::TextDisabled("culled %d", s.balloons_culled);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Balloons hidden behind others, left out of the drawing (View: cull hidden balloons):\n"
+                        "%d from the camera, %d from the sun (the shadow map)",
+                        s.balloons_culled, s.shadow_balloons_culled);
+  }
   ImGui::TableNextColumn();
   ImGui::TextDisabled("t %.2f s", s.sim->time());
   ImGui::TextDisabled("%d step%s/frame", s.steps_last_frame, s.steps_last_frame == 1 ? "" : "s");
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Fixed steps of %.4g s taken this frame; plots cover the last %.0f s",
-                      s.sim->spec().dt, StatsHistory::kSamples * StatsHistory::kPeriod);
+    ImGui::SetTooltip("Fixed steps of %.4g s taken this frame (at most %.0f ms of them: a heavy scene\n"
+                      "slows down rather than its frames); plots cover the last %.0f s",
+                      s.sim->spec().dt, kPhysicsBudgetMs, StatsHistory::kSamples * StatsHistory::kPeriod);
+  ImGui::TextDisabled("sim x%.2f", s.sim_speed);
+  item_tooltip("Simulated seconds per wall second over the last half second (1: real time, times the\n"
+               "time scale; less when the physics' budget per frame cannot keep up)");
   ImGui::EndTable();
   if (s.compare.mode != CompareMode::kOff && s.compare.twin.sim() != nullptr) draw_compare_stats(s);
 }

@@ -2,6 +2,8 @@
 // ghost: compare_view.hpp), and the camera's follow mode.
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "sandbox/panels.hpp"
@@ -55,6 +57,15 @@ void draw_view_toggles(SandboxState& s) {
     item_tooltip("Draw the boost flames (arrow keys fire the motor)");
     ImGui::EndTable();
   }
+  int percent = static_cast<int>(std::lround(100.0f * s.render_scale));
+  ImGui::SetNextItemWidth(140.0f);
+  if (ImGui::SliderInt("resolution", &percent, 25, 100, "%d%%")) s.render_scale = std::clamp(percent, 25, 100) / 100.0f;
+  item_tooltip("Draw the scene at this share of the viewport's pixels, stretched over it (--render-scale):\n"
+               "a software renderer's cost is mostly per pixel. Big scenes start at 50%");
+  ImGui::Checkbox("cull hidden balloons", &v.cull_hidden);
+  item_tooltip("Leave out of the drawing the balloons and string segments that other balloons hide\n"
+               "(from the camera, and from the sun for the shadow map): the same picture, faster.\n"
+               "The Stats panel shows how many; switch off to see what it saves");
   // The comparison: the other backend runs the same scene with the same controls.
   int mode = static_cast<int>(s.compare.mode);
   ImGui::TextUnformatted("compare backends");

@@ -20,6 +20,7 @@
 
 #include "render/gl_context.hpp"
 #include "render/render_error.hpp"
+#include "render/scaled_view.hpp"
 #include "render/scene_renderer.hpp"
 #include "sandbox/imgui_layer.hpp"
 #include "sandbox/input.hpp"
@@ -33,6 +34,7 @@ namespace lahaut::sandbox {
 
 namespace {
 
+constexpr float kFullScale = 0.999f;  // a render scale above this draws straight into the window
 constexpr double kMaxFrameSeconds = 0.25;  // a longer frame (a drag, a stall) is not caught up
 
 // SIGINT / SIGTERM close the window like its close button, so an interrupted automated run
@@ -73,6 +75,7 @@ class SandboxApp {
     imgui_ = std::make_unique<ImGuiLayer>(context_->window());
     max_steps_ = std::max(1, static_cast<int>(std::ceil(kMaxFrameSeconds / state_.sim->spec().dt)));
     state_.compare.mode = o.compare;
+    state_.render_scale = o.render_scale;
   }
 
   int run() {
@@ -92,6 +95,7 @@ class SandboxApp {
       draw_frame(wall_dt, last_frame);
       glfwSwapBuffers(window);
       state_.frame_ms = 1e3 * (glfwGetTime() - frame_start);  // the frame's work, not the cap's wait
+      record_frame(wall_dt);
       if (last_frame) break;
       cap_frame_rate(frame_start);
     }
@@ -107,13 +111,18 @@ class SandboxApp {
     r.bird_up_mesh = options_.bird_up_mesh;
     r.bird_down_mesh = options_.bird_down_mesh;
     r.shadows = state_.view.shadows;
+    r.shadow_map_size = options_.shadow_map_size;
     return std::make_unique<render::SceneRenderer>(r);
   }
 
   void step_physics(double wall_dt) {
     SandboxState& s = state_;
     Simulation& sim = *s.sim;
-    max_steps_ = std::max(1, static_cast<int>(std::ceil(kMaxFrameSeconds / sim.spec().dt)));
+    // A quarter second of steps at most, and no more than the physics' budget at the last
+    // frame's cost per step: a heavy scene (film) slows down instead of its frames.
+    const int by_time = std::max(1, static_cast<int>(std::ceil(kMaxFrameSeconds / sim.spec().dt)));
+    const int by_budget = s.physics_ms > 0.0 ? static_cast<int>(kPhysicsBudgetMs / s.physics_ms) : by_time;
+    max_steps_ = std::clamp(by_budget, 1, by_time);
     sim.set_thrust(s.thrust.thrust());
     // The state before this frame's steps: what is drawn if one of them diverges.
     if (!sim.diverged()) last_good_ = sim.snapshot();
@@ -159,11 +168,45 @@ class SandboxApp {
     const double span = now - fps_since_;
     if (span >= 0.5) {
       state_.fps = fps_frames_ / span;
+      const double running = span - (paused_seconds_ - paused_since_);
+      if (running > 0.25 * span) state_.sim_speed = (simulated_seconds_ - simulated_since_) / running;
       fps_frames_ = 0;
       fps_since_ = now;
+      simulated_since_ = simulated_seconds_;
+      paused_since_ = paused_seconds_;
     } else if (state_.fps <= 0.0 && wall_dt > 0.0) {
       state_.fps = 1.0 / wall_dt;
     }
+  }
+
+  // The run's frames, for --stats-on-exit's "sandbox" object.
+  void record_frame(double wall_dt) {
+    if (frames_seen_++ > 0) frame_intervals_ms_.push_back(1e3 * wall_dt);  // the first has no interval
+    wall_seconds_ += wall_dt;
+    frame_work_ms_.push_back(state_.frame_ms);
+    draw_ms_.push_back(state_.draw_ms);
+    steps_per_frame_.push_back(state_.steps_last_frame);
+  }
+
+  nlohmann::json frame_json() const {
+    nlohmann::json j;
+    j["frames"] = frames_seen_;
+    const double interval = frame_intervals_ms_.empty() ? 0.0 : median(frame_intervals_ms_);
+    j["frame_interval_ms_median"] = interval;
+    j["fps_median"] = interval > 0.0 ? 1e3 / interval : 0.0;
+    j["frame_ms_median"] = frame_work_ms_.empty() ? 0.0 : median(frame_work_ms_);
+    j["frame_ms_p95"] = frame_work_ms_.empty() ? 0.0 : percentile(frame_work_ms_, 0.95);
+    j["draw_ms_median"] = draw_ms_.empty() ? 0.0 : median(draw_ms_);
+    j["steps_per_frame_median"] = steps_per_frame_.empty() ? 0.0 : median(steps_per_frame_);
+    j["step_ms_median"] = state_.sim->step_ms().empty() ? 0.0 : median(state_.sim->step_ms());
+    const double running = wall_seconds_ - paused_seconds_;
+    j["sim_speed"] = running > 0.0 ? simulated_seconds_ / running : 0.0;
+    j["width"] = options_.width;
+    j["height"] = options_.height;
+    j["samples"] = options_.samples;
+    j["render_scale"] = state_.render_scale;
+    j["shadow_map_size"] = options_.shadow_map_size;
+    return j;
   }
 
   bool quit_time_reached() const {
@@ -178,6 +221,7 @@ class SandboxApp {
       s.shadows_changed = false;
       s.stage_changed = true;
     }
+    renderer_->set_occlusion_culling(s.view.cull_hidden);
     if (s.stage_changed) {
       renderer_->set_stage(render::stage_from_spec(s.sim->spec()));
       s.stage_changed = false;
@@ -224,7 +268,18 @@ class SandboxApp {
     glViewport(0, 0, fb_w, fb_h);
     glClearColor(0.09f, 0.10f, 0.12f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    state_.draw_ms = scene_view_.draw(*renderer_, state_, snapshot, orbit_.camera(), vp, scale, fb_h);
+    if (state_.render_scale < kFullScale) {
+      if (!scaled_) scaled_ = std::make_unique<render::ScaledView>();
+      const render::Viewport low = scaled_->begin(static_cast<int>(std::lround(vp.width * state_.render_scale)),
+                                                  static_cast<int>(std::lround(vp.height * state_.render_scale)),
+                                                  options_.samples);
+      state_.draw_ms = scene_view_.draw(*renderer_, state_, snapshot, orbit_.camera(), vp, scale, fb_h, &low);
+      scaled_->end(0, vp);
+    } else {
+      state_.draw_ms = scene_view_.draw(*renderer_, state_, snapshot, orbit_.camera(), vp, scale, fb_h);
+    }
+    state_.balloons_culled = renderer_->stats().balloons_culled;
+    state_.shadow_balloons_culled = renderer_->stats().shadow_balloons_culled;
     glViewport(0, 0, fb_w, fb_h);
     imgui_->end_frame();
 
@@ -256,6 +311,7 @@ class SandboxApp {
       if (!out) throw std::runtime_error(options_.stats_on_exit + ": cannot write the stats file");
       nlohmann::json j = state_.summary.to_json(*state_.sim);
       if (state_.compare.mode != CompareMode::kOff) j["compare"] = compare_json(state_.compare, *state_.sim);
+      j["sandbox"] = frame_json();
       out << j.dump(2) << "\n";
     }
     if (!options_.screenshot_on_exit.empty())
@@ -267,6 +323,7 @@ class SandboxApp {
   std::string title_;
   std::unique_ptr<render::GlContext> context_;
   std::unique_ptr<render::SceneRenderer> renderer_;
+  std::unique_ptr<render::ScaledView> scaled_;  // made when the render scale first drops below 1
   std::unique_ptr<ImGuiLayer> imgui_;
   OrbitController orbit_;
   InputTargets inputs_;
@@ -275,7 +332,11 @@ class SandboxApp {
   int max_steps_ = 15;
   int fps_frames_ = 0;
   double fps_since_ = -1.0;
+  long frames_seen_ = 0;
+  double wall_seconds_ = 0.0;
+  std::vector<double> frame_intervals_ms_, frame_work_ms_, draw_ms_, steps_per_frame_;
   double simulated_seconds_ = 0.0, paused_seconds_ = 0.0;
+  double simulated_since_ = 0.0, paused_since_ = 0.0;  // at fps_since_
   std::vector<uint8_t> last_pixels_;
   std::pair<int, int> last_size_{0, 0};
 };

@@ -18,9 +18,13 @@ struct SandboxOptions {
   // divergence), wall seconds count instead, so an automated run always ends.
   double quit_after = -1.0;
   std::string screenshot_on_exit;  // PNG of the last frame, panels included
-  std::string stats_on_exit;       // RunSummary JSON (the keys of `lahaut step --json`)
+  // RunSummary JSON (the keys of `lahaut step --json`) plus "sandbox": the run's frames (fps,
+  // frame and draw ms, steps per frame, simulated seconds per wall second).
+  std::string stats_on_exit;
   int samples = 4;                 // MSAA of the window (none if the display has no such visual)
   int fps_cap = 120;               // 0: none (vsync still applies)
+  float render_scale = 1.0f;       // SandboxState::render_scale at the start
+  int shadow_map_size = 2048;      // texels a side (RendererOptions::shadow_map_size)
   bool vsync = true;
   std::string house_mesh, balloon_mesh;  // user meshes for the renderer (empty: the generated ones)
   std::string bird_up_mesh, bird_down_mesh;

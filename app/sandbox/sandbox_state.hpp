@@ -19,6 +19,10 @@
 
 namespace lahaut::sandbox {
 
+// The physics' share of a frame: the sandbox takes no more steps a frame than fit in this
+// many milliseconds at the last frame's cost per step (at least one).
+inline constexpr double kPhysicsBudgetMs = 30.0;
+
 struct SandboxState {
   std::unique_ptr<Simulation> sim;
   std::string scene_source;  // the --scene argument or the last file/name loaded
@@ -51,9 +55,16 @@ struct SandboxState {
   double fps = 0.0;
   double physics_ms = 0.0;  // mean wall ms per step over the last frame's steps
   double draw_ms = 0.0;     // CPU ms of the renderer's draw calls this frame (SceneRenderer::stats)
+  int balloons_culled = 0, shadow_balloons_culled = 0;  // this frame's (render/frame_stats.hpp)
+  // The scene is drawn at this fraction of the viewport's pixels and stretched over it
+  // (render/scaled_view.hpp; View panel, --render-scale); 1: drawn straight into the window.
+  float render_scale = 1.0f;
   double frame_ms = 0.0;    // wall ms of the last frame: events, steps, panels, drawing, swap
   CompareState compare;     // the other backend beside this one (compare_view.hpp)
   int steps_last_frame = 0;
+  // Simulated seconds per wall second over the last half second of running: under 1 (times the
+  // time scale) when the physics' budget per frame cannot keep up (sandbox_app.cpp).
+  double sim_speed = 1.0;
 
   std::vector<Action> pending;  // asked by panels and keys, done by perform() before the next step
   std::string load_requested;   // a scene to load before the next step (it replaces `sim`)

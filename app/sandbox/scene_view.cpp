@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <string>
 
 namespace lahaut::sandbox {
@@ -29,30 +30,35 @@ float view_aspect(const render::Viewport& vp, CompareMode mode) {
 }
 
 double SceneView::draw(render::SceneRenderer& renderer, const SandboxState& s, const WorldSnapshot& primary,
-                       const render::Camera& camera, const render::Viewport& vp, float ui_scale, int fb_height) {
+                       const render::Camera& camera, const render::Viewport& vp, float ui_scale, int fb_height,
+                       const render::Viewport* target) {
+  const render::Viewport& out = target != nullptr ? *target : vp;
   filter_snapshot(primary, s.view, drawn_[0]);
   filter_anim(s.sim->anim_snapshot(), s.view, drawn_anim_[0]);
   const Simulation* twin = s.compare.twin.sim();
   if (s.compare.mode == CompareMode::kOff || twin == nullptr) {
-    renderer.draw(drawn_[0], camera, vp, &drawn_anim_[0]);
+    renderer.draw(drawn_[0], camera, out, &drawn_anim_[0]);
     return renderer.stats().cpu_ms;
   }
   filter_snapshot(s.compare.twin.snapshot(), s.view, drawn_[1]);
   if (s.compare.mode == CompareMode::kGhost) {
-    renderer.draw(drawn_[0], camera, vp, &drawn_anim_[0]);
-    renderer.draw_ghost(drawn_[1], camera, vp);
+    renderer.draw(drawn_[0], camera, out, &drawn_anim_[0]);
+    renderer.draw_ghost(drawn_[1], camera, out);
     label(vp, ui_scale, fb_height, name_of(*s.sim) + ", ghost: " + name_of(*twin), s.sim->diverged() || twin->diverged());
     return renderer.stats().cpu_ms;
   }
   filter_anim(s.compare.twin.anim_snapshot(), s.view, drawn_anim_[1]);
   const SplitSides sides = split_sides(*s.sim, *twin);
-  const int half = std::max(1, vp.width / 2);
-  const render::Viewport halves[2] = {{vp.x, vp.y, half, vp.height}, {vp.x + half, vp.y, vp.width - half, vp.height}};
+  const auto halves_of = [](const render::Viewport& v) {
+    const int half = std::max(1, v.width / 2);
+    return std::array<render::Viewport, 2>{{{v.x, v.y, half, v.height}, {v.x + half, v.y, v.width - half, v.height}}};
+  };
+  const auto halves = halves_of(vp), drawn_halves = halves_of(out);
   double ms = 0.0;
   for (int k = 0; k < 2; ++k) {
     const Simulation* sim = k == 0 ? sides.left : sides.right;
     const int i = sim == s.sim.get() ? 0 : 1;
-    renderer.draw(drawn_[i], camera, halves[k], &drawn_anim_[i]);
+    renderer.draw(drawn_[i], camera, drawn_halves[k], &drawn_anim_[i]);
     ms += renderer.stats().cpu_ms;
     label(halves[k], ui_scale, fb_height, name_of(*sim), sim->diverged());
   }

@@ -17,10 +17,12 @@ float view_aspect(const render::Viewport& viewport, CompareMode mode);
 class SceneView {
  public:
   // primary: what is drawn of the sandbox's simulation (its last sane state). ui_scale:
-  // framebuffer pixels per window pixel; fb_height: the framebuffer's height. Returns the
-  // renderer's CPU milliseconds for all of it.
+  // framebuffer pixels per window pixel; fb_height: the framebuffer's height. target: where the
+  // scene goes in the bound framebuffer when not `viewport` itself (a scaled view's smaller
+  // one; the labels stay on `viewport`). Returns the renderer's CPU milliseconds for all of it.
   double draw(render::SceneRenderer& renderer, const SandboxState& state, const WorldSnapshot& primary,
-              const render::Camera& camera, const render::Viewport& viewport, float ui_scale, int fb_height);
+              const render::Camera& camera, const render::Viewport& viewport, float ui_scale, int fb_height,
+              const render::Viewport* target = nullptr);
 
  private:
   WorldSnapshot drawn_[2];      // the snapshots as drawn (hidden parts left out), reused

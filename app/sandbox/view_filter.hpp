@@ -17,6 +17,9 @@ struct ViewToggles {
   bool ground = true;
   bool sky = true;
   bool shadows = true;
+  // Balloons and strings hidden behind other balloons left out of the drawing (the picture is
+  // the same; RendererOptions::occlusion_culling): off to see what it saves.
+  bool cull_hidden = true;
   // The animation layer: hidden by leaving them out of a copy of the AnimSnapshot.
   bool birds = true;
   bool pipes = true;

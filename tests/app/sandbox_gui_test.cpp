@@ -98,10 +98,21 @@ TEST_F(SandboxGui, TenKeyPressesAddTenBalloonsAndTheScreenshotShowsTheScene) {
   EXPECT_EQ(stats["scene"], "seed");
   EXPECT_FALSE(stats["diverged"].get<bool>());
   EXPECT_GE(stats["sim_seconds"].get<double>(), 8.0 - 1e-6);
-  // The same keys as `lahaut step --json`.
+  // The same keys as `lahaut step --json`, and the sandbox's frames.
   const auto step = nlohmann::json::parse(initial.out);
   for (const auto& [key, value] : step.items()) EXPECT_TRUE(stats.contains(key)) << key;
-  EXPECT_EQ(stats.size(), step.size());
+  EXPECT_EQ(stats.size(), step.size() + 1);
+  const auto& frames = stats["sandbox"];
+  EXPECT_GT(frames["frames"].get<int>(), 10);
+  EXPECT_GT(frames["fps_median"].get<double>(), 0.0);
+  EXPECT_NEAR(frames["fps_median"].get<double>() * frames["frame_interval_ms_median"].get<double>(), 1e3, 1e-6);
+  // A frame's interval holds its work (medians of two lists: a little slack).
+  EXPECT_GE(frames["frame_interval_ms_median"].get<double>(), 0.95 * frames["frame_ms_median"].get<double>());
+  EXPECT_GE(frames["steps_per_frame_median"].get<double>(), 0.0);
+  EXPECT_EQ(frames["samples"].get<int>(), 4);  // seed is no crowd
+  // seed is light: the physics keeps up with the wall clock (8 simulated seconds in about 8).
+  EXPECT_GT(frames["sim_speed"].get<double>(), 0.5);
+  EXPECT_LT(frames["sim_speed"].get<double>(), 1.1);
 
   const Image img = load_png(dir_ / "P.png");
   ASSERT_GT(img.w, 0) << "P.png did not load";

@@ -9,6 +9,7 @@
 #include "app/sandbox/param_table.hpp"
 #include "app/sandbox/stats_history.hpp"
 #include "app/sandbox/thrust_control.hpp"
+#include "app/sandbox/view_defaults.hpp"
 #include "physics/scene_error.hpp"
 #include "physics/scene_keys.hpp"
 #include "physics/scene_toml.hpp"
@@ -17,6 +18,21 @@ namespace {
 
 using namespace lahaut;
 using namespace lahaut::sandbox;
+
+TEST(SandboxView, FullQualityUnlessACrowdOrAsked) {
+  const ViewDefaults small = view_defaults(std::nullopt, std::nullopt, kCrowdBalloons);
+  EXPECT_EQ(small.samples, 4);
+  EXPECT_EQ(small.render_scale, 1.0);
+  EXPECT_EQ(small.shadow_map_size, 2048);
+  const ViewDefaults film = view_defaults(std::nullopt, std::nullopt, 10297);
+  EXPECT_EQ(film.samples, 0);
+  EXPECT_EQ(film.render_scale, 0.5);
+  EXPECT_EQ(film.shadow_map_size, 1024);
+  const ViewDefaults asked = view_defaults(8, 0.75, 10297);  // the command line wins
+  EXPECT_EQ(asked.samples, 8);
+  EXPECT_EQ(asked.render_scale, 0.75);
+  EXPECT_EQ(view_defaults(0, 1.0, 5).samples, 0);
+}
 
 TEST(SandboxThrust, EachKeyEventAddsPerEventUpToTheCap) {
   ThrustSpec t;  // 0.4 per event, 1.2 at most

@@ -45,6 +45,7 @@ struct RenderOptions {
   std::vector<std::string> bird_meshes;  // UP,DOWN
   int samples = 4;
   bool boost = false;
+  bool no_cull = false;
   std::vector<double> motor;  // X,Y,Z thrust held the whole run
 };
 
@@ -79,6 +80,7 @@ render::RendererOptions renderer_options(const RenderOptions& o, const SceneSpec
   const bool birds = o.bird_meshes.size() == 2;
   r.bird_up_mesh = birds ? o.bird_meshes[0] : spec.meshes.bird_up;
   r.bird_down_mesh = birds ? o.bird_meshes[1] : spec.meshes.bird_down;
+  r.occlusion_culling = !o.no_cull;
   return r;
 }
 
@@ -185,7 +187,11 @@ int run_render(const RenderOptions& o) {
     j["balloons_drawn"] = st.balloons_drawn;
     j["balloons_detailed"] = st.balloons_detailed;
     j["balloons_impostor"] = st.balloons_impostor;
+    j["balloons_culled"] = st.balloons_culled;
+    j["shadow_balloons_culled"] = st.shadow_balloons_culled;
     j["strings_thinned"] = st.strings_thinned;
+    j["string_segments"] = st.string_segments;
+    j["string_segments_culled"] = st.string_segments_culled;
     j["triangles"] = st.triangles;
     j["birds_drawn"] = st.birds_drawn;
     j["billboards_drawn"] = st.billboards_drawn;
@@ -237,6 +243,8 @@ void add_render_command(CLI::App& app, int& exit_code) {
       ->expected(3)
       ->check(in_range(-1e6, 1e6));
   cmd->add_option("--samples", opts->samples, "MSAA samples")->check(in_range(0, 16))->capture_default_str();
+  cmd->add_flag("--no-cull", opts->no_cull,
+                "draw the balloons other balloons hide too (occlusion culling off: same picture, slower)");
   cmd->callback([opts, &exit_code] {
     try {
       exit_code = run_render(*opts);

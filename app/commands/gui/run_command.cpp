@@ -2,6 +2,7 @@
 // --quit-after, --screenshot-on-exit and --stats-on-exit make it scriptable (tests, CI).
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "commands/scene_options.hpp"
 #include "render/render_error.hpp"
 #include "sandbox/sandbox_app.hpp"
+#include "sandbox/view_defaults.hpp"
 
 namespace lahaut::cli {
 
@@ -23,7 +25,8 @@ struct RunOptions {
   std::string screenshot_on_exit;
   std::string stats_on_exit;
   int fps_cap = 120;
-  int samples = 4;
+  std::optional<int> samples;          // unset: sandbox::view_defaults decides
+  std::optional<double> render_scale;  // the same
   bool no_vsync = false;
   std::string house_mesh, balloon_mesh;
   std::vector<std::string> bird_meshes;  // UP,DOWN
@@ -53,9 +56,13 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--fps-cap", opts->fps_cap, "most frames per second, 0 for none")
       ->check(in_range(0, 1000))
       ->capture_default_str();
-  cmd->add_option("--samples", opts->samples, "MSAA samples of the window")
-      ->check(in_range(0, 16))
-      ->capture_default_str();
+  cmd->add_option("--samples", opts->samples,
+                  "MSAA samples of the window (default 4; 0 for scenes of over 2000 balloons)")
+      ->check(in_range(0, 16));
+  cmd->add_option("--render-scale", opts->render_scale,
+                  "draw the scene at this fraction of the window's pixels, stretched over it (default 1; "
+                  "0.5 for scenes of over 2000 balloons)")
+      ->check(in_range(0.25, 1.0));
   cmd->add_flag("--no-vsync", opts->no_vsync, "do not wait for the display's refresh");
   cmd->add_option("--house-mesh", opts->house_mesh,
                   "draw this mesh as the house (scaled to the house's size)");
@@ -81,7 +88,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
     o.stats_on_exit = opts->stats_on_exit;
     o.fps_cap = opts->fps_cap;
     o.compare = *sandbox::parse_compare_mode(opts->compare);
-    o.samples = opts->samples;
+    const sandbox::ViewDefaults view = sandbox::view_defaults(opts->samples, opts->render_scale, o.spec.balloons.count);
+    o.samples = view.samples;
+    o.render_scale = static_cast<float>(view.render_scale);
+    o.shadow_map_size = view.shadow_map_size;
     o.vsync = !opts->no_vsync;
     // The command line's meshes override the scene's [meshes] keys.
     const auto pick = [](const std::string& cli, const std::string& scene) { return cli.empty() ? scene : cli; };

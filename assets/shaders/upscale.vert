@@ -1,0 +1,8 @@
+#version 330 core
+// The scaled view's quad over the whole viewport (4 corners of a triangle strip from gl_VertexID).
+out vec2 v_uv;
+void main() {
+  vec2 p = vec2((gl_VertexID & 1) == 0 ? -1.0 : 1.0, (gl_VertexID & 2) == 0 ? -1.0 : 1.0);
+  v_uv = 0.5 * p + 0.5;
+  gl_Position = vec4(p, 0.0, 1.0);
+}
