@@ -32,11 +32,16 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples) : width_(wi
   const GLenum msaa_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
 
   glGenFramebuffers(1, &resolve_fbo_);
-  glGenRenderbuffers(1, &resolve_color_);
-  glBindRenderbuffer(GL_RENDERBUFFER, resolve_color_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+  glGenTextures(1, &resolve_color_);
+  glBindTexture(GL_TEXTURE_2D, resolve_color_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
   glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolve_color_, 0);
   const GLenum resolve_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
@@ -50,7 +55,7 @@ OffscreenTarget::~OffscreenTarget() {
   glDeleteFramebuffers(1, &resolve_fbo_);
   glDeleteRenderbuffers(1, &msaa_color_);
   glDeleteRenderbuffers(1, &msaa_depth_);
-  glDeleteRenderbuffers(1, &resolve_color_);
+  glDeleteTextures(1, &resolve_color_);
 }
 
 void OffscreenTarget::bind() const {
@@ -64,10 +69,14 @@ std::vector<uint8_t> OffscreenTarget::read_rgb() const {
   return out;
 }
 
-void OffscreenTarget::read_rgb(std::vector<uint8_t>& out) const {
+void OffscreenTarget::resolve() const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+void OffscreenTarget::read_rgb(std::vector<uint8_t>& out) const {
+  resolve();
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
   const size_t row = static_cast<size_t>(width_) * 3;
   std::vector<uint8_t> gl_rows(row * height_);

@@ -1,5 +1,6 @@
 // OffscreenTarget: a multisampled framebuffer (colour + depth) of a given size, resolved into a
-// single-sample one before the pixels are read back. Draw between bind() and read_rgb().
+// single-sample texture before the pixels are read back or drawn elsewhere (ScaledView). Draw
+// between bind() and read_rgb() / resolve().
 #pragma once
 
 #include <cstdint>
@@ -19,6 +20,9 @@ class OffscreenTarget {
   // Resolves the samples and returns width*height*3 bytes, rows top to bottom.
   std::vector<uint8_t> read_rgb() const;
   void read_rgb(std::vector<uint8_t>& out) const;
+  // Resolves the samples into resolved_texture() (RGBA8, linear filtering, clamped edges).
+  void resolve() const;
+  unsigned resolved_texture() const { return resolve_color_; }
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -28,7 +32,7 @@ class OffscreenTarget {
  private:
   int width_, height_, samples_;
   unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
-  unsigned resolve_fbo_ = 0, resolve_color_ = 0;
+  unsigned resolve_fbo_ = 0, resolve_color_ = 0;  // the colour: a texture
 };
 
 }  // namespace lahaut::render

@@ -4,6 +4,9 @@
 // framebuffer can take the result (a multisampled window too: it is drawn, not blitted).
 #pragma once
 
+#include <optional>
+
+#include "render/offscreen_target.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/shader_program.hpp"
 
@@ -16,17 +19,15 @@ class ScaledView {
   ScaledView(const ScaledView&) = delete;
   ScaledView& operator=(const ScaledView&) = delete;
 
-  // Binds a width x height target of `samples` MSAA (remade when either changes) and returns its
-  // viewport. Throws RenderError for a size the GL cannot make.
+  // Binds a width x height target of `samples` MSAA (remade when either changes), cleared, and
+  // returns its viewport. Throws RenderError for a size the GL cannot make.
   Viewport begin(int width, int height, int samples);
   // Resolves the target and draws it over `dst` of the framebuffer `fbo`, which stays bound.
   void end(unsigned fbo, const Viewport& dst);
 
  private:
-  void release();
-  int width_ = 0, height_ = 0, samples_ = -1;
-  unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
-  unsigned resolve_fbo_ = 0, resolve_texture_ = 0;
+  std::optional<OffscreenTarget> target_;
+  int samples_asked_ = -1;
   unsigned vao_ = 0;  // none of its own: the quad comes from gl_VertexID
   ShaderProgram program_;
 };
