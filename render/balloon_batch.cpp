@@ -131,21 +131,23 @@ void BalloonBatch::upload(const WorldSnapshot& snapshot, FrameStats& stats, cons
   std::sort(order_.begin(), order_.end(), [](const SortKey& a, const SortKey& b) {
     return a.level != b.level ? a.level < b.level : a.distance < b.distance;
   });
+  // The colour pass's part (what the camera sees, by level), then the shadow pass's (what the
+  // sun sees: mesh levels, impostors).
   sorted_.clear();
-  drawn_.fill(0);
+  const auto append = [&](auto keep) {
+    const size_t before = sorted_.size();
+    for (const SortKey& k : order_)
+      if (keep(k)) sorted_.push_back(scratch_[k.index]);
+    return static_cast<int>(sorted_.size() - before);
+  };
+  constexpr int kImpostor = static_cast<int>(BalloonLevel::kImpostor);
   for (int level = 0; level < kBalloonLevels; ++level) {
     first_[level] = static_cast<int>(sorted_.size());
-    for (const SortKey& k : order_)
-      if (k.level == level && to_camera_[k.index] != 0) sorted_.push_back(scratch_[k.index]);
-    drawn_[level] = static_cast<int>(sorted_.size()) - first_[level];
+    drawn_[level] = append([&](const SortKey& k) { return k.level == level && to_camera_[k.index] != 0; });
   }
   shadow_first_ = static_cast<int>(sorted_.size());
-  for (const SortKey& k : order_)
-    if (k.level != static_cast<int>(BalloonLevel::kImpostor) && to_sun_[k.index] != 0) sorted_.push_back(scratch_[k.index]);
-  shadow_meshes_ = static_cast<int>(sorted_.size()) - shadow_first_;
-  for (const SortKey& k : order_)
-    if (k.level == static_cast<int>(BalloonLevel::kImpostor) && to_sun_[k.index] != 0) sorted_.push_back(scratch_[k.index]);
-  shadow_impostors_ = static_cast<int>(sorted_.size()) - shadow_first_ - shadow_meshes_;
+  shadow_meshes_ = append([&](const SortKey& k) { return k.level != kImpostor && to_sun_[k.index] != 0; });
+  shadow_impostors_ = append([&](const SortKey& k) { return k.level == kImpostor && to_sun_[k.index] != 0; });
 
   glBindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
   if (sorted_.size() > capacity_) {
