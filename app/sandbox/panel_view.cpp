@@ -59,9 +59,16 @@ void draw_view_toggles(SandboxState& s) {
   }
   int percent = static_cast<int>(std::lround(100.0f * s.render_scale));
   ImGui::SetNextItemWidth(140.0f);
-  if (ImGui::SliderInt("resolution", &percent, 25, 100, "%d%%")) s.render_scale = std::clamp(percent, 25, 100) / 100.0f;
+  if (ImGui::SliderInt("resolution", &percent, 25, 100, "%d%%")) {
+    s.render_scale = std::clamp(percent, 25, 100) / 100.0f;
+    s.auto_resolution = false;  // a scale set by hand stays
+  }
   item_tooltip("Draw the scene at this share of the viewport's pixels, stretched over it (--render-scale):\n"
                "a software renderer's cost is mostly per pixel. Big scenes start at 50%");
+  ImGui::SameLine();
+  ImGui::Checkbox("auto", &s.auto_resolution);
+  item_tooltip("Follow the frame rate: lower the resolution (to 50%) while frames take over 1/15 s,\n"
+               "raise it again when they are quick");
   ImGui::Checkbox("cull hidden balloons", &v.cull_hidden);
   item_tooltip("Leave out of the drawing the balloons and string segments that other balloons hide\n"
                "(from the camera, and from the sun for the shadow map): the same picture, faster.\n"

@@ -26,6 +26,7 @@
 #include "sandbox/input.hpp"
 #include "sandbox/orbit_controller.hpp"
 #include "sandbox/panels.hpp"
+#include "sandbox/resolution_control.hpp"
 #include "sandbox/sandbox_state.hpp"
 #include "sandbox/scene_view.hpp"
 #include "sandbox/screenshot.hpp"
@@ -76,6 +77,7 @@ class SandboxApp {
     max_steps_ = std::max(1, static_cast<int>(std::ceil(kMaxFrameSeconds / state_.sim->spec().dt)));
     state_.compare.mode = o.compare;
     state_.render_scale = o.render_scale;
+    state_.auto_resolution = o.auto_resolution;
   }
 
   int run() {
@@ -168,6 +170,7 @@ class SandboxApp {
     const double span = now - fps_since_;
     if (span >= 0.5) {
       state_.fps = fps_frames_ / span;
+      if (state_.auto_resolution) state_.render_scale = next_render_scale(state_.render_scale, 1e3 * span / fps_frames_);
       const double running = span - (paused_seconds_ - paused_since_);
       if (running > 0.25 * span) state_.sim_speed = (simulated_seconds_ - simulated_since_) / running;
       fps_frames_ = 0;
@@ -204,7 +207,8 @@ class SandboxApp {
     j["width"] = options_.width;
     j["height"] = options_.height;
     j["samples"] = options_.samples;
-    j["render_scale"] = state_.render_scale;
+    j["render_scale"] = state_.render_scale;  // at the end
+    j["auto_resolution"] = state_.auto_resolution;
     j["shadow_map_size"] = options_.shadow_map_size;
     return j;
   }

@@ -24,6 +24,7 @@ struct SandboxOptions {
   int samples = 4;                 // MSAA of the window (none if the display has no such visual)
   int fps_cap = 120;               // 0: none (vsync still applies)
   float render_scale = 1.0f;       // SandboxState::render_scale at the start
+  bool auto_resolution = true;     // SandboxState::auto_resolution at the start
   int shadow_map_size = 2048;      // texels a side (RendererOptions::shadow_map_size)
   bool vsync = true;
   std::string house_mesh, balloon_mesh;  // user meshes for the renderer (empty: the generated ones)

@@ -59,6 +59,7 @@ struct SandboxState {
   // The scene is drawn at this fraction of the viewport's pixels and stretched over it
   // (render/scaled_view.hpp; View panel, --render-scale); 1: drawn straight into the window.
   float render_scale = 1.0f;
+  bool auto_resolution = true;  // render_scale follows the frame rate (resolution_control.hpp)
   double frame_ms = 0.0;    // wall ms of the last frame: events, steps, panels, drawing, swap
   CompareState compare;     // the other backend beside this one (compare_view.hpp)
   int steps_last_frame = 0;

@@ -9,6 +9,7 @@
 #include "app/sandbox/param_table.hpp"
 #include "app/sandbox/stats_history.hpp"
 #include "app/sandbox/thrust_control.hpp"
+#include "app/sandbox/resolution_control.hpp"
 #include "app/sandbox/view_defaults.hpp"
 #include "physics/scene_error.hpp"
 #include "physics/scene_keys.hpp"
@@ -32,6 +33,18 @@ TEST(SandboxView, FullQualityUnlessACrowdOrAsked) {
   EXPECT_EQ(asked.samples, 8);
   EXPECT_EQ(asked.render_scale, 0.75);
   EXPECT_EQ(view_defaults(0, 1.0, 5).samples, 0);
+}
+
+TEST(SandboxView, AutoResolutionStepsTowardsFifteenFpsAndStaysInItsRange) {
+  EXPECT_EQ(next_render_scale(1.0f, 200.0), 0.875f);  // 5 fps: an eighth down
+  EXPECT_EQ(next_render_scale(0.5f, 200.0), 0.5f);    // not below half
+  EXPECT_EQ(next_render_scale(0.75f, 20.0), 0.875f);  // 50 fps: an eighth up
+  EXPECT_EQ(next_render_scale(1.0f, 10.0), 1.0f);     // not above full
+  EXPECT_EQ(next_render_scale(0.75f, kTargetFrameMs), 0.75f);  // at the target: stays
+  // A run at 200 ms a frame settles at the lowest scale in four half seconds.
+  float scale = 1.0f;
+  for (int i = 0; i < 4; ++i) scale = next_render_scale(scale, 200.0);
+  EXPECT_EQ(scale, kMinAutoScale);
 }
 
 TEST(SandboxThrust, EachKeyEventAddsPerEventUpToTheCap) {

@@ -60,8 +60,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   "MSAA samples of the window (default 4; 0 for scenes of over 2000 balloons)")
       ->check(in_range(0, 16));
   cmd->add_option("--render-scale", opts->render_scale,
-                  "draw the scene at this fraction of the window's pixels, stretched over it (default 1; "
-                  "0.5 for scenes of over 2000 balloons)")
+                  "draw the scene at this fraction of the window's pixels, stretched over it, and keep it "
+                  "(default: start at 1, 0.5 for scenes of over 2000 balloons, and follow the frame rate)")
       ->check(in_range(0.25, 1.0));
   cmd->add_flag("--no-vsync", opts->no_vsync, "do not wait for the display's refresh");
   cmd->add_option("--house-mesh", opts->house_mesh,
@@ -92,6 +92,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     o.samples = view.samples;
     o.render_scale = static_cast<float>(view.render_scale);
     o.shadow_map_size = view.shadow_map_size;
+    o.auto_resolution = !opts->render_scale.has_value();  // a scale asked for stays put
     o.vsync = !opts->no_vsync;
     // The command line's meshes override the scene's [meshes] keys.
     const auto pick = [](const std::string& cli, const std::string& scene) { return cli.empty() ? scene : cli; };
