@@ -49,8 +49,17 @@ OcclusionSphere balloon_inner_sphere(const BalloonInstance& b) {
   return {glm::vec3(b.model[3]), kInnerRadius * glm::length(glm::vec3(b.model[0]))};
 }
 
-OcclusionSphere balloon_bounding_sphere(const BalloonInstance& b) {
-  return {glm::vec3(b.model * glm::vec4(0.0f, -0.3775f, 0.0f, 1.0f)), 1.3775f * glm::length(glm::vec3(b.model[0]))};
+OcclusionSphere balloon_inner_shadow_caster(const BalloonInstance& b, BalloonLevel level) {
+  if (level != BalloonLevel::kImpostor) return balloon_inner_sphere(b);
+  const float inradius = 1.05f * std::cos(3.14159265f / 8.0f);
+  return {glm::vec3(b.model * glm::vec4(0.0f, -0.225f, 0.0f, 1.0f)), inradius * glm::length(glm::vec3(b.model[0])), true};
+}
+
+OcclusionSphere balloon_bounding_sphere(const BalloonInstance& b, BalloonLevel level) {
+  // Spans y in [lo, 1] of the unit balloon, 1 wide: centred at (lo + 1) / 2, reaching (1 - lo) / 2.
+  const float lo = level == BalloonLevel::kImpostor ? -1.45f : -1.755f;
+  return {glm::vec3(b.model * glm::vec4(0.0f, 0.5f * (lo + 1.0f), 0.0f, 1.0f)),
+          0.5f * (1.0f - lo) * glm::length(glm::vec3(b.model[0]))};
 }
 
 BalloonBatch::BalloonBatch(const MeshData& mesh, const MeshData& low_mesh) : mesh_(mesh), low_mesh_(low_mesh) {
@@ -100,14 +109,19 @@ void BalloonBatch::cull(const BalloonCulling& c, FrameStats& stats) {
   camera_culled_ = c.camera_on;
   if (!c.camera_on && !c.sun_on) return;
   inner_.resize(scratch_.size());
+  sun_inner_.resize(scratch_.size());
   bound_.resize(scratch_.size());
-  for (size_t i = 0; i < scratch_.size(); ++i) {
-    inner_[i] = balloon_inner_sphere(scratch_[i]);
-    bound_[i] = balloon_bounding_sphere(scratch_[i]);
+  for (const SortKey& k : order_) {
+    const BalloonInstance& b = scratch_[k.index];
+    const auto level = static_cast<BalloonLevel>(k.level);
+    inner_[k.index] = balloon_inner_sphere(b);
+    sun_inner_[k.index] = balloon_inner_shadow_caster(b, level);
+    bound_[k.index] = balloon_bounding_sphere(b, level);  // holds the octagon too (1.225 > 1.05)
   }
   if (c.camera_on) stats.balloons_culled = camera_culler_.cull(c.camera, inner_, bound_, to_camera_);
   if (c.sun_on)
-    stats.shadow_balloons_culled = sun_culler_.cull(parallel_occlusion_view(c.towards_sun, c.sun_buffer), inner_, bound_, to_sun_);
+    stats.shadow_balloons_culled =
+        sun_culler_.cull(parallel_occlusion_view(c.towards_sun, c.sun_buffer), sun_inner_, bound_, to_sun_);
 }
 
 void BalloonBatch::upload(const WorldSnapshot& snapshot, FrameStats& stats, const glm::vec3& eye,
@@ -115,7 +129,6 @@ void BalloonBatch::upload(const WorldSnapshot& snapshot, FrameStats& stats, cons
   int skipped = 0;
   scratch_ = balloon_instances(snapshot, &skipped);
   count_ = static_cast<int>(scratch_.size());
-  cull(culling, stats);
   // Sorted by level (detailed, low, impostors), and front to back within a level, so the depth
   // test rejects the hidden fragments of a dense canopy before they are shaded.
   order_.resize(scratch_.size());
@@ -128,6 +141,7 @@ void BalloonBatch::upload(const WorldSnapshot& snapshot, FrameStats& stats, cons
     order_[i] = {static_cast<int>(level), distance, static_cast<int>(i)};
     ++level_count_[static_cast<int>(level)];
   }
+  cull(culling, stats);
   std::sort(order_.begin(), order_.end(), [](const SortKey& a, const SortKey& b) {
     return a.level != b.level ? a.level < b.level : a.distance < b.distance;
   });

@@ -40,10 +40,14 @@ struct BalloonCulling {
 };
 
 // The spheres the occlusion culler works with: inside every level (the egg holds the unit sphere
-// at the balloon's origin, the low mesh's faces a little less) and around the whole balloon,
-// knot included (balloon.obj spans y in [-1.755, 1]).
+// at the balloon's origin, the low mesh's faces a little less) and around what the level draws:
+// the meshes with their knot (balloon.obj spans y in [-1.755, 1]), the impostor's egg without it
+// (y in [-1.45, 1]).
 OcclusionSphere balloon_inner_sphere(const BalloonInstance& b);
-OcclusionSphere balloon_bounding_sphere(const BalloonInstance& b);
+// Inside what the shadow pass draws: the same for the mesh levels, the disc inside an impostor's
+// sun-facing octagon (impostor_shadow.vert: 1.05 r round the egg's middle) at the octagon's depth.
+OcclusionSphere balloon_inner_shadow_caster(const BalloonInstance& b, BalloonLevel level);
+OcclusionSphere balloon_bounding_sphere(const BalloonInstance& b, BalloonLevel level);
 
 class BalloonBatch {
  public:
@@ -70,7 +74,7 @@ class BalloonBatch {
 
  private:
   void attach_instances(unsigned vao, size_t first_instance) const;
-  void cull(const BalloonCulling& culling, FrameStats& stats);
+  void cull(const BalloonCulling& culling, FrameStats& stats);  // after order_ holds the levels
   GpuMesh mesh_, low_mesh_;
   unsigned instance_vbo_ = 0;
   size_t capacity_ = 0;
@@ -82,7 +86,7 @@ class BalloonBatch {
   int shadow_meshes_ = 0, shadow_impostors_ = 0, shadow_first_ = 0;
   OcclusionCuller camera_culler_, sun_culler_;
   bool camera_culled_ = false;
-  std::vector<OcclusionSphere> inner_, bound_;
+  std::vector<OcclusionSphere> inner_, sun_inner_, bound_;
   std::vector<uint8_t> to_camera_, to_sun_;
   struct SortKey {
     int level;

@@ -152,7 +152,7 @@ void OcclusionCuller::write(const OcclusionSphere& s) {
       const float off = std::sqrt(dx * dx + dy * dy) + kHalfDiagonal;
       if (off >= p.radius_px) continue;
       const float h = off * p.metres_per_pixel;
-      const float front = p.depth - std::sqrt(std::max(0.0f, r2 - h * h));
+      const float front = s.flat ? p.depth : p.depth - std::sqrt(std::max(0.0f, r2 - h * h));
       row[i] = std::min(row[i], front);
     }
   }

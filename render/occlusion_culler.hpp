@@ -36,6 +36,9 @@ OcclusionView parallel_occlusion_view(const glm::vec3& towards_light, int size);
 struct OcclusionSphere {
   glm::vec3 centre{0.0f};
   float radius = 0.0f;
+  // As an inner sphere: a disc facing the view at the centre's depth instead (what a flat
+  // sprite facing the view draws, like the shadow pass's impostor octagons).
+  bool flat = false;
 };
 
 class OcclusionCuller {

@@ -320,7 +320,7 @@ struct SceneRenderer::Impl {
   // The balloons (all three levels) and the strings (far ones thinned) of a snapshot, uploaded.
   // Culling (render/occlusion_culler.hpp) needs the spheres inside and around the built-in
   // balloon: none with a user's mesh. The camera's buffer has the viewport's pixels up to 720
-  // rows, half as many above (film at 1280x720: 60% of the balloons culled).
+  // rows, half as many above (film at 1280x720: 62% of the balloons culled).
   BalloonCulling culling(const Camera& camera, const Viewport& vp, const FrameState& f, bool for_shadows) const {
     BalloonCulling c;
     if (!options.occlusion_culling || !options.balloon_mesh.empty()) return c;

@@ -46,6 +46,23 @@ TEST(OcclusionCuller, OutsideTheViewIsHiddenAcrossTheNearPlaneIsKept) {
   EXPECT_EQ(cull(looking_down_minus_z(), s), (std::vector<uint8_t>{0, 1, 1}));
 }
 
+TEST(OcclusionCuller, AFlatDiscHidesOnlyWhatIsBehindItsPlane) {
+  // Light along -y; a disc (a sun-facing sprite) at height 10 or a ball of the same radius there.
+  // A small sphere reaching 0.2 below the disc's plane is hidden by either; one reaching above
+  // the plane (but still below the ball's top) only by the ball.
+  const OcclusionView sun = parallel_occlusion_view({0, 1, 0}, 256);
+  const std::vector<OcclusionSphere> bound{{{0, 10, 0}, 2.0f}, {{0.3f, 9.5f, 0}, 0.3f}, {{-0.3f, 9.8f, 0.2f}, 0.5f}};
+  for (bool flat : {true, false}) {
+    std::vector<OcclusionSphere> inner = bound;
+    inner[0].flat = flat;
+    OcclusionCuller c;
+    std::vector<uint8_t> visible;
+    c.cull(sun, inner, bound, visible);
+    EXPECT_EQ(visible[1], 0) << "flat " << flat;
+    EXPECT_EQ(visible[2], flat ? 1 : 0) << "flat " << flat;
+  }
+}
+
 TEST(OcclusionCuller, NothingToCull) {
   std::vector<uint8_t> visible{7};
   OcclusionCuller c;
