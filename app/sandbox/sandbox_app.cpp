@@ -37,6 +37,7 @@ namespace {
 
 constexpr float kFullScale = 0.999f;  // a render scale above this draws straight into the window
 constexpr double kMaxFrameSeconds = 0.25;  // a longer frame (a drag, a stall) is not caught up
+constexpr size_t kFrameRecords = 1 << 15;  // frames kept for the exit stats' medians (4.5 min at 120 fps)
 
 // SIGINT / SIGTERM close the window like its close button, so an interrupted automated run
 // still writes its exit files.
@@ -182,13 +183,16 @@ class SandboxApp {
     }
   }
 
-  // The run's frames, for --stats-on-exit's "sandbox" object.
+  // The run's frames, for --stats-on-exit's "sandbox" object: its medians are over the last
+  // kFrameRecords to 2 kFrameRecords frames (a long run keeps a bounded record).
   void record_frame(double wall_dt) {
     if (frames_seen_++ > 0) frame_intervals_ms_.push_back(1e3 * wall_dt);  // the first has no interval
     wall_seconds_ += wall_dt;
     frame_work_ms_.push_back(state_.frame_ms);
     draw_ms_.push_back(state_.draw_ms);
     steps_per_frame_.push_back(state_.steps_last_frame);
+    for (std::vector<double>* v : {&frame_intervals_ms_, &frame_work_ms_, &draw_ms_, &steps_per_frame_})
+      if (v->size() >= 2 * kFrameRecords) v->erase(v->begin(), v->end() - static_cast<long>(kFrameRecords));
   }
 
   nlohmann::json frame_json() const {
