@@ -61,16 +61,26 @@ class SandboxGui : public ::testing::Test {
   void TearDown() override {
     if (!dir_.empty()) fs::remove_all(dir_);
   }
-  // Runs `body` (bash, in dir_) under xvfb-run; returns its exit status, -1 if killed.
+  // Runs `body` (bash, in dir_) under xvfb-run; returns the body's exit status, -1 if killed.
+  // The X authority file lives in dir_ (-f), so xvfb-run makes no temporary directory of its own
+  // to clean up (its cleanup failing made it exit 5 once in CI), and the body's status is read
+  // from a file rather than from xvfb-run, whose own failures have codes of their own.
   int xvfb(const std::string& body) {
     const fs::path script = dir_ / "drive.sh";
-    std::ofstream(script) << "cd '" << dir_.string() << "'\n" << body;
+    const fs::path rc_file = dir_ / "drive.rc";
+    std::ofstream(script) << "cd '" << dir_.string() << "'\n(\n" << body << "\n)\necho $? >'"
+                          << rc_file.string() << "'\n";
     // -n from the pid: tests run in parallel by ctest do not race for the same display number.
     const std::string cmd = "timeout 600 xvfb-run -a -n " + std::to_string(100 + ::getpid() % 800) +
-                            " -s '-screen 0 1280x800x24' bash '" + script.string() + "' >'" +
+                            " -f '" + (dir_ / "Xauthority").string() +
+                            "' -s '-screen 0 1280x800x24' bash '" + script.string() + "' >'" +
                             (dir_ / "xvfb.log").string() + "' 2>&1";
     const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (!WIFEXITED(status)) return -1;
+    std::ifstream in(rc_file);
+    int rc = -1;
+    if (in >> rc) return rc;
+    return WEXITSTATUS(status);  // the body never finished: xvfb-run's own failure
   }
   std::string logs() const { return slurp(dir_ / "run.err") + slurp(dir_ / "xvfb.log"); }
   fs::path dir_;

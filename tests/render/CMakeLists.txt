@@ -17,7 +17,10 @@ foreach(src ${test_sources})
     add_dependencies(${stem} lahaut)
   endif()
   if(XVFB_RUN)
-    add_test(NAME ${stem} COMMAND ${XVFB_RUN} -a $<TARGET_FILE:${stem}>)
+    # -f: the X authority file in the build tree, so xvfb-run has no temporary directory whose
+    # cleanup could fail (it then exits 5 whatever the test did).
+    add_test(NAME ${stem} COMMAND ${XVFB_RUN} -a -f ${CMAKE_CURRENT_BINARY_DIR}/${stem}.xauth
+                                  $<TARGET_FILE:${stem}>)
   else()
     add_test(NAME ${stem} COMMAND ${stem})
   endif()
