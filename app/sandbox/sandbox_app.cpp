@@ -30,6 +30,7 @@
 #include "sandbox/sandbox_state.hpp"
 #include "sandbox/scene_view.hpp"
 #include "sandbox/screenshot.hpp"
+#include "sim/bounded_record.hpp"
 
 namespace lahaut::sandbox {
 
@@ -186,13 +187,11 @@ class SandboxApp {
   // The run's frames, for --stats-on-exit's "sandbox" object: its medians are over the last
   // kFrameRecords to 2 kFrameRecords frames (a long run keeps a bounded record).
   void record_frame(double wall_dt) {
-    if (frames_seen_++ > 0) frame_intervals_ms_.push_back(1e3 * wall_dt);  // the first has no interval
+    if (frames_seen_++ > 0) append_bounded(frame_intervals_ms_, 1e3 * wall_dt, kFrameRecords);  // the first has no interval
     wall_seconds_ += wall_dt;
-    frame_work_ms_.push_back(state_.frame_ms);
-    draw_ms_.push_back(state_.draw_ms);
-    steps_per_frame_.push_back(state_.steps_last_frame);
-    for (std::vector<double>* v : {&frame_intervals_ms_, &frame_work_ms_, &draw_ms_, &steps_per_frame_})
-      if (v->size() >= 2 * kFrameRecords) v->erase(v->begin(), v->end() - static_cast<long>(kFrameRecords));
+    append_bounded(frame_work_ms_, state_.frame_ms, kFrameRecords);
+    append_bounded(draw_ms_, state_.draw_ms, kFrameRecords);
+    append_bounded(steps_per_frame_, state_.steps_last_frame, kFrameRecords);
   }
 
   nlohmann::json frame_json() const {

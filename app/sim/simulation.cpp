@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "physics/forces.hpp"
+#include "sim/bounded_record.hpp"
 
 namespace lahaut {
 
@@ -95,7 +96,7 @@ void Simulation::step() {
   pending_.add_balloons = pending_.release_balloons = 0;
   backend_->snapshot(snapshot_);
   const StepStats st = backend_->stats();
-  step_ms_.push_back(st.step_ms);
+  append_bounded(step_ms_, st.step_ms, kStepRecords);
   maxima_.observe(st);
   ++steps_;
   const auto t0 = std::chrono::steady_clock::now();

@@ -59,8 +59,10 @@ class Simulation {
   bool diverged() const { return backend_->stats().diverged; }
   long steps() const { return steps_; }
   double time() const { return backend_->time(); }
-  // Wall milliseconds of every step since the last rebuild.
+  // Wall milliseconds of the steps since the last rebuild: the last kStepRecords to
+  // 2 kStepRecords of them on a long run (bounded_record.hpp), every one on a shorter run.
   const std::vector<double>& step_ms() const { return step_ms_; }
+  static constexpr size_t kStepRecords = 1 << 17;  // 36 min of steps at 60 Hz
   // The worst stretch and overlap of every step since the last rebuild.
   const RunMaxima& maxima() const { return maxima_; }
 
