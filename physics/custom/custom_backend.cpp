@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
 
 
 namespace lahaut {
@@ -112,6 +115,25 @@ int CustomBackend::substeps(double dt) const {
   return asked * std::clamp(needed, 1, 1000);
 }
 
+int CustomBackend::crossing_split(double h) const {
+  const custom::BalloonSet& b = balloons_;
+  if (b.size() == n_attached_) return 1;
+  double reach = 0.0, r_min = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < b.size(); ++i) {
+    r_min = std::min(r_min, b.small_radius[i]);
+    if (b.attached[i]) reach = std::max(reach, b.reach[i] + b.radius[i]);
+  }
+  const Vec3 chimney = house_.p + spec_.house.chimney;
+  double v2_max = 0.0;
+  for (int i = 0; i < b.size(); ++i) {
+    if (b.attached[i]) continue;
+    const Vec3 d = b.p[i] - chimney, dv = b.v[i] - house_.v;
+    if (glm::dot(d, d) <= reach * reach) v2_max = std::max(v2_max, glm::dot(dv, dv));
+  }
+  const double stride = std::sqrt(v2_max) * h / (kCrossingStride * r_min);
+  return std::clamp(static_cast<int>(std::ceil(stride)), 1, kMaxCrossingSplit);
+}
+
 void CustomBackend::substep(double h, const Vec3& thrust) {
   // Velocities first, everything at its old position: the house, then the balloons' forces,
   // then their constraints against each other and the world (the house's new velocity).
@@ -137,9 +159,9 @@ void CustomBackend::step(double dt, const Controls& controls) {
 
   if (dt > 0.0) {
     const Vec3 house_p0 = house_.p;
-    const int n = substeps(dt);
-    const double h = dt / n;
     n_attached_ = balloons_.attached_count();
+    const int n = substeps(dt) * crossing_split(dt / substeps(dt));
+    const double h = dt / n;
     solver_.begin_step(balloons_);
     for (int s = 0; s < n; ++s) substep(h, controls.thrust);
     solver_.end_step(balloons_);

@@ -68,6 +68,15 @@ class CustomBackend : public Backend {
   static constexpr double kMaxSubstep = 1.0 / 60.0;
   // Substeps per step of dt for this scene.
   int substeps(double dt) const;
+  // A released balloon rises through the canopy while the canopy around it is at rest: substeps
+  // of h are split so that no free balloon within the canopy's reach moves more than this many
+  // of the smallest radius per substep relative to the house (at most kMaxCrossingSplit times),
+  // and the projection sweeps resolve what it runs into as they do for a canopy at rest. In
+  // `lahaut compare --scene up` the second after the release went from 6.5% overlaps at one
+  // substep to 3.3% (0.035 gives 2.1%, 0.02 gives 2.9% overall, the boost's).
+  static constexpr double kCrossingStride = 0.05;
+  static constexpr int kMaxCrossingSplit = 8;
+  int crossing_split(double h) const;
   // A speed beyond this (scene units per second) or a position beyond kMaxDistance is divergence.
   static constexpr double kMaxSpeed = 1e4;
   static constexpr double kMaxDistance = 1e7;

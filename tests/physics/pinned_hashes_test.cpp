@@ -26,11 +26,12 @@ struct Pinned {
   uint64_t hash;
 };
 
-// Last updated: first pinned (issue 6), on the tree of that change.
+// Last updated: custom re-pinned when free balloons in the canopy got split substeps
+// (CustomBackend::crossing_split; the scripts' releases); bullet as first pinned (issue 6).
 constexpr Pinned kPinned[] = {
-    {"custom", "seed", 300, 0xa94636c77187b9ffull},
-    {"custom", "up", 120, 0x77f1796857494e18ull},
-    {"custom", "curtain", 120, 0x8537bae285bd7f0aull},
+    {"custom", "seed", 300, 0xef68b1e7489fb580ull},
+    {"custom", "up", 120, 0xb3190b0d4caafbcdull},
+    {"custom", "curtain", 120, 0xf36be9e0b86dd5d2ull},
     {"bullet", "seed", 300, 0x2002b6561b076e07ull},
     {"bullet", "up", 120, 0x41477eb9776e9cdaull},
     {"bullet", "curtain", 120, 0x71220845327870c4ull},
