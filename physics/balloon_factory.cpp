@@ -73,6 +73,18 @@ double box_gap(const Vec3& c, double r, const Vec3& base, const Vec3& size) {
 
 BalloonFactory::BalloonFactory(const SceneSpec& spec) : spec_(spec), rng_(spec.seed ^ 0xB411005ull) {}
 
+// |p| - length for p uniform in the ball of diameter jitter centred length + jitter / 2 above
+// the anchor, drawn by rejection from its cube (a fixed number of draws on average: 6 / pi).
+double BalloonFactory::ball_length_offset() {
+  const double r = 0.5 * spec_.strings.length_jitter, c = spec_.strings.length + r;
+  for (;;) {
+    const Vec3 q{rng_.uniform(-1.0, 1.0), rng_.uniform(-1.0, 1.0), rng_.uniform(-1.0, 1.0)};
+    if (dot(q, q) > 1.0) continue;
+    const Vec3 p{r * q.x, c + r * q.y, r * q.z};
+    return std::sqrt(dot(p, p)) - spec_.strings.length;
+  }
+}
+
 BalloonInit BalloonFactory::draw_balloon() {
   const BalloonSpec& b = spec_.balloons;
   const StringSpec& st = spec_.strings;
@@ -81,7 +93,8 @@ BalloonInit BalloonFactory::draw_balloon() {
   out.radius = b.radius * s;
   out.small_radius = out.radius * b.small_ratio;
   out.offset = b.sphere_offset * s;
-  out.string_length = st.length + rng_.uniform(0.0, st.length_jitter);
+  out.string_length = st.length_profile == "ball" ? st.length + ball_length_offset()
+                                                  : st.length + rng_.uniform(0.0, st.length_jitter);
   out.color = b.palette.empty() ? Vec3{1.0, 0.2, 0.2} : b.palette[rng_.below(static_cast<int>(b.palette.size()))];
   // Uniform in a disc of radius anchor_spread around the chimney, in the horizontal plane.
   const double rr = st.anchor_spread * std::sqrt(rng_.uniform());

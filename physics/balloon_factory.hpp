@@ -42,6 +42,7 @@ class BalloonFactory {
 
  private:
   BalloonInit draw_balloon();
+  double ball_length_offset();
   const SceneSpec& spec_;
   Rng rng_;
 };

@@ -52,6 +52,7 @@ const std::vector<Key> kTable = {
 
     LAHAUT_KEY("strings", "length", strings.length, "L", kPositive),
     LAHAUT_KEY("strings", "length_jitter", strings.length_jitter, "L", kNonNegative),
+    LAHAUT_KEY("strings", "length_profile", strings.length_profile, "-"),
     LAHAUT_KEY("strings", "particles", strings.particles, "-", at_least(2)),
     LAHAUT_KEY("strings", "stiffness", strings.stiffness, "F/L", kNonNegative),
     LAHAUT_KEY("strings", "damping", strings.damping, "1/s", kNonNegative),

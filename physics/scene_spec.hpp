@@ -52,6 +52,10 @@ struct BalloonSpec {
 struct StringSpec {
   double length = 4.0;        // tether length from the attachment point to the knot
   double length_jitter = 0.5; // each string adds U(0, jitter)
+  // How the lengths are spread over [length, length + jitter]. "uniform": U(0, jitter).
+  // "ball": the distance from the anchor of a point drawn uniformly in the ball of diameter
+  // jitter whose lowest point is `length` above the anchor, so a canopy packs into that ball.
+  std::string length_profile = "uniform";
   int particles = 10;         // particles per string, both ends included
   double stiffness = 300.0;   // spring constant between neighbours (zero rest length)
   double damping = 8.0;       // linear damping per unit mass: F = -damping * m * v

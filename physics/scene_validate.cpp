@@ -124,6 +124,10 @@ void scene_keys::validate(const SceneSpec& s,
     fail(where_either("balloons.capacity", "balloons.count"),
          "'balloons.capacity' must be 0 (count + 64) or >= balloons.count (" +
              std::to_string(b.count) + "), got " + std::to_string(b.capacity));
+  if (s.strings.length_profile != "uniform" && s.strings.length_profile != "ball")
+    fail(where_of("strings.length_profile"),
+         "'strings.length_profile' must be \"uniform\" or \"ball\", got \"" +
+             s.strings.length_profile + "\"");
   const auto& c = s.curtains;
   if (c.count > 0) {
     if (c.rows < 2)

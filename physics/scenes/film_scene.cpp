@@ -13,7 +13,7 @@ SceneSpec film_scene() {
   s.house.chimney = {-0.4, 3.35, 0.8};  // top of the brick chimney of the generated house mesh
   s.house.position = {0.0, 10.0, 0.0};  // at its equilibrium altitude y* = 10, at rest
   s.house.drag = 3.0;                   // about critical: 2 sqrt(m W / H) = 2.8
-  s.air.scale_height = 20.0;            // the canopy is 15 units tall: H = 10 would thin by e^1.5 across it
+  s.air.scale_height = 20.0;            // the canopy is 19 units tall: H = 10 would thin by e^1.9 across it
   s.balloons.count = 10297;
   s.balloons.lift = 0.0006404666488103829;  // 4 e^(10/20) / 10297: n lift e^(-y*/H) = weight 4
   s.balloons.palette = {
@@ -21,8 +21,9 @@ SceneSpec film_scene() {
       {0.05, 0.50, 0.20}, {0.25, 0.62, 0.95}, {0.08, 0.25, 0.80}, {0.45, 0.15, 0.70},
       {0.95, 0.35, 0.65}, {0.99, 0.70, 0.75}, {0.00, 0.62, 0.58}, {0.99, 0.60, 0.02},
   };
-  s.strings.length = 8.0;        // 8 + U(0, 12): the canopy's shape comes from the spread
-  s.strings.length_jitter = 12.0;
+  s.strings.length = 6.0;  // the lengths of a ball 18 across, 6 above the chimney: its shape
+  s.strings.length_jitter = 18.0;
+  s.strings.length_profile = "ball";
   s.strings.anchor_spread = 0.25;  // a bundle tied around the chimney's top
   s.curtains.count = 2;
   s.curtains.rows = s.curtains.cols = 10;

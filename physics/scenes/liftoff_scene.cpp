@@ -1,6 +1,7 @@
 // `liftoff`: the film's lift-off: 20,622 balloons (its count at lift-off) burst out above the
 // house standing on its lawn; with twice the flying shots' lift it climbs toward
-// y* + H ln(20622 / 10297) = 23.9 (see assets/scenes/liftoff.toml).
+// y* + H ln(20622 / 10297) = 23.9 under a ball of balloons twice the film's in volume (see
+// assets/scenes/liftoff.toml).
 #include "scenes.hpp"
 
 namespace lahaut {
@@ -11,6 +12,7 @@ SceneSpec liftoff_scene() {
   s.description = "The film's lift-off: 20,622 balloons lift the house off its lawn";
   s.house.position = {0.0, 0.0, 0.0};
   s.balloons.count = 20622;
+  s.strings.length_jitter = 22.7;  // twice the balloons, twice the ball's volume: 18 x 2^(1/3)
   return s;
 }
 

@@ -107,12 +107,77 @@ TEST(FilmLayout, TheCanopyStartsOverlapFreeWithinReachAboveTheHouse) {
     EXPECT_GT(f.lowest_above_house, 0.0) << "the canopy clears the house";
     // The film's canopy: a rounded mass well above the roof, a few house widths across.
     EXPECT_GT(f.min_y, 6.0);
-    EXPECT_LT(f.max_y, 8.0 + 12.0 + 3.35 + 1.0);
+    EXPECT_LT(f.max_y, s.house.chimney.y + s.strings.length + s.strings.length_jitter + 1.0);
     EXPECT_GT(f.width, 3.0 * s.house.size.x);
     EXPECT_LT(f.width, 8.0 * s.house.size.x);
     std::printf("%s layout: %.1f units wide, %.1f to %.1f above the house\n", s.name.c_str(),
                 f.width, f.min_y, f.max_y);
   }
+}
+
+// The canopy's outline: at heights y (above the centre of the strings' ball, in its radii R)
+// the horizontal distance from the canopy's axis within which 98% of the balloons of the band
+// |y' - y| < 0.05 R lie, in R.
+struct Outline {
+  Vec3 centroid;
+  std::vector<double> half_width;
+};
+Outline outline(const SceneSpec& s, const std::vector<BalloonInit>& b, const std::vector<double>& ys) {
+  const double R = 0.5 * s.strings.length_jitter;
+  const Vec3 chimney = s.house.position + s.house.chimney;
+  const double centre_y = chimney.y + s.strings.length + R;
+  Outline o{};
+  for (const BalloonInit& x : b) o.centroid += x.position / static_cast<double>(b.size());
+  for (double y : ys) {
+    std::vector<double> d;
+    for (const BalloonInit& x : b)
+      if (std::abs((x.position.y - centre_y) / R - y) < 0.05)
+        d.push_back(std::hypot(x.position.x - o.centroid.x, x.position.z - o.centroid.z) / R);
+    std::sort(d.begin(), d.end());
+    o.half_width.push_back(d.empty() ? 0.0 : d[static_cast<size_t>(0.98 * (d.size() - 1))]);
+  }
+  return o;
+}
+
+// Tethered buoyant balloons on taut strings of length L rest on the sphere of radius L around
+// the chimney, pressed up it into a cap; n(L) dL balloons fill a cap of 2 pi L^2 (1 - cos t) dL
+// at the packing's density. When L is drawn as the distance of a point uniform in a ball (the
+// "ball" profile), those caps are the ball's slices, filled when the balloons fill the ball at
+// the packing's density (the scenes' diameters are chosen so: liftoff's, for twice the
+// balloons, is film's times 2^(1/3)). The canopy is then that ball, its outline a circle,
+// sqrt(1 - y^2) wide at height y (balloons of a tenth of R blur it by a few hundredths).
+TEST(FilmLayout, TheCanopyIsTheBallItsStringsDescribe) {
+  const std::vector<double> ys{-0.7, -0.4, 0.0, 0.4, 0.7};
+  for (const SceneSpec& s : {film_scene(), liftoff_scene()}) {
+    SCOPED_TRACE(s.name);
+    ASSERT_EQ(s.strings.length_profile, "ball");
+    const Outline o = outline(s, BalloonFactory(s).initial(), ys);
+    const double R = 0.5 * s.strings.length_jitter;
+    const Vec3 chimney = s.house.position + s.house.chimney;
+    EXPECT_NEAR(o.centroid.x, chimney.x, 0.05 * R);
+    EXPECT_NEAR(o.centroid.z, chimney.z, 0.05 * R);
+    // A balloon's centre is its knot's string plus about half a balloon further out.
+    EXPECT_NEAR(o.centroid.y, chimney.y + s.strings.length + R, 0.1 * R);
+    for (size_t i = 0; i < ys.size(); ++i) {
+      std::printf("%s: at y = %+.1f R the canopy is %.2f R wide (a ball: %.2f R)\n", s.name.c_str(),
+                  ys[i], o.half_width[i], std::sqrt(1.0 - ys[i] * ys[i]));
+      EXPECT_NEAR(o.half_width[i], std::sqrt(1.0 - ys[i] * ys[i]), 0.08) << "at y = " << ys[i] << " R";
+    }
+  }
+}
+
+// With lengths uniform in [L0, L0 + J] each shell holds the same number of balloons, so its cap
+// has 1 - cos t ~ 1 / L^2 and a radius L sin t that is nearly the same at every height: an
+// upright cylinder, flat on top (the old `film`'s boxy canopy, and why it now has a ball).
+TEST(FilmLayout, UniformLengthsGiveAnUprightCylinder) {
+  SceneSpec s = film_scene();
+  s.strings.length_profile = "uniform";
+  const std::vector<double> ys{-0.5, 0.0, 0.5};
+  const Outline o = outline(s, BalloonFactory(s).initial(), ys);
+  for (size_t i = 0; i < ys.size(); ++i)
+    std::printf("uniform: at y = %+.1f R the canopy is %.2f R wide\n", ys[i], o.half_width[i]);
+  EXPECT_NEAR(o.half_width[0] / o.half_width[1], 1.0, 0.1);
+  EXPECT_NEAR(o.half_width[2] / o.half_width[1], 1.0, 0.1);
 }
 
 TEST(FilmLayout, SmallCountsStartOverlapFreeToo) {

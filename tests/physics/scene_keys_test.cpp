@@ -69,8 +69,8 @@ TEST(SceneKeys, AsManyKeysAsSceneSpecHasFields) {
   EXPECT_EQ(sizeof(HouseSpec), 2 * d + 3 * v + 8 /* bool, padded */);
   EXPECT_EQ(count["balloons"], 16);
   EXPECT_EQ(sizeof(BalloonSpec), 2 * sizeof(int) + 13 * d + vec);
-  EXPECT_EQ(count["strings"], 9);
-  EXPECT_EQ(sizeof(StringSpec), 8 * d + 8 /* int particles, padded */);
+  EXPECT_EQ(count["strings"], 10);
+  EXPECT_EQ(sizeof(StringSpec), 8 * d + str + 8 /* int particles, padded */);
   EXPECT_EQ(count["air"], 3);
   EXPECT_EQ(sizeof(AirSpec), 2 * d + v);
   EXPECT_EQ(count["curtains"], 14);
