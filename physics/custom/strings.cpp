@@ -68,6 +68,27 @@ void StringSet::release(int s, const Vec3& anchor, const Vec3& anchor_v, const V
   figures_fresh_ = false;
   if (!awake[s]) expand(s, anchor, anchor_v, knot, knot_v);
   free_end[s] = 1;
+  // A held string is stretched most near the knot (it carries the string below): spaced evenly
+  // along the same curve, with their speeds, its particles give the hanging chain segments no
+  // longer than its own (step_hanging), and cutting it moves nothing at once.
+  Vec3* px = points(s);
+  Vec3* pv = v.data() + static_cast<size_t>(s) * n_;
+  std::vector<double>& arc = arc_;
+  arc.assign(n_, 0.0);
+  for (int i = 1; i < n_; ++i) arc[i] = arc[i - 1] + std::sqrt(norm2(px[i] - px[i - 1]));
+  if (arc[n_ - 1] <= 0.0) return;
+  std::vector<Vec3>& x = resample_x_;
+  std::vector<Vec3>& u = resample_v_;
+  x.assign(px, px + n_);
+  u.assign(pv, pv + n_);
+  for (int i = 1, j = 0; i + 1 < n_; ++i) {
+    const double want = arc[n_ - 1] * i / (n_ - 1);
+    while (j + 2 < n_ && arc[j + 1] < want) ++j;
+    const double span = arc[j + 1] - arc[j];
+    const double t = span > 0.0 ? (want - arc[j]) / span : 0.0;
+    px[i] = x[j] + t * (x[j + 1] - x[j]);
+    pv[i] = u[j] + t * (u[j + 1] - u[j]);
+  }
 }
 
 void StringSet::compact(const std::vector<uint8_t>& keep) {
@@ -98,11 +119,9 @@ int StringSet::awake_count() const {
 void StringSet::refactor(double h) {
   // Row i of backward Euler with zero-rest-length springs and damping -c m v:
   //   (m/h^2 + m c/h + 2K) x'_i - K x'_{i-1} - K x'_{i+1} = m (x_i + h v_i)/h^2 + m c x_i/h + m g
-  // The free end of a released string has one neighbour, hence K instead of 2K in its row.
   const double m = params_.particle_mass, c = params_.damping, k = params_.stiffness;
   const double base = m / (h * h) + m * c / h;
   pinned_.factor(n_ - 2, base + 2.0 * k, base + 2.0 * k, -k);
-  hanging_.factor(n_ - 1, base + k, base + 2.0 * k, -k);
   factored_h_ = h;
 }
 
@@ -245,25 +264,31 @@ void StringSet::step_pinned(const int* ids, int count, double h, const Vec3& gra
 
 void StringSet::step_hanging(int s, double h, const Vec3& gravity, const BalloonSet& balloons,
                              Figures& fig) {
-  const double m = params_.particle_mass, c = params_.damping, k = params_.stiffness;
-  const double cx = m / (h * h) + m * c / h, cv = m / h;
-  const Vec3 mg = m * gravity;
+  // Released, a string is a free chain hanging from the knot, no longer a spring held at both
+  // ends: a zero-rest-length chain cut loose would snap into the knot and turn its stretch
+  // energy (K L^2 / 2(N-1), hundreds per string) into speed. Instead each particle falls
+  // (gravity, damping: implicit, so any h is stable) and is then kept within one segment of the
+  // particle above it, from the knot down (follow the leader): inextensible, free to go slack,
+  // and its speed is what it moved by.
+  const double decay = 1.0 / (1.0 + params_.damping * h);
   const int n = n_;
   Vec3* px = points(s);
   Vec3* pv = v.data() + static_cast<size_t>(s) * n;
+  const double seg = balloons.length[s] / (n - 1);
   const Vec3 knot = balloons.knot(s);
-  // The first particle is free (Neumann): unknowns 0 .. n-2.
-  for (int i = 0; i < n - 1; ++i) rhs_[i] = cx * px[i] + cv * pv[i] + mg;
-  rhs_[n - 2] += k * knot;
-  hanging_.solve(rhs_.data());
   const double inv_h = 1.0 / h;
-  for (int i = 0; i < n - 1; ++i) {
-    const Vec3 xn = rhs_[i];
-    pv[i] = (xn - px[i]) * inv_h;
-    px[i] = xn;
-  }
-  pv[n - 1] = (knot - px[n - 1]) * inv_h;
+  const Vec3 old_knot = px[n - 1];
   px[n - 1] = knot;
+  pv[n - 1] = (knot - old_knot) * inv_h;
+  for (int i = n - 2; i >= 0; --i) {
+    const Vec3 old = px[i];
+    Vec3 x = old + h * (decay * (pv[i] + h * gravity));
+    const Vec3 d = x - px[i + 1];
+    const double l2 = norm2(d);
+    if (l2 > seg * seg) x = px[i + 1] + d * (seg / std::sqrt(l2));
+    pv[i] = (x - old) * inv_h;
+    px[i] = x;
+  }
   for (int i = 0; i < n; ++i) {
     fig.add(px[i], pv[i]);
     fig.awake_v2 += norm2(pv[i]);

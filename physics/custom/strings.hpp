@@ -2,7 +2,8 @@
 // at the anchor, the last at the balloon's knot. Integrated with backward Euler: zero-rest-length
 // springs are linear, so each axis is one constant tridiagonal system, factored once; the step is
 // unconditionally stable at any stiffness and step (the original's explicit strings diverged).
-// A string at rest collapses to its two ends (sleeps) and re-expands when disturbed.
+// A string at rest collapses to its two ends (sleeps) and re-expands when disturbed. A released
+// string hangs from its balloon's knot as an inextensible chain of its own length.
 #pragma once
 
 #include <cstdint>
@@ -24,7 +25,8 @@ class StringSet {
   void set_params(const StringSpec& spec);
   // A new awake string, straight from the anchor to the knot, velocities interpolated.
   void add(const Vec3& anchor, const Vec3& knot, const Vec3& anchor_v, const Vec3& knot_v);
-  // The balloon was released: the first particle is no longer pinned (wakes it first).
+  // The balloon was released: the first particle is no longer pinned (wakes it first), and the
+  // string hangs from the knot as an inextensible chain (step_hanging).
   void release(int s, const Vec3& anchor, const Vec3& anchor_v, const Vec3& knot,
                const Vec3& knot_v);
   void compact(const std::vector<uint8_t>& keep);
@@ -93,10 +95,11 @@ class StringSet {
   StringSpec params_;
   double factored_h_ = -1.0;
   TridiagonalFactor pinned_;   // both ends known (Dirichlet): unknowns 1 .. N-2
-  TridiagonalFactor hanging_;  // first end free (Neumann): unknowns 0 .. N-2
   std::vector<Vec3> rhs_, rhs2_;  // scratch of the two threads
   Worker* worker_ = nullptr;
   std::vector<int> batch_;  // awake pinned strings of this step
+  std::vector<double> arc_;  // release()'s scratch
+  std::vector<Vec3> resample_x_, resample_v_;
   Figures figures_;
   bool figures_fresh_ = false;
 };

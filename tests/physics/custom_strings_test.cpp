@@ -174,14 +174,31 @@ TEST(CustomStrings, ReleasedStringHangsFromTheKnot) {
   ASSERT_EQ(b.stats().strings_awake, 0);
   b.step(s.dt, test::release(1));
   EXPECT_EQ(b.stats().strings_awake, 1) << "released strings wake up";
-  test::run_for(b, 2.0, s.dt);
+  // Cut loose, the string has no stored energy to give: within the first 10 steps the balloon
+  // rises from rest at most at (buoyancy - weight) / mass, and the string follows it, so the
+  // kinetic energy stays below (1 + N m) (a t)^2 / 2. (A zero-rest-length chain cut loose
+  // snaps into the knot with K L^2 / 2(N-1) = 267 of stretch energy.)
   const int n = b.strings().particles();
+  const double a = (s.balloons.buoyancy - s.balloons.mass * std::abs(s.gravity.y)) / s.balloons.mass;
+  for (int k = 1; k <= 10; ++k) {
+    b.step(s.dt, {});
+    const double v = a * (k + 1) * s.dt;
+    EXPECT_LT(b.stats().kinetic_energy, 0.5 * (s.balloons.mass + n * s.strings.particle_mass) * v * v)
+        << "step " << k << " after the release";
+  }
+  test::run_for(b, 2.0, s.dt);
   const Vec3* p = b.strings().points(0);
   const Vec3 anchor = b.balloons().anchor_world(0, b.house().p);
   EXPECT_GT(glm::length(p[0] - anchor), 2.0);
   EXPECT_NEAR(glm::length(p[n - 1] - b.balloons().knot(0)), 0.0, 1e-12);
-  // It trails below the rising balloon.
-  for (int k = 0; k + 1 < n; ++k) EXPECT_LT(p[k].y, p[k + 1].y);
+  // It trails below the rising balloon, inextensible and nearly straight: its own length.
+  double length = 0.0;
+  for (int k = 0; k + 1 < n; ++k) {
+    EXPECT_LT(p[k].y, p[k + 1].y);
+    length += glm::length(p[k + 1] - p[k]);
+  }
+  EXPECT_LE(length, b.balloons().length[0] * (1.0 + 1e-9));
+  EXPECT_GT(length, 0.95 * b.balloons().length[0]);
 }
 
 }  // namespace

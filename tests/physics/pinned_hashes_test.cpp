@@ -27,11 +27,12 @@ struct Pinned {
 };
 
 // Last updated: custom re-pinned when free balloons in the canopy got split substeps
-// (CustomBackend::crossing_split; the scripts' releases); bullet as first pinned (issue 6).
+// (CustomBackend::crossing_split) and released strings became inextensible hanging chains
+// (StringSet::step_hanging): both act on the scripts' releases. Bullet as first pinned (issue 6).
 constexpr Pinned kPinned[] = {
-    {"custom", "seed", 300, 0xef68b1e7489fb580ull},
-    {"custom", "up", 120, 0xb3190b0d4caafbcdull},
-    {"custom", "curtain", 120, 0xf36be9e0b86dd5d2ull},
+    {"custom", "seed", 300, 0xfac14be7bbea8c86ull},
+    {"custom", "up", 120, 0x7dbd749d42d64e8ull},
+    {"custom", "curtain", 120, 0x3ff4558edfdf5b1ull},
     {"bullet", "seed", 300, 0x2002b6561b076e07ull},
     {"bullet", "up", 120, 0x41477eb9776e9cdaull},
     {"bullet", "curtain", 120, 0x71220845327870c4ull},
