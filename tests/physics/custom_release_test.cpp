@@ -37,6 +37,34 @@ TEST(CustomRelease, AThirdOfTheUpCanopyLetGoAtOnceStaysWithinTheOverlapBound) {
   EXPECT_FALSE(b.stats().diverged);
 }
 
+// `lahaut compare --scene up`'s flight: after a boost along +x at the thrust cap, a third of the
+// canopy let go. The freed balloons rise through the tethered ones; the step is split while they
+// are within the canopy's reach (CustomBackend::crossing_split), which keeps the overlaps under
+// the bound (with one substep they reached 6.5%). Their strings, cut loose, hang from them
+// without giving up any stored energy: in the first ten steps buoyancy gives the freed
+// balloons only a little of their terminal speed, so the total barely moves (a zero-rest-length
+// string cut loose snapped into its knot, and the total went from 1,540 to 6,940).
+TEST(CustomRelease, AThirdLetGoAfterTheBoostStaysWithinTheBoundsAndGainsNoEnergy) {
+  const SceneSpec s = up_scene();
+  CustomBackend b;
+  b.build(s);
+  test::run_for(b, 10.0, s.dt);
+  test::run_for(b, 10.0, s.dt, test::thrust({s.thrust.max, 0.0, 0.0}));
+  const StepStats before = b.stats();
+  ASSERT_FALSE(before.diverged);
+  b.step(s.dt, test::release((before.balloons_attached + 1) / 3));
+  double worst = b.stats().max_penetration_ratio, ke_max = b.stats().kinetic_energy;
+  for (int i = 0; i < 10; ++i) {
+    b.step(s.dt, {});
+    ke_max = std::max(ke_max, b.stats().kinetic_energy);
+    worst = std::max(worst, b.stats().max_penetration_ratio);
+  }
+  EXPECT_LT(ke_max, 1.25 * before.kinetic_energy);
+  test::run_for(b, 2.0, s.dt, {}, [&](const Backend& w) { worst = std::max(worst, w.stats().max_penetration_ratio); });
+  EXPECT_LT(worst, 0.05) << "the film-scale bound: overlaps under 5% of the smaller radius";
+  EXPECT_FALSE(b.stats().diverged);
+}
+
 TEST(CustomRelease, AFreeBalloonTurnsUprightGradually) {
   SceneSpec s = balloon_scene();
   s.air.wind = {3.0, 0.0, 0.0};  // the wind leans the tethered balloon along its string
