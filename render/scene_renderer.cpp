@@ -108,6 +108,7 @@ struct FrameState {
 
 struct SceneRenderer::Impl {
   RendererOptions options;
+  SceneParts parts;
   Stage stage;
   ShaderProgram lit, pipe, balloon, shadow, shadow_instanced, line;
   ShaderProgram impostor, impostor_shadow;  // far balloons (balloon_batch, balloon_lod)
@@ -152,12 +153,14 @@ struct SceneRenderer::Impl {
   void shadow_pass(FrameStats& st, const FrameState& f) {
     shadow_map->begin();
     glDisable(GL_CULL_FACE);
-    shadow.use();
-    shadow.set("u_light_matrix", shadow_map->light_matrix());
-    shadow.set("u_model", f.house_model);
-    house->bind();
-    for (size_t i = 0; i < house->parts().size(); ++i)
-      if (!house->parts()[i].material.glass) house->draw_part(st, i);
+    if (parts.house) {
+      shadow.use();
+      shadow.set("u_light_matrix", shadow_map->light_matrix());
+      shadow.set("u_model", f.house_model);
+      house->bind();
+      for (size_t i = 0; i < house->parts().size(); ++i)
+        if (!house->parts()[i].material.glass) house->draw_part(st, i);
+    }
     shadow_instanced.use();
     shadow_instanced.set("u_light_matrix", shadow_map->light_matrix());
     balloons->draw_shadow_meshes(st);
@@ -211,6 +214,7 @@ struct SceneRenderer::Impl {
   }
 
   void draw_ground(FrameStats& st, const FrameState& f, const Lighting& L) {
+    if (!parts.ground) return;
     use_with_frame(lit, f, L);
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
@@ -224,6 +228,7 @@ struct SceneRenderer::Impl {
   // The opaque parts, or the glass ones (blended over the curtains behind them). Two-sided:
   // generated and user meshes may be open.
   void draw_house(FrameStats& st, const FrameState& f, const Lighting& L, bool glass) {
+    if (!parts.house) return;
     glDisable(GL_CULL_FACE);
     use_with_frame(lit, f, L);
     lit.set("u_model", f.house_model);
@@ -402,6 +407,7 @@ SceneRenderer::~SceneRenderer() = default;
 void SceneRenderer::set_stage(const Stage& stage) { impl_->stage = stage; }
 
 void SceneRenderer::set_occlusion_culling(bool on) { impl_->options.occlusion_culling = on; }
+void SceneRenderer::set_parts(const SceneParts& parts) { impl_->parts = parts; }
 
 void SceneRenderer::set_pipe_profile(int pipe, const PipeProfile& radius_scale) {
   if (pipe < 0 || pipe > 1) return;
@@ -457,7 +463,7 @@ void SceneRenderer::draw(const WorldSnapshot& snapshot, const Camera& camera, co
   // The sky where nothing was drawn, then what blends over things: strings, window glass.
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
-  r.sky->draw(stats_, f.view, f.projection, f.towards_sun);
+  if (r.parts.sky) r.sky->draw(stats_, f.view, f.projection, f.towards_sun);
   glDepthFunc(GL_LESS);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);

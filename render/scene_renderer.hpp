@@ -56,6 +56,14 @@ struct RendererOptions {
   bool occlusion_culling = true;
 };
 
+// The world's fixed parts that draw() draws (all by default). A hidden house casts no shadow
+// either; a hidden sky leaves the fog colour the viewport is cleared to.
+struct SceneParts {
+  bool house = true;
+  bool ground = true;
+  bool sky = true;
+};
+
 // A viewport of the bound framebuffer, in pixels.
 struct Viewport {
   int x = 0, y = 0, width = 1280, height = 720;
@@ -81,6 +89,7 @@ class SceneRenderer {
   // Exhaust pipes: 0 left (-x), 1 right (+x). Defaults to all ones.
   void set_pipe_profile(int pipe, const PipeProfile& radius_scale);
   void set_occlusion_culling(bool on);  // RendererOptions::occlusion_culling, from the next frame
+  void set_parts(const SceneParts& parts);  // from the next frame
 
   // Draws into the framebuffer bound now (0 for a window, OffscreenTarget::fbo() offscreen),
   // clearing the viewport; leaves that framebuffer bound. Fills stats().

@@ -10,23 +10,12 @@
 
 namespace lahaut::sandbox {
 
-namespace {
-
-// Parts SceneRenderer cannot leave out yet: shown, checked and disabled.
-void unsupported(const char* label, bool* value, const char* why) {
-  ImGui::BeginDisabled();
-  ImGui::Checkbox(label, value);
-  ImGui::EndDisabled();
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", why);
-}
-
-}  // namespace
-
 void draw_view_toggles(SandboxState& s) {
   ViewToggles& v = s.view;
   if (ImGui::BeginTable("##view", 3)) {
     ImGui::TableNextColumn();
-    unsupported("house", &v.house, "The renderer has no switch for the house yet");
+    ImGui::Checkbox("house", &v.house);
+    item_tooltip("Draw the house and its shadow (it flies either way; the curtains and pipes have their own)");
     ImGui::TableNextColumn();
     ImGui::Checkbox("balloons", &v.balloons);
     item_tooltip("Draw the balloons (they are simulated either way)");
@@ -37,9 +26,11 @@ void draw_view_toggles(SandboxState& s) {
     ImGui::Checkbox("curtains", &v.curtains);
     item_tooltip("Draw the curtains");
     ImGui::TableNextColumn();
-    unsupported("ground", &v.ground, "The renderer has no switch for the ground yet");
+    ImGui::Checkbox("ground", &v.ground);
+    item_tooltip("Draw the lawn");
     ImGui::TableNextColumn();
-    unsupported("sky", &v.sky, "The renderer has no switch for the sky yet");
+    ImGui::Checkbox("sky", &v.sky);
+    item_tooltip("Draw the sky box (off: the plain fog colour behind the scene)");
     ImGui::TableNextColumn();
     if (ImGui::Checkbox("shadows", &v.shadows)) s.shadows_changed = true;
     item_tooltip("Sun shadows of the house and the canopy (rebuilds the renderer)");

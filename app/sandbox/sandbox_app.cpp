@@ -229,6 +229,7 @@ class SandboxApp {
       s.stage_changed = true;
     }
     renderer_->set_occlusion_culling(s.view.cull_hidden);
+    renderer_->set_parts({s.view.house, s.view.ground, s.view.sky});
     if (s.stage_changed) {
       renderer_->set_stage(render::stage_from_spec(s.sim->spec()));
       s.stage_changed = false;

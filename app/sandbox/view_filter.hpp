@@ -1,7 +1,7 @@
 // ViewToggles: which parts of the scene the sandbox draws. Balloons, strings and curtains are
 // hidden by clearing them in a copy of the snapshot handed to the renderer; shadows by
-// rebuilding the renderer without them (RendererOptions::shadows). The house, the ground and
-// the sky have no hook in SceneRenderer yet, so their toggles are shown disabled.
+// rebuilding the renderer without them (RendererOptions::shadows); the house, the ground and
+// the sky through SceneRenderer::set_parts.
 #pragma once
 
 #include "anim/anim_snapshot.hpp"

@@ -37,6 +37,7 @@ const std::vector<BadCase> kCases = {
     {"render_seconds_negative", kRender + kOut + "--seconds -1", {"--seconds", "-1 is out of range"}},
     {"render_camera_unknown", kRender + kOut + "--camera nope", {"--camera: unknown camera 'nope'", "follow"}},
     {"render_motor_nan", kRender + kOut + "--motor 1,nan,0", {"--motor", "nan is not finite"}},
+    {"render_hide_unknown", kRender + kOut + "--hide house,sea", {"--hide", "sea not in {house,ground,sky}"}},
     {"render_out_bad_extension", kRender + "--out {tmp}/out.txt", {"--out {tmp}/out.txt", "expected FILE.png"}},
     {"render_out_directory_missing",
      kRender + "--out {tmp}/no/such/out.png",

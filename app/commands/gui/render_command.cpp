@@ -46,6 +46,7 @@ struct RenderOptions {
   int samples = 4;
   bool boost = false;
   bool no_cull = false;
+  std::vector<std::string> hide;  // of house, ground, sky
   std::vector<double> motor;  // X,Y,Z thrust held the whole run
 };
 
@@ -92,6 +93,10 @@ class Renderer {
         target_(o.width, o.height, o.samples),
         scene_(renderer_options(o, spec)) {
     scene_.set_stage(render::stage_from_spec(spec));
+    const auto shown = [&](const char* part) {
+      return std::find(o.hide.begin(), o.hide.end(), part) == o.hide.end();
+    };
+    scene_.set_parts({shown("house"), shown("ground"), shown("sky")});
   }
 
   // Draws the snapshot and reads it back; returns the pixels. Times draw + resolve + readback.
@@ -245,6 +250,9 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--samples", opts->samples, "MSAA samples")->check(in_range(0, 16))->capture_default_str();
   cmd->add_flag("--no-cull", opts->no_cull,
                 "draw the balloons other balloons hide too (occlusion culling off: same picture, slower)");
+  cmd->add_option("--hide", opts->hide, "leave these fixed parts out of the picture: house,ground,sky (any of them)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"house", "ground", "sky"}));
   cmd->callback([opts, &exit_code] {
     try {
       exit_code = run_render(*opts);
