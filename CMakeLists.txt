@@ -47,7 +47,7 @@ endif()
 set(LAHAUT_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(physics)
-add_subdirectory(app/anim)
+add_subdirectory(anim)
 if(LAHAUT_GUI)
   add_subdirectory(render)
 endif()

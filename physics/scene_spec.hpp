@@ -94,7 +94,7 @@ struct ThrustSpec {
   double max = 1.2;        // cap per axis (the original: 3 events)
 };
 
-// The flock that follows the house (drawn by the animation layer, app/anim; no physics). Its
+// The flock that follows the house (drawn by the animation layer, anim/; no physics). Its
 // weights and radii are the animation layer's (anim::FlockSpec), live in the sandbox.
 struct BirdsSpec {
   int count = 20;  // the original's 20 birds; 0: none

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "app/anim/anim_snapshot.hpp"
+#include "anim/anim_snapshot.hpp"
 #include "render/frame_stats.hpp"
 
 namespace lahaut::render {

@@ -9,7 +9,7 @@
 
 #include <vector>
 
-#include "app/anim/anim_snapshot.hpp"
+#include "anim/anim_snapshot.hpp"
 #include "render/frame_stats.hpp"
 #include "render/mesh_data.hpp"
 

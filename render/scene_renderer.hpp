@@ -18,7 +18,7 @@
 #include <memory>
 #include <string>
 
-#include "app/anim/anim_snapshot.hpp"
+#include "anim/anim_snapshot.hpp"
 #include "physics/scene_spec.hpp"
 #include "physics/snapshot.hpp"
 #include "render/camera.hpp"
