@@ -186,7 +186,8 @@ TEST(CustomContacts, CollisionsInACrowdNeverAddKineticEnergy) {
     b.balloons().v[i] = Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
   }
   const Vec3 momentum = balloon_momentum(b);
-  double previous = balloon_energy(b);
+  const double initial = balloon_energy(b);
+  double previous = initial;
   int touched = 0;
   test::run_for(b, 3.0, s.dt, {}, [&](const Backend&) {
     const double e = balloon_energy(b);
@@ -195,7 +196,10 @@ TEST(CustomContacts, CollisionsInACrowdNeverAddKineticEnergy) {
     touched += b.stats().contacts;
   });
   EXPECT_GT(touched, 10);
-  EXPECT_LT(previous, balloon_energy(b) + 1.0);
+  // Restitution 0.5 keeps a quarter of the normal relative kinetic energy of each collision, so
+  // with that many contacts the crowd ends with clearly less energy than it started with.
+  EXPECT_LT(previous, 0.9 * initial) << "initial " << initial << ", final " << previous;
+  std::printf("crowd of 60: kinetic energy %.4f -> %.4f over %d contacts\n", initial, previous, touched);
   EXPECT_NEAR(glm::length(balloon_momentum(b) - momentum), 0.0, 1e-9);
 }
 
