@@ -9,6 +9,9 @@ foreach(src ${test_sources})
   target_include_directories(${stem} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(${stem} PRIVATE LAHAUT_EXE="$<TARGET_FILE:lahaut>"
                                             LAHAUT_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
+  if(LAHAUT_GUI)  # `lahaut` has the GUI's subcommands (render, run) too
+    target_compile_definitions(${stem} PRIVATE LAHAUT_WITH_GUI=1)
+  endif()
   add_dependencies(${stem} lahaut)
   # The sandbox's logic on the real simulation: its sources that include no ImGui, GLFW or GL
   # (actions, typed slider values, ...), compiled in.

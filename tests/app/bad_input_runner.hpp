@@ -68,7 +68,9 @@ class BadInput : public ::testing::TestWithParam<BadCase> {
 
   void expect_refused(const BadCase& c) {
     const std::filesystem::path err = dir_.string() + ".stderr";
-    if (!c.setup.empty()) ASSERT_EQ(std::system(expand(c.setup).c_str()), 0) << c.setup;
+    if (!c.setup.empty()) {
+      ASSERT_EQ(std::system(expand(c.setup).c_str()), 0) << c.setup;
+    }
     const std::set<std::string> before = listing(dir_);
     const std::string cmd = expand(c.prefix) + LAHAUT_EXE + " " + expand(c.args) + " >/dev/null 2>" + err.string() +
                             " </dev/null";

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/bad_input_runner.hpp"
 #include "app/cli_runner.hpp"
 
 namespace {
@@ -144,12 +145,24 @@ TEST(CompareCommand, PlotIsWrittenOrItsAbsenceSaid) {
   fs::remove_all(dir2);
 }
 
-TEST(CompareCommand, BadInputIsRefused) {
-  EXPECT_EQ(run_lahaut("compare --scene seed").exit_code, 2);  // --out is required
-  EXPECT_EQ(run_lahaut("compare --scene nosuchscene --out /tmp/x").exit_code, 2);
-  EXPECT_EQ(run_lahaut("compare --scene seed --seconds -1 --out /tmp/x").exit_code, 2);
-  EXPECT_EQ(run_lahaut("compare --scene seed --backend bullet --out /tmp/x").exit_code, 2);  // both, always
-}
+// Bad input: exit 2, one stderr line naming the option or the scene, and nothing left in the
+// case's own directory (bad_input_runner.hpp).
+class CompareBadInput : public lahaut::test::BadInput {};
+
+TEST_P(CompareBadInput, IsRefused) { expect_refused(GetParam()); }
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CompareBadInput,
+    testing::Values(
+        lahaut::test::BadCase{"out_is_required", "compare --scene seed", {"--out", "required"}},
+        lahaut::test::BadCase{"unknown_scene", "compare --scene nosuchscene --out {tmp}/cmp",
+                              {"unknown scene 'nosuchscene'"}},
+        lahaut::test::BadCase{"negative_seconds", "compare --scene seed --seconds -1 --out {tmp}/cmp",
+                              {"--seconds", "-1 is out of range"}},
+        // Both backends, always: --backend is not one of compare's options.
+        lahaut::test::BadCase{"backend_not_an_option", "compare --scene seed --backend bullet --out {tmp}/cmp",
+                              {"--backend", "not expected"}}),
+    lahaut::test::bad_case_name);
 
 TEST(BenchCommand, WithPlainRunsTheUntunedBulletAndGivesTheRatio) {
   const CliResult r = run_lahaut("bench --scene seed --balloons 20 --steps 20 --warmup 5 --backend bullet --with-plain");

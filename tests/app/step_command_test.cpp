@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <regex>
+#include <set>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "app/cli_runner.hpp"
@@ -21,10 +25,49 @@ int count_lines(const std::string& s) {
   return n;
 }
 
+// The subcommands as the code registers them: the name of every add_subcommand("NAME", ...)
+// in app/commands/ (the GUI's, in app/commands/gui/, only in a build with the GUI).
+std::set<std::string> registered_subcommands() {
+  namespace fs = std::filesystem;
+  const fs::path commands = fs::path(LAHAUT_TEST_DATA) / ".." / ".." / "app" / "commands";
+  const std::regex call(R"re(add_subcommand\(\s*"([^"]+)")re");
+  std::set<std::string> names;
+  for (const auto& e : fs::recursive_directory_iterator(commands)) {
+    if (e.path().extension() != ".cpp") continue;
+#ifndef LAHAUT_WITH_GUI
+    if (e.path().parent_path().filename() == "gui") continue;
+#endif
+    const std::string text = slurp(e.path());
+    for (std::sregex_iterator m(text.begin(), text.end(), call), end; m != end; ++m) names.insert((*m)[1]);
+  }
+  return names;
+}
+
 TEST(StepCommand, HelpListsEverySubcommand) {
+  const std::set<std::string> names = registered_subcommands();
+  ASSERT_GE(names.size(), 3u) << "step, bench and compare at least";
   const CliResult r = run_lahaut("--help");
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_NE(r.out.find("step"), std::string::npos);
+  // The "Subcommands:" section: one line "  NAME   description" per subcommand.
+  const size_t at = r.out.find("Subcommands:");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  std::set<std::string> listed;
+  std::istringstream lines(r.out.substr(at));
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line) && line.rfind("  ", 0) == 0) {
+    std::istringstream words(line);
+    std::string name;
+    words >> name;
+    listed.insert(name);
+  }
+  EXPECT_EQ(listed, names) << r.out;
+  for (const std::string& name : names) {  // and each answers its own --help
+    const CliResult sub = run_lahaut(name + " --help");
+    EXPECT_EQ(sub.exit_code, 0) << name << ": " << sub.err;
+    EXPECT_NE(sub.out.find("Usage:"), std::string::npos) << name << ": " << sub.out;
+    EXPECT_NE(sub.out.find(" " + name), std::string::npos) << name << ": " << sub.out;
+  }
 }
 
 TEST(StepCommand, JsonHasTheDocumentedKeys) {

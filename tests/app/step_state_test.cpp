@@ -1,6 +1,7 @@
 // `lahaut step --save-state / --load-state`: a run cut in two through a state file ends in the
 // same state hash as the run in one go, on both backends; a diverged run exits 3 with the JSON's
-// diverged and divergence set; a file that is not a state is refused with one line and exit 2.
+// diverged and divergence set; a file that is not a state is refused with one line and exit 2; a
+// state carries its scene and backend, and options that would change them are refused.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -81,11 +82,42 @@ TEST(StepState, AFileThatIsNotAStateIsRefusedInOneLine) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("truncated"), std::string::npos) << r.err;
-  // The state decides the scene and the backend.
-  r = run_lahaut("step --load-state " + file.string() + " --backend bullet");
-  EXPECT_EQ(r.exit_code, 2);
   fs::remove(bogus);
   fs::remove(file);
+}
+
+TEST(StepState, TheStateDecidesTheSceneAndTheBackend) {
+  // A complete state saved on one backend, loaded while asking for the other (or for another
+  // scene, count, seed or step): refused in one line naming the option, exit 2, nothing written.
+  for (const std::string saved_on : {"custom", "bullet"}) {
+    const std::string other = saved_on == "custom" ? "bullet" : "custom";
+    const fs::path file = temp(saved_on + "_whole.state"), out = temp(saved_on + "_after.state");
+    fs::remove(out);
+    ASSERT_EQ(run_lahaut("step --scene seed --backend " + saved_on + " --seconds 0.5 --save-state " + file.string())
+                  .exit_code,
+              0);
+    const std::vector<std::pair<std::string, std::string>> asks{
+        {"--backend", "--backend " + other}, {"--scene", "--scene up"}, {"--balloons", "--balloons 7"},
+        {"--birds", "--birds 3"},            {"--seed", "--seed 9"},    {"--dt", "--dt 0.01"}};
+    for (const auto& [option, args] : asks) {
+      const CliResult r = run_lahaut("step --load-state " + file.string() + " " + args + " --seconds 0.1 --json " +
+                                     "--save-state " + out.string());
+      EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+      EXPECT_EQ(count_lines(r.err), 1) << args << ": " << r.err;
+      EXPECT_NE(r.err.find("--load-state"), std::string::npos) << r.err;
+      EXPECT_NE(r.err.find(option + " cannot change"), std::string::npos) << r.err;
+      EXPECT_TRUE(r.out.empty()) << args << ": " << r.out;
+      EXPECT_FALSE(fs::exists(out)) << args << " wrote a state";
+    }
+    // Without them the run continues on the backend and scene it was saved on.
+    const CliResult r = run_lahaut("step --load-state " + file.string() + " --seconds 0.5 --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["backend"], saved_on);
+    EXPECT_EQ(j["scene"], "seed");
+    EXPECT_NEAR(j["sim_seconds"].get<double>(), 1.0, 1e-9);  // 0.5 s saved, 0.5 s more
+    fs::remove(file);
+  }
 }
 
 }  // namespace
