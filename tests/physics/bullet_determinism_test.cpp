@@ -1,9 +1,13 @@
 // Bullet backend, world management: same scene + seed + controls give the same state hash,
 // another seed another one; build() rebuilds from scratch; live parameters act without a
-// rebuild; a diverging world stops, says where, and still gives a finite snapshot.
+// rebuild (wind, curtain and string springs, lift); a step's substeps are its ticks; a diverging
+// world stops, says where, and still gives a finite snapshot.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <memory>
 #include <vector>
 
 #include "bullet/bullet_backend.hpp"
@@ -92,13 +96,31 @@ TEST(BulletDeterminism, StepBeforeBuildIsHarmless) {
 }
 
 TEST(BulletDeterminism, SubstepsAreTicks) {
+  // A step of dt with 4 substeps is 4 Bullet ticks of dt / 4: the same state, bit for bit, as 4
+  // steps of dt / 4 with one substep each (thrust held, so the per-step controls are the same).
   SceneSpec spec = seed_scene();
   spec.substeps = 4;
+  Controls push;
+  push.thrust = {spec.thrust.max, 0.0, 0.0};
   BulletBackend a;
   a.build(spec);
-  for (int i = 0; i < 30; ++i) a.step(spec.dt, Controls{});
+  for (int i = 0; i < 30; ++i) a.step(spec.dt, push);
   EXPECT_NEAR(a.time(), 30 * spec.dt, 1e-9);
   EXPECT_FALSE(a.stats().diverged);
+
+  SceneSpec one = spec;
+  one.substeps = 1;
+  BulletBackend b;
+  b.build(one);
+  for (int i = 0; i < 120; ++i) b.step(spec.dt / 4, push);
+  EXPECT_NEAR(b.time(), a.time(), 1e-9);
+  EXPECT_EQ(a.state_hash(), b.state_hash()) << "4 substeps of dt/4 are not 4 ticks of dt/4";
+
+  // And the ticks are really shorter: one tick of dt per step ends elsewhere.
+  BulletBackend c;
+  c.build(one);
+  for (int i = 0; i < 30; ++i) c.step(spec.dt, push);
+  EXPECT_NE(c.state_hash(), a.state_hash());
 }
 
 TEST(BulletParams, LiveLiftMovesTheEquilibrium) {
@@ -119,23 +141,96 @@ TEST(BulletParams, LiveLiftMovesTheEquilibrium) {
   EXPECT_EQ(snap.balloons.size(), 5u);
 }
 
+// The curtain's height from its top row to its lowest point, and its furthest point along +z.
+struct CurtainShape {
+  float drop = 0.0f, reach = -1e30f;
+};
+CurtainShape curtain_shape(const WorldSnapshot& snap) {
+  CurtainShape c;
+  const auto& pts = snap.curtains.at(0).points;
+  float top = -1e30f, bottom = 1e30f;
+  for (const auto& p : pts) {
+    top = std::max(top, p.y);
+    bottom = std::min(bottom, p.y);
+    c.reach = std::max(c.reach, p.z);
+  }
+  c.drop = top - bottom;
+  return c;
+}
+
 TEST(BulletParams, LiveWindAndCurtainParameters) {
+  // The same still curtain, three ways on: live wind blows it along +z; live softer springs let
+  // it hang longer under its own weight; unchanged parameters leave it as it was.
   SceneSpec spec = curtain_scene();
   spec.air.wind = {0.0, 0.0, 0.0};
-  BulletBackend backend;
-  backend.build(spec);
-  for (int i = 0; i < 300; ++i) backend.step(spec.dt, Controls{});
+  auto settled = [&] {
+    auto b = std::make_unique<BulletBackend>();
+    b->build(spec);
+    for (int i = 0; i < 300; ++i) b->step(spec.dt, Controls{});
+    return b;
+  };
+  auto after = [&](BulletBackend& b, const SceneSpec& live) {
+    b.update_params(live);
+    for (int i = 0; i < 300; ++i) b.step(spec.dt, Controls{});
+    WorldSnapshot snap;
+    b.snapshot(snap);
+    EXPECT_FALSE(b.stats().diverged) << b.stats().divergence;
+    return curtain_shape(snap);
+  };
+  auto still_backend = settled();
   WorldSnapshot snap;
-  backend.snapshot(snap);
-  const float still = snap.curtains[0].points.back().z;
+  still_backend->snapshot(snap);
+  const CurtainShape still = curtain_shape(snap);
+  const CurtainShape unchanged = after(*still_backend, spec);
+  EXPECT_NEAR(unchanged.reach, still.reach, 0.02f);
+  EXPECT_NEAR(unchanged.drop, still.drop, 0.02f);
+
+  SceneSpec windy = spec;
+  windy.air.wind = {0.0, 0.0, 3.0};
+  auto wind_backend = settled();
+  const CurtainShape blown = after(*wind_backend, windy);
+  EXPECT_GT(blown.reach, still.reach + 0.1f) << "live wind did not blow the curtain";
+
+  SceneSpec soft = spec;
+  soft.curtains.stiffness = soft.curtains.shear_stiffness = soft.curtains.bend_stiffness = 30.0;
+  auto soft_backend = settled();
+  const CurtainShape sagged = after(*soft_backend, soft);
+  std::printf("curtain: still reach %.3f drop %.3f; unchanged %.3f %.3f; wind reach %.3f; soft drop %.3f\n",
+              still.reach, still.drop, unchanged.reach, unchanged.drop, blown.reach, sagged.drop);
+  EXPECT_GT(sagged.drop, unchanged.drop + 0.05f) << "live softer springs did not let the curtain hang longer";
+}
+
+TEST(BulletParams, LiveStringStiffness) {
+  // Softer strings stretch more under the same load (their weight and their damping as the house
+  // is pushed): the ropes' polyline gets longer once strings.stiffness drops live
+  // (bullet_rope_test: a link gives about F / K).
+  const SceneSpec spec = seed_scene();
+  Controls push;
+  push.thrust = {spec.thrust.max, 0.0, 0.0};
+  auto rope_length = [](const WorldSnapshot& s) {
+    double len = 0.0;
+    for (size_t k = 0; k + 1 < s.string_offsets.size(); ++k)
+      for (uint32_t i = s.string_offsets[k] + 1; i < s.string_offsets[k + 1]; ++i)
+        len += glm::length(s.string_points[i] - s.string_points[i - 1]);
+    return len;
+  };
+  BulletBackend stiff, soft;
+  stiff.build(spec);
+  soft.build(spec);
   SceneSpec live = spec;
-  live.air.wind = {0.0, 0.0, 3.0};
-  live.curtains.stiffness = 100.0;
-  live.strings.stiffness = 50.0;
-  backend.update_params(live);
-  for (int i = 0; i < 300; ++i) backend.step(spec.dt, Controls{});
-  backend.snapshot(snap);
-  EXPECT_GT(snap.curtains[0].points.back().z, still + 0.1f);
+  live.strings.stiffness = spec.strings.stiffness / 10;
+  soft.update_params(live);
+  stiff.update_params(spec);
+  for (int i = 0; i < 180; ++i) {
+    stiff.step(spec.dt, push);
+    soft.step(spec.dt, push);
+  }
+  WorldSnapshot a, b;
+  stiff.snapshot(a);
+  soft.snapshot(b);
+  std::printf("rope length, stiffness %g: %.4f; %g: %.4f\n", spec.strings.stiffness, rope_length(a),
+              live.strings.stiffness, rope_length(b));
+  EXPECT_GT(rope_length(b), rope_length(a) * 1.01);
 }
 
 TEST(BulletDivergence, StopsNamesThePartAndKeepsTheSnapshotFinite) {
