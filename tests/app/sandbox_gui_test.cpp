@@ -14,6 +14,7 @@
 #include <string>
 
 #include "app/cli_runner.hpp"
+#include "skip_or_fail.hpp"
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wall"
@@ -54,7 +55,7 @@ Image load_png(const fs::path& file) {
 class SandboxGui : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!have("xvfb-run") || !have("xdotool")) GTEST_SKIP() << "needs xvfb-run and xdotool";
+    if (!have("xvfb-run") || !have("xdotool")) LAHAUT_SKIP_OR_FAIL_IN_CI("needs xvfb-run and xdotool");
     dir_ = fs::temp_directory_path() / ("lahaut_sandbox_gui_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
   }

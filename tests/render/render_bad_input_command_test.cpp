@@ -14,6 +14,7 @@
 #include "render/assets.hpp"
 #include "render/mesh_data.hpp"
 #include "render/render_error.hpp"
+#include "skip_or_fail.hpp"
 
 namespace fs = std::filesystem;
 
@@ -90,7 +91,7 @@ const std::vector<BadCase> kCases = {
 };
 
 TEST_P(BadInput, Render) {
-  if (std::getenv("DISPLAY") == nullptr) GTEST_SKIP() << "needs a display (ctest runs this under xvfb-run)";
+  if (std::getenv("DISPLAY") == nullptr) LAHAUT_SKIP_OR_FAIL_IN_CI("needs a display (ctest runs this under xvfb-run)");
   expect_refused(GetParam());
 }
 

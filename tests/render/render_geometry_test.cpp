@@ -129,7 +129,7 @@ TEST(Instances, NonFiniteBalloonsAndStringsAreLeftOut) {
 TEST(Meshes, GeneratedMeshesLoadInTheFramesTheRendererAssumes) {
   set_warning_stream(nullptr);
   const auto balloon_file = asset_path("meshes/balloon.obj");
-  if (!std::filesystem::exists(balloon_file)) GTEST_SKIP() << "generated meshes not there yet";
+  if (!std::filesystem::exists(balloon_file)) LAHAUT_SKIP_OR_FAIL_IN_CI("generated meshes not there yet");
   const MeshData balloon = load_mesh(balloon_file);
   EXPECT_NEAR(balloon.bounds_max.y, 1.0f, 0.05f);  // big sphere radius 1 at the origin
   EXPECT_NEAR(balloon.bounds_min.y, -1.75f, 0.1f);  // knot below

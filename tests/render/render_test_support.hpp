@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "physics/snapshot.hpp"
+#include "skip_or_fail.hpp"
 #include "render/assets.hpp"
 #include "render/camera.hpp"
 #include "render/gl_context.hpp"
@@ -27,8 +28,12 @@ inline bool have_display() {
   return d != nullptr && *d != '\0';
 }
 
-#define LAHAUT_REQUIRE_DISPLAY() \
-  if (!::lahaut::render::testing::have_display()) GTEST_SKIP() << "no DISPLAY (ctest runs this under xvfb-run -a)"
+// Skips without a display, fails without one under CI (skip_or_fail.hpp).
+#define LAHAUT_REQUIRE_DISPLAY()                                                           \
+  do {                                                                                     \
+    if (!::lahaut::render::testing::have_display())                                        \
+      LAHAUT_SKIP_OR_FAIL_IN_CI("no DISPLAY (ctest runs this under xvfb-run -a)");         \
+  } while (0)
 
 // The process's one hidden context, made on first use.
 inline GlContext& context() {
