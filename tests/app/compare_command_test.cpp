@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -12,6 +13,7 @@
 
 #include "app/bad_input_runner.hpp"
 #include "app/cli_runner.hpp"
+#include "skip_or_fail.hpp"
 
 namespace {
 
@@ -121,27 +123,32 @@ TEST(CompareCommand, UpCanopyLiftsOffAndLetsAThirdGo) {
   fs::remove_all(dir);
 }
 
-TEST(CompareCommand, PlotIsWrittenOrItsAbsenceSaid) {
+TEST(CompareCommand, PlotIsWritten) {
+  // The plot needs Debian's python3 with matplotlib (tools/setup.sh installs it); where it is
+  // there the picture must be written, not quietly skipped.
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0)
+    LAHAUT_SKIP_OR_FAIL_IN_CI("needs /usr/bin/python3 with matplotlib (python3-matplotlib)");
   const fs::path dir = fresh_dir("plot");
   const CliResult r = run_lahaut("compare --scene seed --seconds 1.5 --out " + dir.string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const std::string md = slurp(dir / "summary.md");
-  if (fs::exists(dir / "compare.png")) {
-    EXPECT_GT(fs::file_size(dir / "compare.png"), 10000u);
-    EXPECT_NE(md.find("`compare.png`"), std::string::npos);
-  } else {
-    EXPECT_NE(md.find("Plot skipped"), std::string::npos) << md;
-  }
-  // A python without matplotlib (or none at all): the CSV and the summary, and a word on the plot.
+  ASSERT_TRUE(fs::exists(dir / "compare.png")) << md;
+  EXPECT_GT(fs::file_size(dir / "compare.png"), 10000u);
+  EXPECT_NE(md.find("`compare.png`"), std::string::npos) << md;
+  EXPECT_EQ(md.find("Plot skipped"), std::string::npos) << md;
+  fs::remove_all(dir);
+}
+
+TEST(CompareCommand, AMissingPlotIsSaid) {
+  // A python that is not there: the CSV and the summary, and a word on the plot.
   const fs::path dir2 = fresh_dir("noplot");
   const CliResult r2 =
       run_lahaut("compare --scene seed --seconds 1 --python /nonexistent/python3 --out " + dir2.string());
   EXPECT_EQ(r2.exit_code, 0) << r2.err;
   EXPECT_TRUE(fs::exists(dir2 / "compare.csv"));
   EXPECT_FALSE(fs::exists(dir2 / "compare.png"));
-  EXPECT_NE(slurp(dir2 / "summary.md").find("Plot skipped"), std::string::npos);
+  EXPECT_NE(slurp(dir2 / "summary.md").find("Plot skipped: /nonexistent/python3 not found."), std::string::npos);
   EXPECT_NE(r2.out.find("Plot skipped"), std::string::npos);
-  fs::remove_all(dir);
   fs::remove_all(dir2);
 }
 

@@ -1,5 +1,6 @@
-# Renderer tests. They need a display: ctest runs each executable under `xvfb-run -a` (Mesa's
-# llvmpipe), and an executable run by hand without DISPLAY skips its GL tests (GTEST_SKIP).
+# Renderer tests. They need a display: ctest runs each test case under `xvfb-run -a` (Mesa's
+# llvmpipe), and an executable run by hand without DISPLAY skips its GL tests (a failure when
+# CI is set).
 find_program(XVFB_RUN xvfb-run)
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${test_sources})
@@ -16,13 +17,12 @@ foreach(src ${test_sources})
     target_compile_definitions(${stem} PRIVATE LAHAUT_EXE="$<TARGET_FILE:lahaut>")
     add_dependencies(${stem} lahaut)
   endif()
+  # One ctest case per test case (each pass, failure and skip shows), each run under its own
+  # Xvfb by run_under_xvfb.sh; without xvfb-run they run as they are and skip without a display
+  # (fail under CI: skip_or_fail.hpp).
   if(XVFB_RUN)
-    # -f: the X authority file in the build tree, so xvfb-run has no temporary directory whose
-    # cleanup could fail (it then exits 5 whatever the test did).
-    add_test(NAME ${stem} COMMAND ${XVFB_RUN} -a -f ${CMAKE_CURRENT_BINARY_DIR}/${stem}.xauth
-                                  $<TARGET_FILE:${stem}>)
-  else()
-    add_test(NAME ${stem} COMMAND ${stem})
+    set_target_properties(${stem} PROPERTIES CROSSCOMPILING_EMULATOR ${CMAKE_CURRENT_SOURCE_DIR}/run_under_xvfb.sh)
   endif()
-  set_tests_properties(${stem} PROPERTIES LABELS render TIMEOUT 180 ENVIRONMENT "${LAHAUT_GL_TEST_ENV}")
+  gtest_discover_tests(${stem} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS render TIMEOUT 180 ENVIRONMENT "${LAHAUT_GL_TEST_ENV}")
 endforeach()
