@@ -2,6 +2,7 @@
 // five) stays sane: no divergence, tethers hold, overlaps resolve. Reports the time per step.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -55,15 +56,24 @@ TEST(BulletScale, FiveHundredBalloonCanopyStaysSane) {
 }
 
 TEST(BulletScale, SeedSceneStepTime) {
+  // The step time it reports is a measurement of the step: positive and finite every step, and
+  // in all no more than the wall time the steps took as seen from outside (no speed asserted).
   const SceneSpec spec = seed_scene();
   BulletBackend backend;
   backend.build(spec);
   double total = 0.0;
   const int steps = 600;
+  const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < steps; ++i) {
     backend.step(spec.dt, Controls{});
-    total += backend.stats().step_ms;
+    const StepStats st = backend.stats();
+    ASSERT_TRUE(std::isfinite(st.step_ms) && st.step_ms > 0.0) << "step " << i << ": " << st.step_ms;
+    ASSERT_TRUE(std::isfinite(st.step_cpu_ms) && st.step_cpu_ms >= 0.0) << "step " << i << ": " << st.step_cpu_ms;
+    total += st.step_ms;
   }
+  const double outside_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LE(total, outside_ms);
   EXPECT_FALSE(backend.stats().diverged);
   std::printf("bullet, seed scene: %.3f ms/step\n", total / steps);
   RecordProperty("ms_per_step", std::to_string(total / steps));
