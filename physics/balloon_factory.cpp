@@ -75,8 +75,8 @@ BalloonFactory::BalloonFactory(const SceneSpec& spec) : spec_(spec), rng_(spec.s
 
 // |p| - length for p uniform in the ball of diameter jitter centred length + jitter / 2 above
 // the anchor, drawn by rejection from its cube (a fixed number of draws on average: 6 / pi).
-double BalloonFactory::ball_length_offset() {
-  const double r = 0.5 * spec_.strings.length_jitter, c = spec_.strings.length + r;
+double BalloonFactory::ball_length_offset(double jitter) {
+  const double r = 0.5 * jitter, c = spec_.strings.length + r;
   for (;;) {
     const Vec3 q{rng_.uniform(-1.0, 1.0), rng_.uniform(-1.0, 1.0), rng_.uniform(-1.0, 1.0)};
     if (dot(q, q) > 1.0) continue;
@@ -85,7 +85,7 @@ double BalloonFactory::ball_length_offset() {
   }
 }
 
-BalloonInit BalloonFactory::draw_balloon() {
+BalloonInit BalloonFactory::draw_balloon(double jitter) {
   const BalloonSpec& b = spec_.balloons;
   const StringSpec& st = spec_.strings;
   BalloonInit out{};
@@ -93,8 +93,8 @@ BalloonInit BalloonFactory::draw_balloon() {
   out.radius = b.radius * s;
   out.small_radius = out.radius * b.small_ratio;
   out.offset = b.sphere_offset * s;
-  out.string_length = st.length_profile == "ball" ? st.length + ball_length_offset()
-                                                  : st.length + rng_.uniform(0.0, st.length_jitter);
+  out.string_length = st.length_profile == "ball" ? st.length + ball_length_offset(jitter)
+                                                  : st.length + rng_.uniform(0.0, jitter);
   out.color = b.palette.empty() ? Vec3{1.0, 0.2, 0.2} : b.palette[rng_.below(static_cast<int>(b.palette.size()))];
   // Uniform in a disc of radius anchor_spread around the chimney, in the horizontal plane.
   const double rr = st.anchor_spread * std::sqrt(rng_.uniform());
@@ -111,12 +111,10 @@ BalloonInit BalloonFactory::draw_balloon() {
 // ground. For a few balloons that is a bunch above the chimney; for thousands, a canopy whose
 // shape is set by the spread of string lengths (equal strings give a dome with a flat bottom,
 // like a buoyant liquid in an upturned bowl). Strings start taut or within a lattice step of it.
-std::vector<BalloonInit> BalloonFactory::initial() {
-  const int n = spec_.balloons.count;
-  std::vector<BalloonInit> out;
-  out.reserve(n);
-  for (int i = 0; i < n; ++i) out.push_back(draw_balloon());
-  if (n == 0) return out;
+int BalloonFactory::lay_out(std::vector<BalloonInit>& out, std::vector<uint8_t>& placed) const {
+  const int n = static_cast<int>(out.size());
+  placed.assign(n, 0);
+  if (n == 0) return 0;
 
   const Vec3 house = spec_.house.position;
   const Vec3 chimney = house + spec_.house.chimney;
@@ -153,7 +151,6 @@ std::vector<BalloonInit> BalloonFactory::initial() {
   const double clearance = 0.02 * r_big;
   const Vec3 reach_box{eff_max + 2.0 * r_big};
   SphereGrid grid(chimney - reach_box, chimney + reach_box, 2.0 * r_big + clearance);
-  std::vector<uint8_t> placed(n, 0);
   int left = n;
   const double lowest = chimney.y + r_big;  // nothing below the chimney
   struct Spot {
@@ -241,8 +238,38 @@ std::vector<BalloonInit> BalloonFactory::initial() {
       --left;
     }
   }
-  // Whatever found no free spot (a scene asking for more balloons than fit above the chimney)
-  // goes straight above its anchor as far as its string allows; contacts sort them out.
+  return n - left;
+}
+
+// The scene's canopy is sized for its own count (the ball's diameter, the uniform lengths'
+// range). A count it cannot hold grows it: the layout is tried again from the same draws with
+// the canopy's outer size (the ball's diameter plus a balloon; for uniform lengths the longest
+// reach) times f, f aimed at the count from how many fitted (volume ~ f^3), until all fit. At
+// the scene's own count the first layout places every balloon and nothing changes.
+std::vector<BalloonInit> BalloonFactory::initial() {
+  const int n = spec_.balloons.count;
+  const StringSpec& st = spec_.strings;
+  const double c = 2.0 * spec_.balloons.radius * std::max(spec_.balloons.scale_max, 1e-9);
+  const double size = st.length_profile == "ball" ? st.length_jitter + 2.0 * c
+                                                  : st.length + st.length_jitter + c;
+  const uint64_t start = rng_.state();
+  std::vector<BalloonInit> out;
+  std::vector<uint8_t> placed;
+  double f = 1.0;
+  for (int attempt = 0;; ++attempt) {
+    rng_.set_state(start);
+    const double jitter = st.length_jitter + (f - 1.0) * size;  // exactly the scene's at f = 1
+    out.clear();
+    out.reserve(n);
+    for (int i = 0; i < n; ++i) out.push_back(draw_balloon(jitter));
+    const int got = lay_out(out, placed);
+    if (got == n || attempt == kMaxGrowths) break;
+    f *= got > 0 ? 1.05 * std::cbrt(static_cast<double>(n) / got) : 2.0;
+  }
+  growth_ = f;
+  // Whatever still found no free spot goes straight above its anchor as far as its string
+  // allows; contacts sort them out (not reached in practice: the tests lay out up to 100,000).
+  const Vec3 house = spec_.house.position;
   for (int i = 0; i < n; ++i)
     if (!placed[i]) {
       out[i].position = house + out[i].anchor + Vec3{0.0, out[i].reach(), 0.0};
@@ -251,12 +278,85 @@ std::vector<BalloonInit> BalloonFactory::initial() {
   return out;
 }
 
-BalloonInit BalloonFactory::spawn(const Vec3& house_position) {
-  BalloonInit b = draw_balloon();
+// The spot nearest the usual spawn point (on a lattice of a radius, in growing cubic
+// shells, nearest first) where the balloon's two spheres, axis along its string, clear every
+// placed sphere, the house and the ground. A full canopy leaves such a spot only beyond the
+// string's reach; the string is then lengthened to reach it (taut), as the layout grows the
+// canopy for more balloons than it holds. The throw's random draws are made either way, so the
+// draws that follow do not depend on where a balloon went.
+BalloonInit BalloonFactory::spawn(const Vec3& house_position,
+                                  const std::vector<PlacedSphere>& occupied,
+                                  const Vec3& house_velocity) {
+  BalloonInit b = draw_balloon(spec_.strings.length_jitter);
   const double theta = rng_.uniform(0.0, 2.0 * std::numbers::pi);
   const double v = spec_.balloons.spawn_speed;
-  b.position = house_position + b.anchor + Vec3{0.0, spec_.balloons.spawn_height, 0.0};
+  const Vec3 anchor = house_position + b.anchor;
+  b.position = anchor + Vec3{0.0, spec_.balloons.spawn_height, 0.0};
   b.velocity = Vec3{v * std::cos(theta), v, v * std::sin(theta)};
+
+  double r_max = b.radius;
+  Vec3 lo = b.position, hi = b.position;
+  for (const PlacedSphere& o : occupied) {
+    r_max = std::max(r_max, o.radius);
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], o.centre[a]), hi[a] = std::max(hi[a], o.centre[a]);
+  }
+  const double clearance = 0.02 * b.radius;
+  // Cells of a diameter and a bit hold every candidate for the 27-cell check; the grid spans the
+  // balloons and a margin of two diameters, and the search goes a diameter past it (free there).
+  const double cell = 2.0 * r_max + clearance;
+  const Vec3 margin{2.0 * cell};
+  SphereGrid grid(lo - margin, hi + margin, cell);
+  for (const PlacedSphere& o : occupied) grid.add(o.centre, o.radius);
+  const double ground = spec_.ground.height;
+  // The small sphere hangs toward the anchor; a spot on the anchor itself hangs it straight down.
+  auto small_of = [&](const Vec3& p) {
+    const Vec3 d = p - anchor;
+    const double l = std::sqrt(dot(d, d));
+    return l > 1e-9 ? p - d * (b.offset / l) : p - Vec3{0.0, b.offset, 0.0};
+  };
+  auto fits = [&](const Vec3& p) {
+    const Vec3 q = small_of(p);
+    return !grid.hits(p, b.radius, clearance) && !grid.hits(q, b.small_radius, clearance) &&
+           box_gap(p, b.radius, house_position, spec_.house.size) >= clearance &&
+           box_gap(q, b.small_radius, house_position, spec_.house.size) >= clearance &&
+           q.y - b.small_radius >= ground + clearance && p.y - b.radius >= ground + clearance;
+  };
+  if (fits(b.position)) return b;
+
+  const double step = b.radius;
+  Vec3 extent = hi - lo;
+  const int max_shell =
+      static_cast<int>(std::max({extent.x, extent.y, extent.z}) / step) + static_cast<int>(4.0 * cell / step) + 2;
+  const Vec3 start = b.position;
+  std::vector<std::pair<double, Vec3>> shell;
+  for (int k = 1; k <= max_shell; ++k) {
+    shell.clear();
+    for (int i = -k; i <= k; ++i)
+      for (int j = -k; j <= k; ++j)
+        for (int l = -k; l <= k; ++l) {
+          if (std::max({std::abs(i), std::abs(j), std::abs(l)}) != k) continue;
+          const Vec3 d{i * step, j * step, l * step};
+          shell.push_back({dot(d, d), start + d});
+        }
+    // Nearest first; ties by lattice order (deterministic).
+    std::stable_sort(shell.begin(), shell.end(),
+                     [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (const auto& [d2, p] : shell) {
+      (void)d2;
+      if (!fits(p)) continue;
+      b.position = p;
+      b.velocity = house_velocity;
+      const Vec3 d = p - anchor;
+      const double need = std::sqrt(dot(d, d)) - b.offset - b.small_radius;
+      if (need > b.string_length) b.string_length = need;
+      return b;
+    }
+  }
+  // Unreachable: the last shells lie outside every placed sphere. Above everything, then.
+  b.position = Vec3{start.x, hi.y + 2.0 * cell, start.z};
+  b.velocity = house_velocity;
+  const Vec3 d = b.position - anchor;
+  b.string_length = std::max(b.string_length, std::sqrt(dot(d, d)) - b.offset - b.small_radius);
   return b;
 }
 

@@ -3,12 +3,19 @@
 // from here, so they start from the same state and spawn the same balloons.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "rng.hpp"
 #include "scene_spec.hpp"
 
 namespace lahaut {
+
+// A sphere already in the world (a balloon's big or small one), for spawn's room check.
+struct PlacedSphere {
+  Vec3 centre;
+  double radius;
+};
 
 struct BalloonInit {
   Vec3 position;       // big sphere centre, world
@@ -28,9 +35,16 @@ class BalloonFactory {
   explicit BalloonFactory(const SceneSpec& spec);
   // The scene's `balloons.count` balloons where buoyant tethered balloons come to rest: each as
   // high as its string and the others allow, none overlapping another, the house or the ground.
+  // When the count is more than the scene's canopy holds, the canopy grows (see grown()).
   std::vector<BalloonInit> initial();
-  // One balloon for "add": spawn_height above the chimney, thrown up and out.
-  BalloonInit spawn(const Vec3& house_position);
+  // How much the last initial() grew the canopy's outer size (1: the scene's own canopy).
+  double growth() const { return growth_; }
+  // One balloon for "add": spawn_height above the chimney, thrown up and out, when that spot is
+  // clear of `occupied` (the balloons' spheres now, world frame). Otherwise it appears at rest,
+  // moving with the house, at the free spot nearest to it (its string lengthened when that spot
+  // is beyond its reach): never inside another balloon, the house or the ground.
+  BalloonInit spawn(const Vec3& house_position, const std::vector<PlacedSphere>& occupied = {},
+                    const Vec3& house_velocity = Vec3{0.0});
   // Where the random draws stand (Backend::save_state / restore_state).
   uint64_t rng_state() const { return rng_.state(); }
   void set_rng_state(uint64_t s) { rng_.set_state(s); }
@@ -39,12 +53,19 @@ class BalloonFactory {
   static constexpr double kLatticeStep = 0.6;
   // Most moves a balloon tries while floating up to where it rests.
   static constexpr int kSettleTries = 80;
+  // Layouts tried, each with a larger canopy, before the balloons left over are stacked above
+  // their anchors (contacts sort them out); each growth aims at the count with a 5% margin, so
+  // two or three are enough in practice.
+  static constexpr int kMaxGrowths = 12;
 
  private:
-  BalloonInit draw_balloon();
-  double ball_length_offset();
+  BalloonInit draw_balloon(double jitter);
+  double ball_length_offset(double jitter);
+  // Places what it can of `out` (fills .position/.velocity); returns how many it placed.
+  int lay_out(std::vector<BalloonInit>& out, std::vector<uint8_t>& placed) const;
   const SceneSpec& spec_;
   Rng rng_;
+  double growth_ = 1.0;
 };
 
 }  // namespace lahaut

@@ -124,7 +124,15 @@ void BulletBackend::step(double dt, const Controls& controls) {
   for (int i = 0; i < controls.release_balloons; ++i) bullet::release_last_attached(s);
   for (int i = 0; i < controls.add_balloons; ++i) {
     if (static_cast<int>(s.balloons.size()) >= s.spec.balloon_capacity()) break;
-    bullet::add_balloon(s, s.factory->spawn(bullet::house_base(s)));
+    std::vector<PlacedSphere> occupied;
+    occupied.reserve(2 * s.balloons.size());
+    for (const auto& b : s.balloons) {
+      const btVector3 c = b->body->getWorldTransform().getOrigin();
+      occupied.push_back({bullet::to_vec(c), b->init.radius});
+      occupied.push_back({bullet::to_vec(c - bullet::balloon_axis(*b) * static_cast<btScalar>(b->init.offset)),
+                          b->init.small_radius});
+    }
+    bullet::add_balloon(s, s.factory->spawn(bullet::house_base(s), occupied, bullet::house_velocity(s)));
   }
   bullet::update_sleep(s);  // a control or a new or released balloon wakes them before the tick
   if (s.tuning.one_group_while_awake)
@@ -140,6 +148,7 @@ void BulletBackend::step(double dt, const Controls& controls) {
   bullet::remove_expired_balloons(s);
   bullet::update_sleep(s);
   bullet::compute_stats(s);
+  bullet::watch_soundness(s);
   s.stats.step_ms = clock.wall_ms();
   s.stats.step_cpu_ms = clock.thread_cpu_ms();
 }

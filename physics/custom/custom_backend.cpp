@@ -49,9 +49,21 @@ void CustomBackend::build(const SceneSpec& spec) {
   }
   curtains_.build(spec_.curtains, house_.p);
   stats_ = StepStats{};
+  watch_ = SoundnessWatch{};
+  watch_finding_.clear();
   solver_.invalidate();
   solver_.begin_step(balloons_);
   measure(0.0);
+}
+
+void CustomBackend::watch() {
+  if (stats_.diverged) return;
+  const SoundnessWatch::Finding f =
+      watch_.check(spec_, stats_, balloons_.size(), std::sqrt(glm::dot(house_.v, house_.v)));
+  if (f.part.empty()) return;
+  watch_finding_ = divergence_report(f.part.c_str(), -1, f.why.c_str());
+  stats_.diverged = true;
+  stats_.divergence = watch_finding_;
 }
 
 void CustomBackend::update_params(const SceneSpec& s) {
@@ -79,7 +91,13 @@ void CustomBackend::update_params(const SceneSpec& s) {
 
 void CustomBackend::add_balloon() {
   if (balloons_.size() >= balloons_.capacity()) return;  // full: "add" does nothing
-  const BalloonInit b = factory_->spawn(house_.p);
+  std::vector<PlacedSphere> occupied;
+  occupied.reserve(2 * static_cast<size_t>(balloons_.size()));
+  for (int k = 0; k < balloons_.size(); ++k) {
+    occupied.push_back({balloons_.p[k], balloons_.radius[k]});
+    occupied.push_back({balloons_.small_centre(k), balloons_.small_radius[k]});
+  }
+  const BalloonInit b = factory_->spawn(house_.p, occupied, house_.v);
   balloons_.add(b, house_.p);
   solver_.invalidate();
   const int i = balloons_.size() - 1;
@@ -176,6 +194,7 @@ void CustomBackend::step(double dt, const Controls& controls) {
   ++steps_;
 
   measure(0.0);
+  watch();
   stats_.step_ms = clock.wall_ms();
   stats_.step_cpu_ms = clock.thread_cpu_ms();
 }
