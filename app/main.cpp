@@ -1,10 +1,12 @@
 // `lahaut`: the command line. With no subcommand it opens the sandbox (or, without a
 // display, renders the default scene headless and says where the picture went).
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
 #include "commands/commands.hpp"
+#include "commands/scene_options.hpp"
 #include "physics/scene_error.hpp"
 
 namespace {
@@ -30,6 +32,12 @@ int run_cli(std::vector<std::string> args) {
     return lahaut::cli::kBadInput;
   } catch (const lahaut::SceneError& e) {
     std::cerr << "lahaut: " << e.what() << "\n";
+    return lahaut::cli::kBadInput;
+  } catch (const std::bad_alloc&) {
+    // Past the address-space cap (limit_memory) or the machine: bad input too large, not a bug.
+    const std::string& what = lahaut::cli::memory_context();
+    std::cerr << "lahaut: out of memory: " << (what.empty() ? std::string("the run") : what)
+              << "; use fewer balloons or a larger --max-memory\n";
     return lahaut::cli::kBadInput;
   } catch (const std::exception& e) {
     std::cerr << "lahaut: " << e.what() << "\n";

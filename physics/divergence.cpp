@@ -19,3 +19,54 @@ std::string divergence_parameters(const SceneSpec& spec, double dt, int substeps
 }
 
 }  // namespace lahaut
+
+#include <cmath>
+#include <limits>
+
+#include "backend.hpp"
+
+namespace lahaut {
+
+double kinetic_energy_bound(const SceneSpec& s, int balloons, double house_speed) {
+  const BalloonSpec& b = s.balloons;
+  if (!(b.drag > 0.0)) return std::numeric_limits<double>::infinity();
+  const double g = std::sqrt(s.gravity.x * s.gravity.x + s.gravity.y * s.gravity.y + s.gravity.z * s.gravity.z);
+  const Vec3& w = s.air.wind;
+  const double wind = std::sqrt(w.x * w.x + w.y * w.y + w.z * w.z);
+  const double relative = (std::abs(b.buoyancy) + b.mass * g) / b.drag + wind + std::sqrt(2.0) * b.spawn_speed;
+  const double n = std::max(0, balloons);
+  const double cloth = std::max(0, s.curtains.count) * double(s.curtains.rows) * double(s.curtains.cols);
+  const double mass = (s.house.fixed ? 0.0 : s.house.mass) + n * b.mass +
+                      n * std::max(0, s.strings.particles) * s.strings.particle_mass +
+                      cloth * s.curtains.particle_mass;
+  const double v = house_speed + relative;
+  return kEnergyMargin * 0.5 * mass * v * v;
+}
+
+SoundnessWatch::Finding SoundnessWatch::check(const SceneSpec& spec, const StepStats& st, int balloons,
+                                              double house_speed) {
+  const double bound = kinetic_energy_bound(spec, balloons, house_speed);
+  overlap_steps = st.max_penetration_ratio > kGarbageOverlap ? overlap_steps + 1 : 0;
+  stretch_steps = st.max_string_stretch > kGarbageStretch ? stretch_steps + 1 : 0;
+  energy_steps = st.kinetic_energy > bound ? energy_steps + 1 : 0;
+  char buf[160];
+  if (overlap_steps > kGarbageSteps) {
+    std::snprintf(buf, sizeof buf, "overlap %.0f%% of a radius, past the %.0f%% bound for %d steps",
+                  100.0 * st.max_penetration_ratio, 100.0 * kGarbageOverlap, overlap_steps);
+    return {"balloons", buf};
+  }
+  if (stretch_steps > kGarbageSteps) {
+    std::snprintf(buf, sizeof buf, "stretched to %.3g times their length, past %.3g for %d steps",
+                  1.0 + st.max_string_stretch, 1.0 + kGarbageStretch, stretch_steps);
+    return {"strings", buf};
+  }
+  if (energy_steps > kGarbageSteps) {
+    std::snprintf(buf, sizeof buf,
+                  "kinetic energy %.4g, past the %.4g the scene's forces can give, for %d steps",
+                  st.kinetic_energy, bound, energy_steps);
+    return {"world", buf};
+  }
+  return {};
+}
+
+}  // namespace lahaut

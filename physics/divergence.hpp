@@ -19,3 +19,42 @@ std::string divergence_parameters(const SceneSpec& spec, double dt, int substeps
                                   std::string_view part);
 
 }  // namespace lahaut
+
+namespace lahaut {
+
+struct StepStats;
+
+// A run can be garbage while every number is finite: balloons that start (or are pushed) deep
+// inside each other and stay there, strings held far past their length, kinetic energy that no
+// force of the scene could have given. SoundnessWatch reads each step's StepStats and reports
+// such a run as diverged, with the same kind of message as a non-finite one. The bounds sit far
+// past what a sound run reaches (docs/robustness.md: overlaps stay under 5% of a radius, stretch
+// under 2%), and a bound must be broken for kGarbageSteps steps in a row, so that one bad
+// contact or a string snapping taut is not called garbage.
+inline constexpr double kGarbageOverlap = 0.5;   // deepest overlap, in the smaller sphere's radius
+inline constexpr double kGarbageStretch = 0.5;   // attached string longer than 1.5 times its length
+inline constexpr int kGarbageSteps = 10;         // steps in a row past a bound
+// The kinetic energy bound is this many times the energy of every moving mass of the scene
+// (house, balloons, string particles, curtain particles) at the house's speed plus the fastest
+// a balloon can move relative to it: its terminal speed under the largest force the scene puts
+// on it, (buoyancy + weight) / drag, plus the wind and the spawn speed (added balloons).
+inline constexpr double kEnergyMargin = 2.0;
+
+// The kinetic energy no sound run of this scene with `balloons` balloons exceeds while its
+// house moves at house_speed (infinity when the balloons have no drag: no terminal speed).
+double kinetic_energy_bound(const SceneSpec& spec, int balloons, double house_speed);
+
+class SoundnessWatch {
+ public:
+  struct Finding {
+    std::string part;  // "balloons", "world" or "strings"; empty while sound
+    std::string why;
+  };
+  // After each step: counts the steps in a row past each bound; a finding once one has lasted
+  // more than kGarbageSteps.
+  Finding check(const SceneSpec& spec, const StepStats& stats, int balloons, double house_speed);
+  // The counters, for a backend's saved state.
+  int overlap_steps = 0, stretch_steps = 0, energy_steps = 0;
+};
+
+}  // namespace lahaut

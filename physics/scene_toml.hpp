@@ -21,8 +21,10 @@ SceneSpec load_scene_string(std::string_view toml_text, const std::string& sourc
 // Checks every value for sense (finite, positive where it must be, counts that fit in memory).
 // `where` prefixes the message (a file name or "scene NAME").
 void validate_scene(const SceneSpec& spec, const std::string& where);
-// Rough memory a scene needs once built, in bytes (for the "too large" check).
-double estimate_scene_bytes(const SceneSpec& spec);
+// The memory a scene holds once built and stepping, in bytes, on the named backend ("custom",
+// "bullet"; "" for both at once, as `lahaut compare` runs them), calibrated on measured resident
+// memory (scene_validate.cpp), with a margin: it errs high.
+double estimate_scene_bytes(const SceneSpec& spec, std::string_view backend = "");
 // The memory a scene may need before validate_scene refuses it: the machine's physical memory,
 // capped at 16 GiB.
 double scene_memory_limit_bytes();

@@ -16,11 +16,25 @@ namespace {
 
 using scene_keys::format_double;
 
-// Rough per-item costs of a built scene, both backends and the snapshot together. They need
-// not be exact: the check is there to catch counts that are wrong by orders of magnitude.
-constexpr double kBytesPerBalloon = 1024.0;         // solver bodies, collider, factory init, view
-constexpr double kBytesPerStringParticle = 64.0;    // position + velocity (48) + snapshot point
-constexpr double kBytesPerCurtainParticle = 256.0;  // state, ~6 springs, snapshot point
+// What a built scene holds while it steps, per item, calibrated on measured resident memory
+// (peak VmRSS of `lahaut step --scene up --balloons N --seconds 0.2`, release build, 2026-12; the
+// slope between N = 4,000 and 16,000, so the process's own ~13 MiB is not counted):
+//   custom: 2.2 KiB a balloon with 10 string particles (film 1.5, liftoff 1.7): the solver's
+//     slots, the balloon set, the strings' arrays, the contact and pair lists (a packing gives a
+//     sphere a dozen or so neighbours: the lists are bounded by the geometry once the layout
+//     starts overlap-free, and a run whose overlaps stay deep is stopped as diverged), the
+//     spatial hash, the snapshot;
+//   bullet: 25 KiB a balloon (film 21): the rigid body, its compound and two sphere shapes, the
+//     broad-phase proxy and pair cache, a dozen persistent manifolds shared by two, the soft-body
+//     rope (its nodes, links and anchor) and the world's arrays.
+// The per-particle parts are what a string of more particles adds (Bullet's soft-body node and
+// link are a few hundred bytes). kEstimateMargin covers denser canopies and allocator slack.
+constexpr double kCustomBytesPerBalloon = 1600.0;
+constexpr double kCustomBytesPerStringParticle = 64.0;  // position + velocity (48) + snapshot point
+constexpr double kBulletBytesPerBalloon = 19000.0;
+constexpr double kBulletBytesPerStringParticle = 640.0;
+constexpr double kBytesPerCurtainParticle = 256.0;  // state, ~6 springs, snapshot point (each backend)
+constexpr double kEstimateMargin = 1.25;
 constexpr double kMemoryCap = 16.0 * 1024 * 1024 * 1024;
 
 std::string vec_text(const Vec3& v) {
@@ -91,15 +105,21 @@ double scene_memory_limit_bytes() {
   return std::min(kMemoryCap, static_cast<double>(pages) * static_cast<double>(page));
 }
 
-double estimate_scene_bytes(const SceneSpec& s) {
+double estimate_scene_bytes(const SceneSpec& s, std::string_view backend) {
   // In doubles: the counts being checked may be absurd, and count + 64 must not overflow.
-  const double balloons = s.balloons.capacity > 0 ? s.balloons.capacity : s.balloons.count + 64.0;
+  const double balloons = std::max(s.balloons.capacity > 0 ? double(s.balloons.capacity) : s.balloons.count + 64.0,
+                                   double(s.balloons.count));
+  const bool custom = backend != "bullet", bullet = backend != "custom";
+  const double particles = std::max(0, s.strings.particles);
   const double per_balloon =
-      kBytesPerBalloon + std::max(0, s.strings.particles) * kBytesPerStringParticle;
+      (custom ? kCustomBytesPerBalloon + particles * kCustomBytesPerStringParticle : 0.0) +
+      (bullet ? kBulletBytesPerBalloon + particles * kBulletBytesPerStringParticle : 0.0);
   const double curtain_particles = std::max(0, s.curtains.count) *
                                    std::max(0.0, double(s.curtains.rows)) *
                                    std::max(0.0, double(s.curtains.cols));
-  return std::max(0.0, balloons) * per_balloon + curtain_particles * kBytesPerCurtainParticle;
+  const double backends = (custom ? 1.0 : 0.0) + (bullet ? 1.0 : 0.0);
+  return kEstimateMargin * (std::max(0.0, balloons) * per_balloon +
+                            backends * curtain_particles * kBytesPerCurtainParticle);
 }
 
 void validate_scene(const SceneSpec& spec, const std::string& where) {
@@ -145,7 +165,7 @@ void scene_keys::validate(const SceneSpec& s,
   const double need = estimate_scene_bytes(s), limit = scene_memory_limit_bytes();
   if (need > limit) {
     const double balloon_part =
-        need - std::max(0, c.count) * double(c.rows) * double(c.cols) * kBytesPerCurtainParticle;
+        need - 2.0 * kEstimateMargin * std::max(0, c.count) * double(c.rows) * double(c.cols) * kBytesPerCurtainParticle;
     std::string key;
     long long value;
     if (balloon_part >= need / 2) {

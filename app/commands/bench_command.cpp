@@ -93,7 +93,10 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--with-plain", o->with_plain,
                 "also run bullet-plain (Bullet with its defaults) and print the bullet-plain/bullet ratio");
   cmd->callback([o, &exit_code] {
+    // Backends run one after the other: the estimate is for the larger one that runs.
+    o->scene.estimate_for = o->which == "custom" && !o->with_plain ? "custom" : "bullet";
     const SceneSpec spec = load_scene(o->scene);
+    limit_memory(o->scene);  // after the up-front refusal: a later allocation fails with one line
     std::optional<PendingStream> csv;  // renamed onto --csv only once complete
     if (!o->csv.empty()) {
       csv.emplace(o->csv);

@@ -307,7 +307,9 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--python", o->python, "python with matplotlib, for the plot")->capture_default_str();
   cmd->add_option("--plot-script", o->plot_script, "plot script (default: the repository's tools/plot_compare.py)");
   cmd->callback([o, &exit_code] {
+    o->scene.estimate_for = "";  // both backends at once
     const SceneSpec spec = load_scene(o->scene);
+    limit_memory(o->scene);  // after the up-front refusal: a later allocation fails with one line
     step_count(o->seconds, spec);  // refuses a run of absurdly many steps
     const std::filesystem::path dir(o->out);
     OutputDirectory out_dir(dir);

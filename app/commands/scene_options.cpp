@@ -1,6 +1,13 @@
 #include "commands/scene_options.hpp"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <charconv>
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstring>
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -46,7 +53,98 @@ CLI::Validator seed_check() {
       "[0, 2^64 - 1]");
 }
 
+// "4G", "512M", "1.5GiB", "64k", "2000000000" (bytes): a positive size, 1024-based units.
+bool parse_bytes(const std::string& text, double& out) {
+  size_t end = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &end);
+  } catch (const std::exception&) {
+    return false;
+  }
+  std::string unit = text.substr(end);
+  for (char& c : unit) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (unit.size() > 1 && unit.back() == 'B') unit.pop_back();
+  if (unit.size() > 1 && unit.back() == 'I') unit.pop_back();
+  const char* const kUnits = "KMGT";
+  double scale = 1.0;
+  if (unit == "B") unit.clear();
+  if (unit.size() == 1) {
+    const char* at = std::strchr(kUnits, unit[0]);
+    if (at == nullptr || *at == '\0') return false;
+    for (const char* u = kUnits; u <= at; ++u) scale *= 1024.0;
+  } else if (!unit.empty()) {
+    return false;
+  }
+  out = v * scale;
+  return std::isfinite(out) && out > 0.0;
+}
+
+CLI::Validator bytes_check() {
+  return CLI::Validator(
+      [](std::string& input) -> std::string {
+        double v = 0.0;
+        if (!parse_bytes(input, v))
+          return "'" + input + "' is not a memory size (expected a positive size such as 4G, 512M or 2000000000)";
+        if (v < 1024.0 * 1024.0) return input + " is out of range (expected at least 1M)";
+        return {};
+      },
+      "SIZE");
+}
+
+std::string g_memory_context;
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kUnderAsan = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kUnderAsan = true;
+#else
+constexpr bool kUnderAsan = false;
+#endif
+#else
+constexpr bool kUnderAsan = false;
+#endif
+
 }  // namespace
+
+std::string memory_text(double b) {
+  static const char* const kUnits[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+  int u = 0;
+  while (b >= 1024.0 && u < 6) {
+    b /= 1024.0;
+    ++u;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, b < 10.0 ? "%.1f %s" : "%.0f %s", b, kUnits[u]);
+  return buf;
+}
+
+double memory_cap(const SceneOptions& o) {
+  if (o.max_memory) return *o.max_memory;
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page <= 0) return 8.0 * 1024 * 1024 * 1024;  // unknown: a modest 8 GiB
+  return kDefaultMemoryShare * static_cast<double>(pages) * static_cast<double>(page);
+}
+
+const std::string& memory_context() { return g_memory_context; }
+
+void limit_memory(const SceneOptions& o) {
+  if (kUnderAsan) return;
+  long pages = 0;  // the address space held now, in pages (/proc/self/statm's first field)
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld", &pages) != 1) pages = 0;
+    std::fclose(f);
+  }
+  const double limit = static_cast<double>(pages) * static_cast<double>(sysconf(_SC_PAGE_SIZE)) + memory_cap(o);
+  rlimit r{};
+  if (getrlimit(RLIMIT_AS, &r) != 0) return;
+  const rlim_t want = static_cast<rlim_t>(std::min(limit, 1e18));
+  if (r.rlim_max != RLIM_INFINITY && want > r.rlim_max) return;  // a lower hard limit holds already
+  if (r.rlim_cur != RLIM_INFINITY && want > r.rlim_cur) return;  // so does a lower soft one
+  r.rlim_cur = want;
+  setrlimit(RLIMIT_AS, &r);
+}
 
 CLI::Validator in_range(int lo, int hi) { return range_check(lo, hi, "an integer"); }
 CLI::Validator in_range(double lo, double hi) { return range_check(lo, hi, "a number"); }
@@ -64,6 +162,16 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, const std::string& defaul
       ->check(in_range(0, 100000));
   cmd.add_option("--seed", o.seed, "random seed (overrides the scene)")->check(seed_check());
   cmd.add_option("--dt", o.dt, "fixed timestep in seconds (overrides the scene)")->check(in_range(1e-6, 1.0));
+  cmd.add_option_function<std::string>(
+         "--max-memory",
+         [&o](const std::string& text) {
+           double v = 0.0;
+           parse_bytes(text, v);  // checked already
+           o.max_memory = v;
+         },
+         "the most memory the run may use (4G, 512M, ...); a scene estimated above it is refused "
+         "(default: half of the machine's physical memory)")
+      ->check(bytes_check());
 }
 
 SceneSpec load_scene(const SceneOptions& o) {
@@ -82,6 +190,18 @@ SceneSpec load_scene(const SceneOptions& o) {
   if (o.birds) given += " --birds " + std::to_string(*o.birds);
   if (o.dt) given += " --dt " + number_text(*o.dt);
   if (!given.empty()) validate_scene(spec, "scene " + spec.name + " with" + given);
+  // Under the cap (--max-memory): the estimate counts what a step holds (bodies, strings, the
+  // contact and pair lists, Bullet's world), calibrated on measured resident memory.
+  const double need = estimate_scene_bytes(spec, o.estimate_for.value_or(o.backend)), cap = memory_cap(o);
+  // A capacity the scene sets above its count is memory held too: say so.
+  const bool room = spec.balloons.capacity > spec.balloons.count;
+  const std::string what = "scene " + spec.name + " with " + std::to_string(spec.balloons.count) + " balloons" +
+                           (room ? " (room for " + std::to_string(spec.balloons.capacity) + ")" : "");
+  const std::string cap_text = "the --max-memory cap of " + memory_text(cap) +
+                               (o.max_memory ? "" : " (half of this machine's memory)");
+  if (need > cap)
+    throw SceneError(what + " needs about " + memory_text(need) + ", more than " + cap_text);
+  g_memory_context = what + " (estimated at " + memory_text(need) + ") under " + cap_text;
   return spec;
 }
 

@@ -29,7 +29,11 @@ struct StepOptions {
 // The simulation a run starts from: the scene built new, or the state of --load-state (which
 // carries its own scene, live parameters and backend).
 std::unique_ptr<Simulation> start_simulation(const StepOptions& o, const CLI::App& cmd) {
-  if (o.load_state.empty()) return std::make_unique<Simulation>(load_scene(o.scene), o.scene.backend);
+  if (o.load_state.empty()) {
+    SceneSpec spec = load_scene(o.scene);
+    limit_memory(o.scene);  // after the up-front refusal: a later allocation fails with one line
+    return std::make_unique<Simulation>(std::move(spec), o.scene.backend);
+  }
   for (const char* opt : {"--scene", "--backend", "--balloons", "--birds", "--seed", "--dt"})
     if (cmd.count(opt) > 0)
       throw SceneError(std::string("--load-state: the state carries its own scene and backend; ") +

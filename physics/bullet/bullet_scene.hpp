@@ -15,6 +15,7 @@
 #include "balloon_factory.hpp"
 #include "bullet_broadphase.hpp"
 #include "bullet_tuning.hpp"
+#include "divergence.hpp"
 
 namespace lahaut::bullet {
 
@@ -80,6 +81,7 @@ struct Scene {
   bool wake_request = false;  // a control or an added / released balloon this step
   double h = 1.0 / 60.0;  // the tick length the soft-body materials were mapped for
   StepStats stats;
+  SoundnessWatch watch;  // finite but garbage (divergence.hpp): watch_soundness after each step
 
   Scene() = default;
   Scene(const Scene&) = delete;
@@ -125,6 +127,7 @@ void update_sleep(Scene& s);  // after a step: wake everything if the house move
 // bullet_stats.cpp
 bool check_divergence(Scene& s);  // fills stats.diverged / divergence
 void compute_stats(Scene& s);
+void watch_soundness(Scene& s);  // after compute_stats, once per step
 
 // bullet_snapshot.cpp
 void fill_snapshot(const Scene& s, WorldSnapshot& out);

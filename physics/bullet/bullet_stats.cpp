@@ -83,6 +83,14 @@ bool check_divergence(Scene& s) {
   return false;
 }
 
+void watch_soundness(Scene& s) {
+  if (s.stats.diverged) return;
+  const double speed = s.house->getLinearVelocity().length();
+  const SoundnessWatch::Finding f =
+      s.watch.check(s.spec, s.stats, static_cast<int>(s.balloons.size()), speed);
+  if (!f.part.empty()) diverge(s, f.part, f.why);
+}
+
 void compute_stats(Scene& s) {
   StepStats& st = s.stats;
   st.max_string_stretch = 0.0;

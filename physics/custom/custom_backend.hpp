@@ -89,6 +89,7 @@ class CustomBackend : public Backend {
   void release_balloon();
   void remove_expired();
   void measure(double step_ms);
+  void watch();  // after measure() in step(): the garbage-while-finite bounds
   std::string find_divergence() const;
   std::string find_overstretched() const;
   std::string divergence_report(const char* part, int index, const char* why) const;
@@ -109,6 +110,8 @@ class CustomBackend : public Backend {
   int64_t steps_ = 0;
   int n_attached_ = 0;  // during a step
   StepStats stats_;
+  SoundnessWatch watch_;       // finite but garbage (divergence.hpp), after each step
+  std::string watch_finding_;  // its report once it fired: kept across save/restore
 };
 
 }  // namespace lahaut

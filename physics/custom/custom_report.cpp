@@ -45,7 +45,7 @@ const char* unsound(const Vec3& p, const Vec3& v, double max_speed, double max_d
 
 // "balloon 3: why at step 40 (t = 0.667 s); strings.stiffness = ..." (index < 0: no index).
 std::string CustomBackend::divergence_report(const char* part, int index, const char* why) const {
-  char buf[200];
+  char buf[320];
   if (index >= 0)
     std::snprintf(buf, sizeof buf, "%s %d: %s at step %lld (t = %.3f s); ", part, index, why,
                   static_cast<long long>(steps_), time_);
@@ -145,6 +145,9 @@ void CustomBackend::measure(double step_ms) {
     if (why.empty()) why = divergence_report("string", -1, "stretched beyond the divergence bound");
     st.diverged = true;
     st.divergence = std::move(why);
+  } else if (!watch_finding_.empty()) {  // garbage while finite, found by watch() earlier
+    st.diverged = true;
+    st.divergence = watch_finding_;
   }
 }
 

@@ -64,6 +64,10 @@ std::vector<uint8_t> CustomBackend::save_state() const {
   w.tag("CURT");
   w.put(curtains_.x), w.put(curtains_.v);
   solver_.save(w);
+  // The soundness watch's counters and finding (a block older states lack: read as none).
+  w.tag("SNDW");
+  w.put<int32_t>(watch_.overlap_steps), w.put<int32_t>(watch_.stretch_steps), w.put<int32_t>(watch_.energy_steps);
+  w.put(watch_finding_);
   return std::move(w.bytes());
 }
 
@@ -102,6 +106,14 @@ void CustomBackend::restore_state(const std::vector<uint8_t>& bytes) {
   solver.load(r);
   if (solver.slots() != balloons.size() && solver.slots() != 0)
     throw StateError("state malformed: the solver's slots do not match the balloons");
+  SoundnessWatch watch;
+  std::string watch_finding;
+  if (!r.done()) {
+    r.expect("SNDW");
+    watch.overlap_steps = r.get<int32_t>(), watch.stretch_steps = r.get<int32_t>();
+    watch.energy_steps = r.get<int32_t>();
+    r.get(watch_finding);
+  }
   if (!r.done()) throw StateError("state malformed: bytes left over at the end");
 
   spec_ = std::move(spec);
@@ -120,6 +132,8 @@ void CustomBackend::restore_state(const std::vector<uint8_t>& bytes) {
   keep_.reserve(capacity);
   set_threads(threads());  // the new parts take the worker
   stats_ = StepStats{};
+  watch_ = watch;
+  watch_finding_ = std::move(watch_finding);
   measure(0.0);
 }
 

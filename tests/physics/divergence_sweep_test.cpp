@@ -101,7 +101,7 @@ std::string describe(const Params& p, const std::string& backend) {
 class DivergenceSweep : public testing::TestWithParam<std::string> {};
 
 TEST_P(DivergenceSweep, EveryRunStaysSoundOrIsReportedDiverged) {
-  const std::regex report(R"(^(house|balloon \d+|string \d+|curtain \d+|world)[ :].*stiffness = .*dt = .*substeps = .*lift = )");
+  const std::regex report(R"(^(house|balloon \d+|string \d+|curtain \d+|world|balloons|strings)[ :].*stiffness = .*dt = .*substeps = .*lift = )");
   int diverged_runs = 0, sound_runs = 0;
   for (const Params& p : sweep()) {
     const SceneSpec spec = scene_for(p);

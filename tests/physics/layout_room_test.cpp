@@ -186,6 +186,32 @@ TEST(LayoutRoom, SpawnIntoAFullCanopyFindsRoomWithinReach) {
   }
 }
 
+TEST(LayoutRoom, BalloonsAddedInOneStepDoNotAppearInsideEachOther) {
+  // The pinned scripts add 3 balloons in one step: on seed (strings tied at one point) and on
+  // curtain (no balloons before) they used to appear at the same spot; now each finds room.
+  for (const SceneSpec& s : {seed_scene(), curtain_scene()}) {
+    SCOPED_TRACE(s.name);
+    BalloonFactory f(s), plain(s);
+    const std::vector<BalloonInit> layout = f.initial();
+    plain.initial();
+    double excess = 0.0;
+    Spheres sp = layout_spheres(s, layout, &excess), old = sp;
+    std::vector<PlacedSphere> occupied;
+    for (size_t k = 0; k < sp.c.size(); ++k) occupied.push_back({sp.c[k], sp.r[k]});
+    for (int k = 0; k < 3; ++k) {
+      const BalloonInit b = f.spawn(s.house.position, occupied), u = plain.spawn(s.house.position);
+      const Vec3 d = b.position - (s.house.position + b.anchor), du = u.position - (s.house.position + u.anchor);
+      const Vec3 q = b.position - d / glm::length(d) * b.offset;
+      sp.add(b.position, q, b.radius, b.small_radius);
+      old.add(u.position, u.position - du / glm::length(du) * u.offset, u.radius, u.small_radius);
+      occupied.push_back({b.position, b.radius});
+      occupied.push_back({q, b.small_radius});
+      EXPECT_LE(worst_overlap(sp, static_cast<int>(sp.c.size() / 2) - 1), 0.0);
+    }
+    EXPECT_GT(worst_overlap(old), 0.5) << "the old spawn: one inside the other";
+  }
+}
+
 TEST(LayoutRoom, SpawnAtAFreeSpotIsTheUsualThrow) {
   // Nothing in the way: the spawn is exactly today's (spawn_height above the chimney, thrown).
   const SceneSpec s = up_scene();

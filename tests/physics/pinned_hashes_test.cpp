@@ -26,16 +26,21 @@ struct Pinned {
   uint64_t hash;
 };
 
-// Last updated: custom re-pinned when free balloons in the canopy got split substeps
+// Last updated (issue 17): all six re-pinned when added balloons began to appear where there is
+// room (BalloonFactory::spawn): the scripts add 3 balloons in one step, which used to appear at
+// one spot, inside each other (LayoutRoom.BalloonsAddedInOneStepDoNotAppearInsideEachOther); now
+// the second and third go to the nearest free spot. Without adds nothing moved: `lahaut step`
+// of seed, up, curtain (both backends) and film gives the same hashes before and after.
+// Before: custom re-pinned when free balloons in the canopy got split substeps
 // (CustomBackend::crossing_split) and released strings became inextensible hanging chains
 // (StringSet::step_hanging): both act on the scripts' releases. Bullet as first pinned (issue 6).
 constexpr Pinned kPinned[] = {
-    {"custom", "seed", 300, 0xfac14be7bbea8c86ull},
-    {"custom", "up", 120, 0x7dbd749d42d64e8ull},
-    {"custom", "curtain", 120, 0x3ff4558edfdf5b1ull},
-    {"bullet", "seed", 300, 0x2002b6561b076e07ull},
-    {"bullet", "up", 120, 0x41477eb9776e9cdaull},
-    {"bullet", "curtain", 120, 0x71220845327870c4ull},
+    {"custom", "seed", 300, 0xa506c67bd2a9295full},
+    {"custom", "up", 120, 0x4b29a664dcbb8a1cull},
+    {"custom", "curtain", 120, 0x849615258672b6e0ull},
+    {"bullet", "seed", 300, 0x177a3212e0752c1cull},
+    {"bullet", "up", 120, 0x42bbd4c1d1e0b6c3ull},
+    {"bullet", "curtain", 120, 0xe7b0eeae1192a121ull},
 };
 
 SceneSpec scene(const std::string& name) {

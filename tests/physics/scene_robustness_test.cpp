@@ -29,19 +29,25 @@ TEST(SceneRobustness, AnIntegralFloatForAnIntegerKeySaysHowToWriteIt) {
   EXPECT_EQ(msg.find("(write"), std::string::npos) << msg;
 }
 
+// Per balloon with 10 string particles: custom 1600 + 10 x 64 B, Bullet 19000 + 10 x 640 B (the
+// costs measured in scene_validate.cpp), both backends unless one is named, times the 1.25 margin.
+constexpr double kBothPerBalloon = 1600.0 + 10 * 64.0 + 19000.0 + 10 * 640.0;
+
 TEST(SceneRobustness, ACountTooLargeForMemorySaysWhatItWouldNeed) {
-  // The seed's strings have 10 particles: about 1 KiB + 10 x 64 B per balloon, so a billion
-  // balloons (and the 64 spare of the default capacity) need about 1.66e12 B = 1.5 TiB; its two
-  // 12 x 12 curtains add 256 B a particle.
+  // A billion balloons (and the 64 spare of the default capacity) need about 1.25 x 27.6 KB x 1e9
+  // = 31 TiB; the seed's two 12 x 12 curtains add 256 B a particle on each backend.
   SceneSpec s = seed_scene();
   ASSERT_EQ(s.strings.particles, 10);
   s.balloons.count = 1000000000;
   const double curtains = s.curtains.count * s.curtains.rows * s.curtains.cols * 256.0;
-  const double expected = (1e9 + 64) * (1024.0 + 10 * 64.0) + curtains;
+  const double expected = 1.25 * ((1e9 + 64) * kBothPerBalloon + 2 * curtains);
   EXPECT_NEAR(estimate_scene_bytes(s), expected, 1e-9 * expected);
+  // One backend needs its own part only.
+  EXPECT_NEAR(estimate_scene_bytes(s, "custom"), 1.25 * ((1e9 + 64) * (1600.0 + 640.0) + curtains), 1e-9 * expected);
+  EXPECT_NEAR(estimate_scene_bytes(s, "bullet"), 1.25 * ((1e9 + 64) * (19000.0 + 6400.0) + curtains), 1e-9 * expected);
   char tib[32];
-  std::snprintf(tib, sizeof tib, "%.1f TiB", expected / std::pow(1024.0, 4));
-  EXPECT_STREQ(tib, "1.5 TiB");
+  std::snprintf(tib, sizeof tib, "%.0f TiB", expected / std::pow(1024.0, 4));  // 10 and up: no decimal
+  EXPECT_STREQ(tib, "31 TiB");
   const std::string file = scene_fixture("huge_count.toml").string();
   EXPECT_TRUE(one_line_with(scene_error_of([&] { load_scene_file(file); }),
                             {file + ":4: balloons.count = 1000000000 needs about " + tib + ", more than the"}));
@@ -50,7 +56,7 @@ TEST(SceneRobustness, ACountTooLargeForMemorySaysWhatItWouldNeed) {
 TEST(SceneRobustness, AScenePastTheLimitIsRefusedAndOneBelowItIsNot) {
   // The limit is the machine's memory capped at 16 GiB: a scene just under it validates.
   SceneSpec s = seed_scene();
-  const double per_balloon = 1024.0 + s.strings.particles * 64.0;
+  const double per_balloon = 1.25 * kBothPerBalloon;
   const double limit = scene_memory_limit_bytes();
   s.balloons.count = static_cast<int>(std::min(2e9, 0.9 * limit / per_balloon) - 64);
   EXPECT_NO_THROW(validate_scene(s, "under"));

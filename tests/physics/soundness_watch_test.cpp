@@ -1,0 +1,138 @@
+// Soundness is checked, not assumed (issue 17): SoundnessWatch (physics/divergence.*) reports a
+// finite run as diverged once its overlaps, string stretch or kinetic energy stay past their
+// bounds for more than kGarbageSteps steps; the bounds never fire on a registered scene at its
+// own count on either backend; and a garbage run is reported with its part and parameters.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "backend.hpp"
+#include "custom/custom_backend.hpp"
+#include "divergence.hpp"
+#include "scenes/scene_registry.hpp"
+#include "scenes/scenes.hpp"
+
+namespace lahaut {
+namespace {
+
+StepStats sound_stats() {
+  StepStats st;
+  st.max_penetration_ratio = 0.03;
+  st.max_string_stretch = 0.01;
+  st.kinetic_energy = 1.0;
+  return st;
+}
+
+TEST(SoundnessWatch, APersistentOverlapPastTheBoundFiresAfterKGarbageSteps) {
+  const SceneSpec s = up_scene();
+  SoundnessWatch w;
+  StepStats st = sound_stats();
+  st.max_penetration_ratio = 2.3;
+  for (int i = 0; i < kGarbageSteps; ++i) EXPECT_TRUE(w.check(s, st, 400, 0.0).part.empty()) << i;
+  const SoundnessWatch::Finding f = w.check(s, st, 400, 0.0);
+  EXPECT_EQ(f.part, "balloons");
+  EXPECT_NE(f.why.find("overlap 230% of a radius"), std::string::npos) << f.why;
+}
+
+TEST(SoundnessWatch, ABriefExcursionDoesNotFire) {
+  const SceneSpec s = up_scene();
+  SoundnessWatch w;
+  StepStats bad = sound_stats();
+  bad.max_penetration_ratio = 0.9;
+  bad.max_string_stretch = 0.9;
+  bad.kinetic_energy = 1e12;
+  for (int round = 0; round < 5; ++round) {
+    for (int i = 0; i < kGarbageSteps; ++i) EXPECT_TRUE(w.check(s, bad, 400, 0.0).part.empty());
+    EXPECT_TRUE(w.check(s, sound_stats(), 400, 0.0).part.empty());  // a sound step resets
+  }
+}
+
+TEST(SoundnessWatch, StretchAndEnergyPastTheirBoundsFire) {
+  const SceneSpec s = up_scene();
+  {
+    SoundnessWatch w;
+    StepStats st = sound_stats();
+    st.max_string_stretch = 1.0;
+    SoundnessWatch::Finding f;
+    for (int i = 0; i <= kGarbageSteps; ++i) f = w.check(s, st, 400, 0.0);
+    EXPECT_EQ(f.part, "strings");
+  }
+  {
+    SoundnessWatch w;
+    StepStats st = sound_stats();
+    st.kinetic_energy = 2.0 * kinetic_energy_bound(s, 400, 3.0);
+    SoundnessWatch::Finding f;
+    for (int i = 0; i <= kGarbageSteps; ++i) f = w.check(s, st, 400, 3.0);
+    EXPECT_EQ(f.part, "world");
+    EXPECT_NE(f.why.find("kinetic energy"), std::string::npos);
+  }
+}
+
+TEST(SoundnessWatch, TheEnergyBoundIsTheMovingMassAtTerminalSpeed) {
+  SceneSpec s = seed_scene();
+  s.curtains.count = 0;
+  s.house.fixed = false;
+  const double g = std::abs(s.gravity.y);
+  const double v_rel = (s.balloons.buoyancy + s.balloons.mass * g) / s.balloons.drag +
+                       std::sqrt(2.0) * s.balloons.spawn_speed;  // no wind in the seed scene
+  const double mass = s.house.mass + 5 * (s.balloons.mass + s.strings.particles * s.strings.particle_mass);
+  const double v = 2.0 + v_rel;
+  EXPECT_NEAR(kinetic_energy_bound(s, 5, 2.0), kEnergyMargin * 0.5 * mass * v * v, 1e-9);
+  s.balloons.drag = 0.0;  // no terminal speed: no bound
+  EXPECT_TRUE(std::isinf(kinetic_energy_bound(s, 5, 2.0)));
+}
+
+// Two seconds of every registered scene at its own count: none is called garbage. The film's
+// two scenes on the custom backend only, for one second (CI time).
+TEST(SoundnessWatch, NoRegisteredSceneAtItsOwnCountFires) {
+  for (const SceneEntry& e : scene_registry()) {
+    const bool film = e.name == "film" || e.name == "liftoff";
+    for (const char* backend : {"custom", "bullet"}) {
+      if (film && std::string(backend) == "bullet") continue;
+      SCOPED_TRACE(e.name + " on " + backend);
+      const SceneSpec s = e.build();
+      auto b = make_backend(backend);
+      b->build(s);
+      const int steps = static_cast<int>((film ? 1.0 : 2.0) / s.dt);
+      for (int i = 0; i < steps; ++i) {
+        b->step(s.dt, Controls{});
+        ASSERT_FALSE(b->stats().diverged) << "step " << i << ": " << b->stats().divergence;
+      }
+    }
+  }
+}
+
+TEST(SoundnessWatch, AFiniteGarbageRunIsReportedDivergedAndStops) {
+  // Every balloon of up thrown at 1000 units/s, step after step (finite, under the speed bound of
+  // 10^4): far more energy than the scene's forces could give, and the tethers pull them into
+  // each other. Reported with its part and parameters.
+  CustomBackend b;
+  const SceneSpec s = up_scene();
+  b.build(s);
+  for (int i = 0; i < b.balloons().size(); ++i) b.balloons().v[i] = Vec3{0.0, 1000.0, 0.0};
+  b.step(s.dt, Controls{});  // the solver takes its state from the balloons at the next step
+  int steps = 1;
+  while (!b.stats().diverged && steps < 5 * kGarbageSteps) {
+    for (int i = 0; i < b.balloons().size(); ++i) b.balloons().v[i] = Vec3{0.0, 1000.0, 0.0};
+    b.step(s.dt, Controls{});
+    ++steps;
+  }
+  ASSERT_TRUE(b.stats().diverged);
+  // Thrown into each other along their strings, they report the overlap or the energy first.
+  const std::string& why = b.stats().divergence;
+  EXPECT_TRUE(why.rfind("world: kinetic energy", 0) == 0 || why.rfind("balloons: overlap", 0) == 0) << why;
+  EXPECT_NE(why.find("past the"), std::string::npos) << why;
+  EXPECT_NE(b.stats().divergence.find("strings.stiffness = "), std::string::npos) << b.stats().divergence;
+  const uint64_t h = b.state_hash();
+  b.step(s.dt, Controls{});
+  EXPECT_EQ(b.state_hash(), h) << "a diverged backend stops";
+  // Saved and restored, it is still diverged with the same report.
+  CustomBackend c;
+  c.restore_state(b.save_state());
+  EXPECT_TRUE(c.stats().diverged);
+  EXPECT_EQ(c.stats().divergence, b.stats().divergence);
+}
+
+}  // namespace
+}  // namespace lahaut
