@@ -27,7 +27,7 @@ std::string divergence_parameters(const SceneSpec& spec, double dt, int substeps
 
 namespace lahaut {
 
-double kinetic_energy_bound(const SceneSpec& s, int balloons, double house_speed) {
+double kinetic_energy_bound(const SceneSpec& s, int balloons, double house_speed, double max_reach) {
   const BalloonSpec& b = s.balloons;
   if (!(b.drag > 0.0)) return std::numeric_limits<double>::infinity();
   const double g = std::sqrt(s.gravity.x * s.gravity.x + s.gravity.y * s.gravity.y + s.gravity.z * s.gravity.z);
@@ -40,12 +40,15 @@ double kinetic_energy_bound(const SceneSpec& s, int balloons, double house_speed
                       n * std::max(0, s.strings.particles) * s.strings.particle_mass +
                       cloth * s.curtains.particle_mass;
   const double v = house_speed + relative;
-  return kEnergyMargin * 0.5 * mass * v * v;
+  const double swing = 2.0 * std::max(0.0, max_reach);
+  const double work = n * (std::abs(b.buoyancy) + (b.mass + std::max(0, s.strings.particles) * s.strings.particle_mass) * g) * swing +
+                      cloth * s.curtains.particle_mass * std::abs(s.curtains.gravity) * 2.0 * s.curtains.height;
+  return kEnergyMargin * (0.5 * mass * v * v + work);
 }
 
 SoundnessWatch::Finding SoundnessWatch::check(const SceneSpec& spec, const StepStats& st, int balloons,
-                                              double house_speed) {
-  const double bound = kinetic_energy_bound(spec, balloons, house_speed);
+                                              double house_speed, double max_reach) {
+  const double bound = kinetic_energy_bound(spec, balloons, house_speed, max_reach);
   overlap_steps = st.max_penetration_ratio > kGarbageOverlap ? overlap_steps + 1 : 0;
   stretch_steps = st.max_string_stretch > kGarbageStretch ? stretch_steps + 1 : 0;
   energy_steps = st.kinetic_energy > bound ? energy_steps + 1 : 0;

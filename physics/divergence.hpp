@@ -34,15 +34,18 @@ struct StepStats;
 inline constexpr double kGarbageOverlap = 0.5;   // deepest overlap, in the smaller sphere's radius
 inline constexpr double kGarbageStretch = 0.5;   // attached string longer than 1.5 times its length
 inline constexpr int kGarbageSteps = 10;         // steps in a row past a bound
-// The kinetic energy bound is this many times the energy of every moving mass of the scene
-// (house, balloons, string particles, curtain particles) at the house's speed plus the fastest
-// a balloon can move relative to it: its terminal speed under the largest force the scene puts
-// on it, (buoyancy + weight) / drag, plus the wind and the spawn speed (added balloons).
+// The kinetic energy bound is this many times what the scene's forces can give: every moving
+// mass (house, balloons, string particles, curtain particles) at the house's speed plus the
+// fastest a balloon can move relative to it (its terminal speed under the largest force the scene
+// puts on it, (buoyancy + weight) / drag, plus the wind and the spawn speed of added balloons),
+// plus the work those forces do over the widest swing a tethered part can make relative to the
+// house (twice the longest reach: a balloon tipped over falls, a curtain swings).
 inline constexpr double kEnergyMargin = 2.0;
 
-// The kinetic energy no sound run of this scene with `balloons` balloons exceeds while its
-// house moves at house_speed (infinity when the balloons have no drag: no terminal speed).
-double kinetic_energy_bound(const SceneSpec& spec, int balloons, double house_speed);
+// The kinetic energy no sound run of this scene with `balloons` balloons, the longest reaching
+// max_reach from its anchor, exceeds while its house moves at house_speed (infinity when the
+// balloons have no drag: no terminal speed).
+double kinetic_energy_bound(const SceneSpec& spec, int balloons, double house_speed, double max_reach);
 
 class SoundnessWatch {
  public:
@@ -52,7 +55,8 @@ class SoundnessWatch {
   };
   // After each step: counts the steps in a row past each bound; a finding once one has lasted
   // more than kGarbageSteps.
-  Finding check(const SceneSpec& spec, const StepStats& stats, int balloons, double house_speed);
+  Finding check(const SceneSpec& spec, const StepStats& stats, int balloons, double house_speed,
+                double max_reach);
   // The counters, for a backend's saved state.
   int overlap_steps = 0, stretch_steps = 0, energy_steps = 0;
 };

@@ -86,8 +86,10 @@ bool check_divergence(Scene& s) {
 void watch_soundness(Scene& s) {
   if (s.stats.diverged) return;
   const double speed = s.house->getLinearVelocity().length();
+  double reach = 0.0;
+  for (const auto& b : s.balloons) reach = std::max(reach, b->init.reach());
   const SoundnessWatch::Finding f =
-      s.watch.check(s.spec, s.stats, static_cast<int>(s.balloons.size()), speed);
+      s.watch.check(s.spec, s.stats, static_cast<int>(s.balloons.size()), speed, reach);
   if (!f.part.empty()) diverge(s, f.part, f.why);
 }
 

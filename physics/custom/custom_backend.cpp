@@ -58,8 +58,10 @@ void CustomBackend::build(const SceneSpec& spec) {
 
 void CustomBackend::watch() {
   if (stats_.diverged) return;
+  double reach = 0.0;
+  for (int i = 0; i < balloons_.size(); ++i) reach = std::max(reach, balloons_.reach[i]);
   const SoundnessWatch::Finding f =
-      watch_.check(spec_, stats_, balloons_.size(), std::sqrt(glm::dot(house_.v, house_.v)));
+      watch_.check(spec_, stats_, balloons_.size(), std::sqrt(glm::dot(house_.v, house_.v)), reach);
   if (f.part.empty()) return;
   watch_finding_ = divergence_report(f.part.c_str(), -1, f.why.c_str());
   stats_.diverged = true;

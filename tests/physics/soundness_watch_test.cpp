@@ -29,8 +29,8 @@ TEST(SoundnessWatch, APersistentOverlapPastTheBoundFiresAfterKGarbageSteps) {
   SoundnessWatch w;
   StepStats st = sound_stats();
   st.max_penetration_ratio = 2.3;
-  for (int i = 0; i < kGarbageSteps; ++i) EXPECT_TRUE(w.check(s, st, 400, 0.0).part.empty()) << i;
-  const SoundnessWatch::Finding f = w.check(s, st, 400, 0.0);
+  for (int i = 0; i < kGarbageSteps; ++i) EXPECT_TRUE(w.check(s, st, 400, 0.0, 7.0).part.empty()) << i;
+  const SoundnessWatch::Finding f = w.check(s, st, 400, 0.0, 7.0);
   EXPECT_EQ(f.part, "balloons");
   EXPECT_NE(f.why.find("overlap 230% of a radius"), std::string::npos) << f.why;
 }
@@ -43,8 +43,8 @@ TEST(SoundnessWatch, ABriefExcursionDoesNotFire) {
   bad.max_string_stretch = 0.9;
   bad.kinetic_energy = 1e12;
   for (int round = 0; round < 5; ++round) {
-    for (int i = 0; i < kGarbageSteps; ++i) EXPECT_TRUE(w.check(s, bad, 400, 0.0).part.empty());
-    EXPECT_TRUE(w.check(s, sound_stats(), 400, 0.0).part.empty());  // a sound step resets
+    for (int i = 0; i < kGarbageSteps; ++i) EXPECT_TRUE(w.check(s, bad, 400, 0.0, 7.0).part.empty());
+    EXPECT_TRUE(w.check(s, sound_stats(), 400, 0.0, 7.0).part.empty());  // a sound step resets
   }
 }
 
@@ -55,32 +55,35 @@ TEST(SoundnessWatch, StretchAndEnergyPastTheirBoundsFire) {
     StepStats st = sound_stats();
     st.max_string_stretch = 1.0;
     SoundnessWatch::Finding f;
-    for (int i = 0; i <= kGarbageSteps; ++i) f = w.check(s, st, 400, 0.0);
+    for (int i = 0; i <= kGarbageSteps; ++i) f = w.check(s, st, 400, 0.0, 7.0);
     EXPECT_EQ(f.part, "strings");
   }
   {
     SoundnessWatch w;
     StepStats st = sound_stats();
-    st.kinetic_energy = 2.0 * kinetic_energy_bound(s, 400, 3.0);
+    st.kinetic_energy = 2.0 * kinetic_energy_bound(s, 400, 3.0, 7.0);
     SoundnessWatch::Finding f;
-    for (int i = 0; i <= kGarbageSteps; ++i) f = w.check(s, st, 400, 3.0);
+    for (int i = 0; i <= kGarbageSteps; ++i) f = w.check(s, st, 400, 3.0, 7.0);
     EXPECT_EQ(f.part, "world");
     EXPECT_NE(f.why.find("kinetic energy"), std::string::npos);
   }
 }
 
-TEST(SoundnessWatch, TheEnergyBoundIsTheMovingMassAtTerminalSpeed) {
+TEST(SoundnessWatch, TheEnergyBoundIsTheMovingMassAtTerminalSpeedAndTheSwingsWork) {
   SceneSpec s = seed_scene();
   s.curtains.count = 0;
   s.house.fixed = false;
   const double g = std::abs(s.gravity.y);
   const double v_rel = (s.balloons.buoyancy + s.balloons.mass * g) / s.balloons.drag +
                        std::sqrt(2.0) * s.balloons.spawn_speed;  // no wind in the seed scene
-  const double mass = s.house.mass + 5 * (s.balloons.mass + s.strings.particles * s.strings.particle_mass);
+  const double per_string = s.strings.particles * s.strings.particle_mass;
+  const double mass = s.house.mass + 5 * (s.balloons.mass + per_string);
   const double v = 2.0 + v_rel;
-  EXPECT_NEAR(kinetic_energy_bound(s, 5, 2.0), kEnergyMargin * 0.5 * mass * v * v, 1e-9);
+  // Five balloons reaching 4.5: a swing of 9 against buoyancy and weight.
+  const double work = 5 * (s.balloons.buoyancy + (s.balloons.mass + per_string) * g) * 9.0;
+  EXPECT_NEAR(kinetic_energy_bound(s, 5, 2.0, 4.5), kEnergyMargin * (0.5 * mass * v * v + work), 1e-9);
   s.balloons.drag = 0.0;  // no terminal speed: no bound
-  EXPECT_TRUE(std::isinf(kinetic_energy_bound(s, 5, 2.0)));
+  EXPECT_TRUE(std::isinf(kinetic_energy_bound(s, 5, 2.0, 4.5)));
 }
 
 // Two seconds of every registered scene at its own count: none is called garbage. The film's
