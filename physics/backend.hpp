@@ -62,8 +62,17 @@ class Backend {
   virtual void restore_state(const std::vector<uint8_t>& state) = 0;
 };
 
-// "custom" or "bullet"; throws std::invalid_argument for any other name.
+// The backend registry (backend_factory.cpp). make_backend takes any name of
+// all_backend_names() and throws std::invalid_argument for any other.
 std::unique_ptr<Backend> make_backend(std::string_view name);
+// The backends offered to users, in order ("custom", "bullet"): --backend, the sandbox's menu.
 std::vector<std::string> backend_names();
+// The references, for measurements only ("bullet-plain"): bench and compare --with-plain.
+std::vector<std::string> reference_backend_names();
+std::vector<std::string> all_backend_names();  // both of the above, offered ones first
+// The offered backend a reference is the baseline of ("bullet-plain" -> "bullet"); "" for others.
+std::string reference_of(std::string_view reference);
+// The other offered backend: what the sandbox switches to and compares against.
+std::string other_backend(std::string_view name);
 
 }  // namespace lahaut

@@ -17,14 +17,22 @@ namespace lahaut::cli {
 
 namespace {
 
+constexpr const char* kBoth = "both";  // every offered backend, one after the other
+
+std::string join(const std::vector<std::string>& names, const std::string& sep) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : sep) + n;
+  return s;
+}
+
 struct BenchOptions {
   SceneOptions scene;
-  std::string which = "custom";
+  std::string which = backend_names().front();
   int steps = 600;
   int warmup = 60;
   bool json = false;
   std::string csv;
-  bool with_plain = false;  // also run bullet-plain, the untuned Bullet reference
+  bool with_plain = false;  // also run the references (bullet-plain, the untuned Bullet)
   int threads = 1;          // threads a backend step may use (the custom backend: 1 or 2)
 };
 
@@ -80,8 +88,15 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("bench", "time a scene headless on one or both backends");
   add_scene_options(*cmd, o->scene, "seed");
   cmd->remove_option(cmd->get_option("--backend"));
-  cmd->add_option("--backend", o->which, "custom, bullet or both (or bullet-plain: Bullet untuned)")
-      ->check(CLI::IsMember({"custom", "bullet", "both", "bullet-plain"}))
+  // The names come from the backend registry: the offered ones, "both" for those, and the
+  // references (bullet-plain: Bullet untuned).
+  std::vector<std::string> choices = backend_names();
+  choices.push_back(kBoth);
+  for (const std::string& ref : reference_backend_names()) choices.push_back(ref);
+  cmd->add_option("--backend", o->which,
+                  join(backend_names(), ", ") + " or " + kBoth + " (or " + join(reference_backend_names(), ", ") +
+                      ": untuned, for reference)")
+      ->check(CLI::IsMember(choices))
       ->capture_default_str();
   cmd->add_option("--steps", o->steps, "measured steps")->check(in_range(1, 10000000))->capture_default_str();
   cmd->add_option("--warmup", o->warmup, "steps run before measuring")->check(in_range(0, 10000000))->capture_default_str();
@@ -91,7 +106,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_option("--csv", o->csv, "write backend, step, ms, stretch, penetration per measured step");
   cmd->add_flag("--with-plain", o->with_plain,
-                "also run bullet-plain (Bullet with its defaults) and print the bullet-plain/bullet ratio");
+                "also run " + join(reference_backend_names(), ", ") +
+                    " (Bullet with its defaults) and print its ratio to " + reference_of(reference_backend_names()[0]));
   cmd->callback([o, &exit_code] {
     const SceneSpec spec = load_scene(o->scene);
     std::optional<PendingStream> csv;  // renamed onto --csv only once complete
@@ -100,13 +116,12 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       csv->out() << "backend,step,ms,max_string_stretch,max_penetration_ratio\n";
     }
     std::vector<std::string> backends;
-    if (o->which == "both") backends = {"custom", "bullet"};
+    if (o->which == kBoth) backends = backend_names();
     else backends = {o->which};
-    if (o->with_plain) {  // bullet-plain next to bullet: both are needed for the ratio
-      if (std::find(backends.begin(), backends.end(), "bullet") == backends.end()) backends.push_back("bullet");
-      if (std::find(backends.begin(), backends.end(), "bullet-plain") == backends.end())
-        backends.push_back("bullet-plain");
-    }
+    if (o->with_plain)  // each reference next to the backend it is the baseline of: both are needed for the ratio
+      for (const std::string& ref : reference_backend_names())
+        for (const std::string& b : {reference_of(ref), ref})
+          if (std::find(backends.begin(), backends.end(), b) == backends.end()) backends.push_back(b);
     nlohmann::json out;
     out["scene"] = spec.name;
     out["steps"] = o->steps;
@@ -118,17 +133,19 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       if (r["diverged"].get<bool>()) exit_code = kDiverged;
       out["backends"][b] = std::move(r);
     }
-    if (out["backends"].contains("custom") && out["backends"].contains("bullet")) {
-      const double c = out["backends"]["custom"]["median_ms"], b = out["backends"]["bullet"]["median_ms"];
-      out["bullet_over_custom"] = c > 0.0 ? b / c : 0.0;
-      if (!o->json) std::cout << "bullet/custom time ratio " << std::setprecision(2) << out["bullet_over_custom"].get<double>() << "\n";
-    }
-    if (out["backends"].contains("bullet") && out["backends"].contains("bullet-plain")) {
-      const double b = out["backends"]["bullet"]["median_ms"], p = out["backends"]["bullet-plain"]["median_ms"];
-      out["plain_over_bullet"] = b > 0.0 ? p / b : 0.0;
-      if (!o->json)
-        std::cout << "bullet-plain/bullet time ratio " << std::setprecision(2) << out["plain_over_bullet"].get<double>()
-                  << "\n";
+    // The ratios: the second offered backend over the first (bullet/custom), each reference over
+    // its backend (bullet-plain/bullet). The JSON keys stay as they were named first.
+    const std::vector<std::string> offered = backend_names();
+    const auto ratio = [&](const std::string& a, const std::string& b, const std::string& key) {
+      if (!out["backends"].contains(a) || !out["backends"].contains(b)) return;
+      const double ma = out["backends"][a]["median_ms"], mb = out["backends"][b]["median_ms"];
+      out[key] = mb > 0.0 ? ma / mb : 0.0;
+      if (!o->json) std::cout << a << "/" << b << " time ratio " << std::setprecision(2) << out[key].get<double>() << "\n";
+    };
+    ratio(offered[1], offered[0], offered[1] + "_over_" + offered[0]);
+    for (const std::string& ref : reference_backend_names()) {
+      const std::string of = reference_of(ref);
+      ratio(ref, of, ref.substr(ref.find('-') + 1) + "_over_" + of);  // bullet-plain: "plain_over_bullet"
     }
     if (csv) csv->commit();
     if (o->json) std::cout << out.dump(2) << "\n";

@@ -4,12 +4,9 @@
 // step and backend), DIR/summary.md (speed, accuracy, stability and how far the trajectories
 // part, side by side) and DIR/compare.png (tools/plot_compare.py through Debian's python3 with
 // matplotlib; skipped, and said so, where that is missing).
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -17,6 +14,7 @@
 #include <memory>
 #include <sstream>
 
+#include "commands/child_process.hpp"
 #include "commands/commands.hpp"
 #include "commands/pending_file.hpp"
 #include "commands/scene_options.hpp"
@@ -53,6 +51,12 @@ struct Run {
   std::vector<Row> rows;
   double wall_s = 0.0;
 };
+
+std::string join(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
 
 std::string default_plot_script() {
   return (std::filesystem::path(LAHAUT_ASSET_DIR).parent_path() / "tools" / "plot_compare.py").string();
@@ -183,8 +187,9 @@ void write_summary(std::ostream& out, const SceneSpec& spec, const ScriptedContr
     const double ma = median(ms_of(*ra)), mb = median(ms_of(*rb));
     out << "Median time ratio " << a << "/" << b << ": **" << fmt(mb > 0 ? ma / mb : 0.0, 2) << "**.\n";
   };
-  ratio_line("bullet", "custom");
-  ratio_line("bullet-plain", "bullet");
+  const std::vector<std::string> offered = backend_names();
+  ratio_line(offered[1], offered[0]);  // bullet/custom
+  for (const std::string& ref : reference_backend_names()) ratio_line(ref, reference_of(ref));
   out << "\n";
 
   head("Accuracy");
@@ -282,12 +287,16 @@ std::string plot(const CompareOptions& o, const std::filesystem::path& csv, cons
   const std::string script = o.plot_script.empty() ? default_plot_script() : o.plot_script;
   if (!std::filesystem::exists(o.python)) return "Plot skipped: " + o.python + " not found.";
   if (!std::filesystem::exists(script)) return "Plot skipped: " + script + " not found.";
-  const std::string cmd = "'" + o.python + "' '" + script + "' '" + csv.string() + "' '" + png.string() + "' '" + scene + "'";
-  const int status = std::system(cmd.c_str());
-  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  if (code == 0 && std::filesystem::exists(png)) return "`compare.png`: altitude, stretch, overlap and step time.";
-  if (code == 3) return "Plot skipped: " + o.python + " has no matplotlib (Debian: python3-matplotlib).";
-  return "Plot failed (" + o.python + " " + script + " exited with " + std::to_string(code) + ").";
+  ExitStatus status;
+  try {
+    status = run_program({o.python, script, csv.string(), png.string(), scene});  // no shell between
+  } catch (const std::exception& e) {
+    return "Plot failed (" + std::string(e.what()) + ").";
+  }
+  if (status.ok() && std::filesystem::exists(png)) return "`compare.png`: altitude, stretch, overlap and step time.";
+  if (status.exited && status.code == 3)
+    return "Plot skipped: " + o.python + " has no matplotlib (Debian: python3-matplotlib).";
+  return "Plot failed (" + o.python + " " + script + " " + status.describe() + ").";
 }
 
 }  // namespace
@@ -302,7 +311,8 @@ void add_compare_command(CLI::App& app, int& exit_code) {
       ->check(in_range(0.1, 1e6))
       ->capture_default_str();
   cmd->add_option("--out", o->out, "directory for compare.csv, summary.md and compare.png")->required();
-  cmd->add_flag("--with-plain", o->with_plain, "also fly bullet-plain, Bullet used with its defaults");
+  cmd->add_flag("--with-plain", o->with_plain,
+                "also fly " + join(reference_backend_names()) + ", Bullet used with its defaults");
   cmd->add_flag("--no-plot", o->no_plot, "write the CSV and the summary only");
   cmd->add_option("--python", o->python, "python with matplotlib, for the plot")->capture_default_str();
   cmd->add_option("--plot-script", o->plot_script, "plot script (default: the repository's tools/plot_compare.py)");
@@ -319,8 +329,9 @@ void add_compare_command(CLI::App& app, int& exit_code) {
 
     const ScriptedControls script(o->seconds, spec.dt, spec.thrust);
     std::vector<Run> runs;
-    std::vector<std::string> names = {"custom", "bullet"};
-    if (o->with_plain) names.push_back("bullet-plain");
+    std::vector<std::string> names = backend_names();
+    if (o->with_plain)
+      for (const std::string& ref : reference_backend_names()) names.push_back(ref);
     for (const auto& n : names) runs.push_back(Run{n, std::make_unique<Simulation>(spec, n), {}, 0.0});
 
     for (long i = 0; i < script.steps(); ++i) {

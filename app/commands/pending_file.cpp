@@ -44,6 +44,7 @@ PendingFile::PendingFile(fs::path destination) : destination_(std::move(destinat
   const fs::file_status st = fs::status(destination_, ec);
   direct_ = fs::exists(st) && !fs::is_regular_file(st) && !fs::is_directory(st);
   temp_ = direct_ ? destination_ : temp_beside(destination_);
+  if (!direct_) guard_ = InterruptGuard(temp_, InterruptGuard::Kind::kFile);
 }
 
 PendingFile::~PendingFile() {
@@ -61,10 +62,12 @@ std::string PendingFile::commit() {
   }
   fs::rename(temp_, destination_, ec);
   if (ec) {
+    const std::string why = ec.message();
     fs::remove(temp_, ec);
-    return ec.message();
+    return why;
   }
   committed_ = true;
+  guard_.release();  // after the rename: until then a signal must still remove the temporary
   return "";
 }
 
@@ -90,6 +93,7 @@ OutputDirectory::OutputDirectory(fs::path dir) : dir_(std::move(dir)) {
   std::error_code ec;
   if (fs::is_directory(dir_, ec)) return;
   if (fs::exists(dir_, ec)) throw SceneError(dir_.string() + ": cannot create the output directory (a file is there)");
+  guard_ = InterruptGuard(dir_, InterruptGuard::Kind::kDirectoryIfEmpty);  // before it exists
   created_ = fs::create_directories(dir_, ec);
   if (ec || !fs::is_directory(dir_, ec))
     throw SceneError(dir_.string() + ": cannot create the output directory (" + ec.message() + ")");

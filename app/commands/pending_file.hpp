@@ -2,12 +2,15 @@
 // (".STEM.partial-PID.EXT": the extension kept for tools that go by it) and renamed onto it by commit(). A run that fails midway throws before
 // commit(); the destructor then removes the temporary, so no partial file is ever left under the
 // destination's name (and a file already there from an earlier run stays as it was). A device
-// or a pipe (--csv /dev/stdout) is written in place.
+// or a pipe (--csv /dev/stdout) is written in place. A SIGINT or SIGTERM runs no destructor:
+// the temporaries are entered in interrupt_cleanup.hpp's table, which the signal handler empties.
 #pragma once
 
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include "commands/interrupt_cleanup.hpp"
 
 namespace lahaut::cli {
 
@@ -28,6 +31,7 @@ class PendingFile {
   std::filesystem::path destination_, temp_;
   bool direct_ = false;  // a device or pipe: written in place
   bool committed_ = false;
+  InterruptGuard guard_;  // the temporary, removed by a SIGINT or SIGTERM
 };
 
 // A text output (CSV, Markdown) through a PendingFile. open() and commit() throw SceneError
@@ -52,11 +56,15 @@ class OutputDirectory {
   ~OutputDirectory();
   OutputDirectory(const OutputDirectory&) = delete;
   OutputDirectory& operator=(const OutputDirectory&) = delete;
-  void keep() { created_ = false; }
+  void keep() {
+    created_ = false;
+    guard_.release();
+  }
 
  private:
   std::filesystem::path dir_;
   bool created_ = false;
+  InterruptGuard guard_;  // a directory created here, removed (when empty) by a SIGINT or SIGTERM
 };
 
 }  // namespace lahaut::cli

@@ -6,13 +6,14 @@
 #include <optional>
 #include <string>
 
+#include "physics/backend.hpp"
 #include "physics/scene_spec.hpp"
 
 namespace lahaut::cli {
 
 struct SceneOptions {
   std::string scene;
-  std::string backend = "custom";
+  std::string backend = backend_names().front();  // the registry's first: custom
   std::optional<int> balloons;
   std::optional<int> birds;
   std::optional<uint64_t> seed;

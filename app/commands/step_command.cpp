@@ -35,7 +35,7 @@ std::unique_ptr<Simulation> start_simulation(const StepOptions& o, const CLI::Ap
       throw SceneError(std::string("--load-state: the state carries its own scene and backend; ") +
                        opt + " cannot change them");
   const std::vector<uint8_t> bytes = read_state_file(o.load_state);
-  auto sim = std::make_unique<Simulation>(SceneSpec{}, "custom");
+  auto sim = std::make_unique<Simulation>(SceneSpec{}, backend_names().front());  // replaced by the state's
   try {
     sim->restore_state(bytes);
   } catch (const StateError& e) {

@@ -2,6 +2,7 @@
 // camera and panel toggles, scene loading.
 #include <exception>
 
+#include "physics/backend.hpp"
 #include "physics/scene_toml.hpp"
 #include "sandbox/sandbox_state.hpp"
 
@@ -20,10 +21,6 @@ void after_rebuild(SandboxState& s) {
 }
 
 }  // namespace
-
-std::string other_backend(const std::string& name) {
-  return name == "bullet" ? "custom" : "bullet";
-}
 
 void init_state(SandboxState& s, SceneSpec spec, const std::string& backend,
                 const std::string& source) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "physics/backend.hpp"
 #include "physics/scene_toml.hpp"
 #include "sim/run_summary.hpp"
 
@@ -30,7 +31,7 @@ void CompareTwin::follow(const Simulation& sim) {
   const bool rebuilt = twin_ == nullptr || followed_ != &sim || followed_backend_ != sim.backend_name() ||
                        sim.steps() < followed_steps_ || twin_->spec().name != sim.spec().name;
   if (rebuilt) {
-    twin_ = std::make_unique<Simulation>(sim.spec(), sim.backend_name() == "bullet" ? "custom" : "bullet");
+    twin_ = std::make_unique<Simulation>(sim.spec(), other_backend(sim.backend_name()));
     followed_ = &sim;
     followed_backend_ = sim.backend_name();
     physics_ms_ = 0.0;
@@ -63,8 +64,9 @@ void CompareTwin::step(int steps) {
 const WorldSnapshot& CompareTwin::snapshot() const { return twin_->diverged() ? last_good_ : twin_->snapshot(); }
 
 SplitSides split_sides(const Simulation& primary, const Simulation& twin) {
-  if (primary.backend_name() == "bullet") return {&twin, &primary};
-  return {&primary, &twin};
+  // The first of the registry's backends on the left (custom left, bullet right).
+  if (primary.backend_name() == backend_names().front()) return {&primary, &twin};
+  return {&twin, &primary};
 }
 
 nlohmann::json compare_json(const CompareState& compare, const Simulation& primary) {

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "physics/backend.hpp"
 #include "physics/scene_spec.hpp"
 #include "sandbox/compare_view.hpp"
 
@@ -12,7 +13,7 @@ namespace lahaut::sandbox {
 struct SandboxOptions {
   SceneSpec spec;            // validated
   std::string scene_source;  // what --scene said, shown in the Scene panel
-  std::string backend = "custom";
+  std::string backend = backend_names().front();  // the registry's first: custom
   int width = 1280, height = 720;
   // Quit once this many simulated seconds have run (< 0: never). While paused (Space, or a
   // divergence), wall seconds count instead, so an automated run always ends.

@@ -84,7 +84,5 @@ void apply_tunables(SandboxState& state);
 bool load_scene_into(SandboxState& state, const std::string& name_or_path);
 // Rebuilds the same scene (live parameters included) on another backend.
 void switch_backend(SandboxState& state, const std::string& name);
-// The other backend's name (custom <-> bullet).
-std::string other_backend(const std::string& name);
 
 }  // namespace lahaut::sandbox

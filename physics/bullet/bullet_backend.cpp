@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
-#include <cstring>
 #include <string>
 
 #include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
@@ -28,36 +26,6 @@ void BulletBackend::build(const SceneSpec& spec) {
   auto s = std::make_unique<bullet::Scene>();
   s->spec = spec;
   s->tuning = tuning_;
-  if (const char* env = std::getenv("LAHAUT_BULLET_TUNE"); env && name_ == "bullet") {  // EXPERIMENT
-    std::string all(env);
-    size_t pos = 0;
-    while (pos < all.size()) {
-      size_t end = all.find(',', pos);
-      if (end == std::string::npos) end = all.size();
-      const std::string kv = all.substr(pos, end - pos);
-      const size_t eq = kv.find('=');
-      const std::string k = kv.substr(0, eq);
-      const double v = eq == std::string::npos ? 1.0 : std::atof(kv.c_str() + eq + 1);
-      bullet::Tuning& t = s->tuning;
-      if (k == "park") t.park_unfiltered = v != 0;
-      else if (k == "pair") t.balloon_pair_algorithm = v != 0;
-      else if (k == "spec") t.speculative_margin = v;
-      else if (k == "iters") t.solver_iterations = static_cast<int>(v);
-      else if (k == "sweep") t.broadphase = v != 0 ? bullet::BroadphaseKind::kAxisSweep : bullet::BroadphaseKind::kDbvt;
-      else if (k == "sleep") t.sleeping = v != 0;
-      else if (k == "batch") t.batch_removal = v != 0;
-      else if (k == "rope") t.rope_iterations = static_cast<int>(v);
-      else if (k == "collide") t.default_filter = v != 0;
-      else if (k == "group") t.one_group_while_awake = v != 0;
-      else if (k == "lean") t.lean_soft_solver = v != 0;
-      else if (k == "tether") t.tether_constraints = v != 0;
-      else if (k == "terp") t.tether_erp = v;
-      else if (k == "erp") t.erp = v;
-      else if (k == "erp2") t.erp2 = v;
-      else if (k == "splitthr") t.split_threshold = v;
-      pos = end + 1;
-    }
-  }
   s->h = spec.dt / std::max(1, spec.substeps);
   s->factory = std::make_unique<BalloonFactory>(s->spec);
   bullet::create_world(*s);

@@ -3,11 +3,12 @@
 #include <unistd.h>
 
 #include <cctype>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
+#include "commands/child_process.hpp"
 #include "commands/pending_file.hpp"
 #include "render/image_io.hpp"
 #include "render/render_error.hpp"
@@ -36,12 +37,6 @@ void check_file_writable(const std::string& out) {
   if (fs::is_directory(p, ec)) throw RenderError("cannot write " + out + ": it is a directory");
   if (access(dir.c_str(), W_OK) != 0 || (fs::exists(p, ec) && access(p.c_str(), W_OK) != 0))
     throw RenderError("cannot write " + out + ": permission denied");
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
 }
 
 // The temporary's rename onto the destination, as a RenderError when it fails.
@@ -75,27 +70,91 @@ class PngFile final : public FrameSink {
   std::vector<uint8_t> last_;
 };
 
+// The frames go into a hidden folder and are moved into place by close(), so a run that fails
+// midway (or is interrupted) leaves no half sequence. A target that does not exist yet gets the
+// hidden folder beside it, renamed onto it at the end; an existing one gets it inside, and its
+// frames are renamed out of it one by one (after checking that nothing is in their way).
 class PngSequence final : public FrameSink {
  public:
-  PngSequence(std::string out, int w, int h) : dir_(std::move(out)), w_(w), h_(h) {
+  PngSequence(const std::string& out, int w, int h) : dir_(without_trailing_slash(out)), w_(w), h_(h) {
     std::error_code ec;
-    fs::create_directories(dir_, ec);
-    if (!fs::is_directory(dir_) || access(dir_.c_str(), W_OK) != 0)
-      throw RenderError("cannot write frames into " + dir_.string() + ": not a writable directory");
+    if (fs::exists(dir_, ec)) {
+      if (!fs::is_directory(dir_, ec) || access(dir_.c_str(), W_OK) != 0) unwritable();
+      existed_ = true;
+      hidden_ = dir_ / hidden_name(".frames");
+    } else {
+      const fs::path parent = dir_.has_parent_path() ? dir_.parent_path() : fs::path(".");
+      if (!fs::is_directory(parent, ec)) {
+        try {
+          parent_.emplace(parent);  // created, and removed again if the run leaves it empty
+        } catch (const std::exception&) {
+          unwritable();
+        }
+      }
+      if (access(parent.c_str(), W_OK) != 0) unwritable();
+      std::string stem = ".";  // appended: g++ 12 warns (-Wrestrict) on literal + rvalue
+      stem += dir_.filename().string();
+      hidden_ = parent / hidden_name(stem);
+    }
+    guard_ = InterruptGuard(hidden_, InterruptGuard::Kind::kDirectoryTree);
+    if (!fs::create_directory(hidden_, ec)) unwritable();
+  }
+  ~PngSequence() override {
+    std::error_code ec;
+    if (!hidden_.empty()) fs::remove_all(hidden_, ec);  // nothing there once close() succeeded
   }
   void write(const std::vector<uint8_t>& rgb) override {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%05d.png", index_++);
-    render::write_png(dir_ / name, w_, h_, rgb);
+    try {
+      render::write_png(hidden_ / frame_name(index_), w_, h_, rgb);
+    } catch (const RenderError&) {
+      throw RenderError("cannot write frame " + std::to_string(index_) + " into " + dir_.string() +
+                        " (disk full or not writable); no frames written");
+    }
+    ++index_;
   }
-  void close() override {}
+  void close() override {
+    std::error_code ec;
+    if (!existed_) {
+      fs::rename(hidden_, dir_, ec);
+      if (ec) throw RenderError("cannot write frames into " + dir_.string() + ": " + ec.message() + "; no frames written");
+      if (parent_) parent_->keep();
+    } else {
+      for (int i = 0; i < index_; ++i)
+        if (fs::is_directory(dir_ / frame_name(i), ec))
+          throw RenderError("cannot write " + (dir_ / frame_name(i)).string() + ": it is a directory; no frames written");
+      for (int i = 0; i < index_; ++i) {
+        fs::rename(hidden_ / frame_name(i), dir_ / frame_name(i), ec);
+        if (ec) throw RenderError("cannot write " + (dir_ / frame_name(i)).string() + ": " + ec.message());
+      }
+      fs::remove(hidden_, ec);
+    }
+    hidden_.clear();
+    guard_.release();
+  }
   Kind kind() const override { return Kind::kDirectory; }
   std::string path() const override { return dir_.string(); }
 
  private:
-  fs::path dir_;
+  static std::string frame_name(int i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", i);
+    return name;
+  }
+  static fs::path without_trailing_slash(std::string out) {
+    while (out.size() > 1 && out.back() == '/') out.pop_back();
+    return out;
+  }
+  static std::string hidden_name(const std::string& stem) { return stem + ".partial-" + std::to_string(::getpid()); }
+  [[noreturn]] void unwritable() const {
+    throw RenderError("cannot write frames into " + dir_.string() + ": not a writable directory");
+  }
+
+  fs::path dir_, hidden_;
   int w_, h_;
   int index_ = 0;
+  bool existed_ = false;
+  std::optional<OutputDirectory> parent_;  // a missing parent, created for the sequence
+  InterruptGuard guard_;                   // the hidden folder, removed by a SIGINT or SIGTERM
 };
 
 class Mp4Pipe final : public FrameSink {
@@ -110,35 +169,37 @@ class Mp4Pipe final : public FrameSink {
     check_file_writable(out_);
     char rate[32];
     std::snprintf(rate, sizeof rate, "%g", fps);
-    command_ = "ffmpeg -loglevel error -f rawvideo -pix_fmt rgb24 -s " + std::to_string(w) + "x" + std::to_string(h) +
-               " -r " + rate + " -i - -pix_fmt yuv420p -y " + shell_quote(file_.temp_path().string());
-  }
-  ~Mp4Pipe() override {
-    if (pipe_ != nullptr) pclose(pipe_);
+    // "file:" makes ffmpeg take the name as a file whatever it holds (a ':' would otherwise
+    // name a protocol); the arguments reach it as they are, through no shell.
+    argv_ = {"ffmpeg", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24",
+             "-s", std::to_string(w) + "x" + std::to_string(h), "-r", rate, "-i", "-",
+             "-pix_fmt", "yuv420p", "-y", "file:" + file_.temp_path().string()};
   }
   void write(const std::vector<uint8_t>& rgb) override {
     // ffmpeg starts with the first frame: a run that fails before it leaves no empty .mp4.
-    if (pipe_ == nullptr) {
-      std::signal(SIGPIPE, SIG_IGN);  // a dying ffmpeg must give an error, not kill us
-      pipe_ = popen(command_.c_str(), "w");
-      if (pipe_ == nullptr) throw RenderError("cannot start ffmpeg to write " + out_);
+    if (!ffmpeg_) {
+      try {
+        ffmpeg_.emplace(argv_, ChildProcess::Stdin::kPipe);
+      } catch (const std::exception& e) {
+        throw RenderError(std::string(e.what()) + " to write " + out_);
+      }
     }
-    if (!failed_ && std::fwrite(rgb.data(), 1, rgb.size(), pipe_) != rgb.size()) failed_ = true;
+    if (!failed_ && !ffmpeg_->write(rgb.data(), rgb.size())) failed_ = true;
   }
   void close() override {
-    if (pipe_ == nullptr) return;
-    const int status = pclose(pipe_);
-    pipe_ = nullptr;
-    if (failed_ || status != 0) throw RenderError("ffmpeg failed to write " + out_ + "; no file written");
+    if (!ffmpeg_) return;
+    const ExitStatus status = ffmpeg_->wait();
+    if (failed_ || !status.ok()) throw RenderError("ffmpeg failed to write " + out_ + "; no file written");
     commit(file_);
   }
   Kind kind() const override { return Kind::kMp4; }
   std::string path() const override { return out_; }
 
  private:
-  std::string out_, command_;
+  std::string out_;
+  std::vector<std::string> argv_;
   PendingFile file_;  // ffmpeg writes a temporary, renamed onto out_ once ffmpeg succeeded
-  FILE* pipe_ = nullptr;
+  std::optional<ChildProcess> ffmpeg_;  // declared after file_: waited for before the temporary goes
   bool failed_ = false;
 };
 

@@ -15,6 +15,7 @@
 #include "commands/commands.hpp"
 #include "commands/gui/frame_sink.hpp"
 #include "commands/gui/gui_commands.hpp"
+#include "commands/gui/scene_meshes.hpp"
 #include "commands/scene_options.hpp"
 #include "render/camera.hpp"
 #include "render/gl_context.hpp"
@@ -73,25 +74,23 @@ double process_cpu_ms() {
 }
 
 // The command line's meshes, else the scene's [meshes] keys (empty: the generated ones).
-render::RendererOptions renderer_options(const RenderOptions& o, const SceneSpec& spec) {
-  const auto pick = [](const std::string& cli, const std::string& scene) { return cli.empty() ? scene : cli; };
+render::RendererOptions renderer_options(const RenderOptions& o, const SceneMeshes& meshes) {
   render::RendererOptions r;
-  r.house_mesh = pick(o.house_mesh, spec.meshes.house);
-  r.balloon_mesh = pick(o.balloon_mesh, spec.meshes.balloon);
-  const bool birds = o.bird_meshes.size() == 2;
-  r.bird_up_mesh = birds ? o.bird_meshes[0] : spec.meshes.bird_up;
-  r.bird_down_mesh = birds ? o.bird_meshes[1] : spec.meshes.bird_down;
+  r.house_mesh = meshes.house.path;
+  r.balloon_mesh = meshes.balloon.path;
+  r.bird_up_mesh = meshes.bird_up.path;
+  r.bird_down_mesh = meshes.bird_down.path;
   r.occlusion_culling = !o.no_cull;
   return r;
 }
 
 class Renderer {
  public:
-  Renderer(const RenderOptions& o, const SceneSpec& spec)
+  Renderer(const RenderOptions& o, const SceneSpec& spec, const SceneMeshes& meshes)
       : o_(o),
         context_(render::ContextOptions{}),
         target_(o.width, o.height, o.samples),
-        scene_(renderer_options(o, spec)) {
+        scene_(renderer_options(o, meshes)) {
     scene_.set_stage(render::stage_from_spec(spec));
     const auto shown = [&](const char* part) {
       return std::find(o.hide.begin(), o.hide.end(), part) == o.hide.end();
@@ -134,7 +133,15 @@ int run_render(const RenderOptions& o) {
   const SceneSpec spec = load_scene(o.scene);
   step_count(o.seconds + o.frames.value_or(0) / o.fps, spec);  // refuses a run of absurdly many steps
   std::unique_ptr<FrameSink> sink = FrameSink::open(o.out, o.width, o.height, o.fps);
-  Renderer renderer(o, spec);  // fails fast (no display, bad asset) before the stepping
+  const SceneMeshes meshes(o.house_mesh, o.balloon_mesh, o.bird_meshes, spec, o.scene.scene);
+  // Fails fast (no display, bad asset) before the stepping.
+  std::optional<Renderer> made;
+  try {
+    made.emplace(o, spec, meshes);
+  } catch (const render::RenderError& e) {
+    throw render::RenderError(meshes.explain(e.what()));
+  }
+  Renderer& renderer = *made;
   Simulation sim(spec, o.scene.backend);
   // The motor, held: --boost pushes the house forward (+z: the flames leave the back pipes).
   if (!o.motor.empty()) sim.set_thrust({o.motor[0], o.motor[1], o.motor[2]});

@@ -8,6 +8,7 @@
 
 #include "commands/commands.hpp"
 #include "commands/gui/gui_commands.hpp"
+#include "commands/gui/scene_meshes.hpp"
 #include "commands/scene_options.hpp"
 #include "render/render_error.hpp"
 #include "sandbox/sandbox_app.hpp"
@@ -95,16 +96,15 @@ void add_run_command(CLI::App& app, int& exit_code) {
     o.auto_resolution = !opts->render_scale.has_value();  // a scale asked for stays put
     o.vsync = !opts->no_vsync;
     // The command line's meshes override the scene's [meshes] keys.
-    const auto pick = [](const std::string& cli, const std::string& scene) { return cli.empty() ? scene : cli; };
-    o.house_mesh = pick(opts->house_mesh, o.spec.meshes.house);
-    o.balloon_mesh = pick(opts->balloon_mesh, o.spec.meshes.balloon);
-    const bool birds = opts->bird_meshes.size() == 2;
-    o.bird_up_mesh = birds ? opts->bird_meshes[0] : o.spec.meshes.bird_up;
-    o.bird_down_mesh = birds ? opts->bird_meshes[1] : o.spec.meshes.bird_down;
+    const SceneMeshes meshes(opts->house_mesh, opts->balloon_mesh, opts->bird_meshes, o.spec, opts->scene.scene);
+    o.house_mesh = meshes.house.path;
+    o.balloon_mesh = meshes.balloon.path;
+    o.bird_up_mesh = meshes.bird_up.path;
+    o.bird_down_mesh = meshes.bird_down.path;
     try {
       exit_code = sandbox::run_sandbox(o);
     } catch (const render::RenderError& e) {
-      std::cerr << "lahaut run: " << e.what() << "\n";
+      std::cerr << "lahaut run: " << meshes.explain(e.what()) << "\n";
       exit_code = kBadInput;
     }
   });
