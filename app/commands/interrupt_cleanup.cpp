@@ -95,7 +95,9 @@ void install_once() {
   if (g_installed.exchange(true)) return;
   for (int sig : kSignals) {
     struct sigaction old {};
-    if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler == SIG_IGN) continue;
+    // Ignored (nohup) stays ignored; a handler of the sandbox's own stays too.
+    if (::sigaction(sig, nullptr, &old) != 0 || (old.sa_flags & SA_SIGINFO) != 0 || old.sa_handler != SIG_DFL)
+      continue;
     struct sigaction sa {};
     sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);

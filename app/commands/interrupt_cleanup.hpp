@@ -6,7 +6,8 @@
 // the temporary files, removes the hidden frame folders and the output directories the run
 // created and left empty, then raises the signal again with its default action: the process ends
 // "killed by SIGINT" as it would have without the handler. A signal ignored when the process
-// started (nohup, a background job) stays ignored.
+// started (nohup, a background job) stays ignored, and a handler already in place (the
+// sandbox's) is left alone.
 #pragma once
 
 #include <sys/types.h>

@@ -7,6 +7,7 @@
 #include "app/sandbox/actions.cpp"
 #include "app/sandbox/checkpoint.cpp"
 #include "physics/scene_toml.hpp"
+#include "physics/backend.hpp"
 
 namespace {
 
@@ -76,6 +77,6 @@ TEST_P(SandboxCheckpointBackends, SaveThenRestoreContinuesAsFromTheSave) {
   EXPECT_EQ(s.sim->backend().state_hash(), later);
 }
 
-INSTANTIATE_TEST_SUITE_P(BothBackends, SandboxCheckpointBackends, testing::Values("custom", "bullet"));
+INSTANTIATE_TEST_SUITE_P(BothBackends, SandboxCheckpointBackends, testing::ValuesIn(lahaut::backend_names()));
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "physics/backend.hpp"
 #include "physics/scene_toml.hpp"
 #include "sim/process_memory.hpp"
 #include "sim/simulation.hpp"
@@ -69,7 +70,7 @@ TEST(Soak, UpSceneWithBalloonsMotorAndBackendSwitches) {
   for (long i = 0; i < steps; ++i) {
     const double t = i * dt;
     if (i > 0 && i % switch_steps == 0) {
-      sim.set_backend(sim.backend_name() == "custom" ? "bullet" : "custom");
+      sim.set_backend(lahaut::other_backend(sim.backend_name()));
       ++switches;
       attached = spec.balloons.count;
       release_times.clear();

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli_runner.hpp"
+#include "physics/backend.hpp"
 
 namespace {
 
@@ -55,7 +56,7 @@ TEST_P(SeedEquilibrium, SameRunSameHash) {
   EXPECT_NE(a["state_hash"], c["state_hash"]);
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, SeedEquilibrium, ::testing::Values("custom", "bullet"));
+INSTANTIATE_TEST_SUITE_P(Backends, SeedEquilibrium, ::testing::ValuesIn(lahaut::backend_names()));
 
 TEST(StepCommand, CsvHasOneRowPerStep) {
   const std::string csv = (std::filesystem::temp_directory_path() / "lahaut_step_test.csv").string();

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli_runner.hpp"
+#include "physics/backend.hpp"
 
 namespace {
 
@@ -44,7 +45,7 @@ TEST_P(StepState, ARunCutInTwoEndsWhereTheWholeRunEnds) {
   fs::remove(file);
 }
 
-INSTANTIATE_TEST_SUITE_P(BothBackends, StepState, testing::Values("custom", "bullet"));
+INSTANTIATE_TEST_SUITE_P(BothBackends, StepState, testing::ValuesIn(lahaut::backend_names()));
 
 TEST(StepState, ADivergedRunExitsThreeWithTheJsonSaying) {
   const fs::path scene = temp("absurd.toml");

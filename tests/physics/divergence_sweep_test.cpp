@@ -162,7 +162,7 @@ TEST_P(DivergenceSweep, ANonFiniteLiftIsCaughtAndNamed) {
   EXPECT_EQ(non_finite(snap), "");
 }
 
-INSTANTIATE_TEST_SUITE_P(BothBackends, DivergenceSweep, testing::Values("custom", "bullet"));
+INSTANTIATE_TEST_SUITE_P(BothBackends, DivergenceSweep, testing::ValuesIn(lahaut::backend_names()));
 
 }  // namespace
 }  // namespace lahaut

@@ -132,7 +132,7 @@ TEST_P(StateRestore, BytesThatAreNotAStateAreRefusedAndChangeNothing) {
   EXPECT_THROW(b->restore_state(foreign), StateError);
   EXPECT_EQ(b->state_hash(), before);
   // The other backend's state is not this one's.
-  auto other = make_backend(GetParam().backend == "custom" ? "bullet" : "custom");
+  auto other = make_backend(other_backend(GetParam().backend));
   other->build(spec);
   EXPECT_THROW(b->restore_state(other->save_state()), StateError);
   EXPECT_EQ(b->state_hash(), before);

@@ -45,6 +45,24 @@ const std::vector<BadCase> kCases = {
     {"render_mp4_odd_size",
      "render --scene balloon --seconds 0 --width 65 --height 64 --out {tmp}/out.mp4",
      {"out.mp4", "even width and height", "65x64"}},
+    // PNG sequences: the frames go into a hidden folder, moved into place only once all are
+    // written, so a failure leaves no half sequence. A directory in the way of the second frame
+    // (the old code wrote the first frame, then failed), a write that fails (the file size
+    // limit), and a target that is a file.
+    {"render_sequence_frame_in_the_way",
+     "render --scene balloon --seconds 0.3 --fps 10 --width 64 --height 64 --out {tmp}/seq/",
+     {"cannot write {tmp}/seq/frame_00001.png: it is a directory; no frames written"},
+     "",
+     "mkdir -p {tmp}/seq/frame_00001.png"},
+    {"render_sequence_write_fails",
+     "render --scene balloon --seconds 0.3 --fps 10 --width 64 --height 64 --out {tmp}/seq/",
+     {"cannot write frame 0 into {tmp}/seq (disk full or not writable); no frames written"},
+     "trap '' XFSZ; ulimit -f 2; "},
+    {"render_sequence_into_a_file",
+     "render --scene balloon --seconds 0.3 --fps 10 --width 64 --height 64 --out {tmp}/taken/",
+     {"cannot write frames into {tmp}/taken: not a writable directory"},
+     "",
+     "touch {tmp}/taken"},
     // Meshes.
     {"mesh_missing", kRender + kOut + "--house-mesh {data}/bad/missing.obj", {"missing.obj: file not found"}},
     {"mesh_empty", kRender + kOut + "--house-mesh {data}/bad/empty.obj", {"empty.obj: OBJ-file is too small"}},
@@ -68,7 +86,8 @@ const std::vector<BadCase> kCases = {
      {"nan_vertex.obj: vertex 1 is not finite"}},
     {"mesh_from_a_scene_key",
      "render --scene {data}/scenes/bad_mesh.toml --seconds 0 --width 64 --height 64 " + kOut,
-     {"cannot load mesh {data}/bad/empty.obj"}},
+     {"cannot load mesh {data}/bad/empty.obj: OBJ-file is too small",
+      "([meshes] house of scene {data}/scenes/bad_mesh.toml)"}},
     {"bird_pair_vertex_counts_differ",
      kRender + kOut + "--bird-meshes {data}/bad/bird_3_vertices.obj,{data}/bad/bird_4_vertices.obj",
      {"bird_3_vertices.obj", "bird_4_vertices.obj", "3 vs 6 vertices"}},
