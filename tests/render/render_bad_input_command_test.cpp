@@ -99,13 +99,13 @@ const std::vector<BadCase> kCases = {
      kRender + kOut + "--house-mesh {data}/bad/textured_truncated.obj",
      {"cannot load texture {data}/bad/truncated.png: truncated", "named by {data}/bad/textured_truncated.obj"}},
     // An encoder that dies midway: a stand-in ffmpeg first on PATH reads a little, writes a partial
-    // file where it was told to and fails.
+    // file where it was told to (its last argument, "file:PATH") and fails.
     {"render_mp4_encoder_fails_midway",
      "render --scene balloon --seconds 1 --fps 10 --width 64 --height 64 --out {tmp}/out.mp4",
      {"ffmpeg failed to write {tmp}/out.mp4; no file written"},
      "PATH={tmp}/bin:$PATH ",
      "mkdir {tmp}/bin && printf '#!/bin/sh\\nfor last; do :; done\\nhead -c 20000 >/dev/null\\n"
-     "echo partial > \"$last\"\\nexit 1\\n' > {tmp}/bin/ffmpeg && chmod +x {tmp}/bin/ffmpeg"},
+     "echo partial > \"${last#file:}\"\\nexit 1\\n' > {tmp}/bin/ffmpeg && chmod +x {tmp}/bin/ffmpeg"},
 };
 
 TEST_P(BadInput, Render) {
