@@ -5,7 +5,8 @@
 // balloons, the dbvt broadphase with every object in it, 10 solver iterations, no sleeping (the
 // balloons never deactivate, as the backend did before it was tuned). The forces, the tethers and
 // the string model are the scene's and are shared with `bullet`, so both simulate the same thing.
-// Not offered to users (backend_names() leaves it out); make_backend("bullet-plain") makes one.
+// Not offered to users: the registry (backend_factory.cpp) lists it among the references
+// (reference_backend_names()), not in backend_names(); make_backend("bullet-plain") makes one.
 #pragma once
 
 #include "bullet_backend.hpp"

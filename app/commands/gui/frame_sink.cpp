@@ -76,7 +76,7 @@ class PngFile final : public FrameSink {
 // frames are renamed out of it one by one (after checking that nothing is in their way).
 class PngSequence final : public FrameSink {
  public:
-  PngSequence(const std::string& out, int w, int h) : dir_(without_trailing_slash(out)), w_(w), h_(h) {
+  PngSequence(const std::string& out, int w, int h) : out_(out), dir_(without_trailing_slash(out)), w_(w), h_(h) {
     std::error_code ec;
     if (fs::exists(dir_, ec)) {
       if (!fs::is_directory(dir_, ec) || access(dir_.c_str(), W_OK) != 0) unwritable();
@@ -132,7 +132,7 @@ class PngSequence final : public FrameSink {
     guard_.release();
   }
   Kind kind() const override { return Kind::kDirectory; }
-  std::string path() const override { return dir_.string(); }
+  std::string path() const override { return out_; }
 
  private:
   static std::string frame_name(int i) {
@@ -149,6 +149,7 @@ class PngSequence final : public FrameSink {
     throw RenderError("cannot write frames into " + dir_.string() + ": not a writable directory");
   }
 
+  std::string out_;  // as the user wrote it ("frames/"), for the report
   fs::path dir_, hidden_;
   int w_, h_;
   int index_ = 0;
