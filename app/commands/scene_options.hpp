@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "physics/backend.hpp"
 #include "physics/scene_spec.hpp"
 
 namespace lahaut::cli {
@@ -17,7 +18,7 @@ struct SceneOptions {
   std::optional<double> max_memory;
   // The backend(s) the memory estimate is for: unset, --backend; "" both at once (compare).
   std::optional<std::string> estimate_for;
-  std::string backend = "custom";
+  std::string backend = backend_names().front();  // the registry's first: custom
   std::optional<int> balloons;
   std::optional<int> birds;
   std::optional<uint64_t> seed;
