@@ -42,8 +42,8 @@ class Backend {
   virtual std::string_view name() const = 0;
   // Rebuild the world from scratch.
   virtual void build(const SceneSpec& spec) = 0;
-  // Take the parameters that can change live (lift, air, drag, stiffness, damping, wind,
-  // thrust caps) from spec without rebuilding; counts and sizes are ignored.
+  // Take the live keys (scene_keys.hpp: Key::live, copied by scene_keys::copy_live) from spec
+  // without rebuilding; every other key (counts, sizes, masses) is ignored until the next build.
   virtual void update_params(const SceneSpec& spec) = 0;
   // Advance by dt (the scene's substeps happen inside).
   virtual void step(double dt, const Controls& controls) = 0;

@@ -1,6 +1,9 @@
-// The one table of TOML scene keys: for each key its table, name, the SceneSpec member it
-// reads and writes, its unit and the range a sane value lies in. The loader, the writer,
-// validate_scene, scene_equal and the docs test all walk this table, so a key is declared once.
+// The one table of scene parameters: for each TOML key its table, name, the SceneSpec member it
+// reads and writes, its unit, the range a sane value lies in, whether it is live (takes effect
+// without a rebuild) and, when the sandbox shows it, its slider hints. Its default is the
+// SceneSpec default (default_text). The loader, the writer, validate_scene, scene_equal, both
+// backends' live update (copy_live), the sandbox's parameter panels and the docs test all walk
+// this table, so a parameter is declared once.
 #pragma once
 
 #include <cstdint>
@@ -47,6 +50,17 @@ constexpr Range closed(double lo, double hi) { return {lo, hi, false, false}; }
 
 enum class Kind { Float, Int, Seed, Bool, String, Vec3, Vec3List, Palette };
 
+// How the sandbox shows a key: a slider (a checkbox for a boolean, three sliders "LABEL x/y/z"
+// for an [x, y, z] key) in `panel`. A key without a panel is set from the scene file only.
+struct Slider {
+  std::string_view panel;  // "House", "Balloons", ...; "" for none
+  const char* label = "";
+  double min = 0.0, max = 1.0;  // slider range (widened to hold the scene's own value)
+  const char* format = "%.3g";  // printf format of the value
+  bool logarithmic = false;     // for quantities that span decades (stiffness, lift)
+  const char* tooltip = "";     // what it does
+};
+
 struct Key {
   std::string_view table;  // "" for top-level keys
   std::string_view name;
@@ -54,10 +68,28 @@ struct Key {
   std::string_view unit;
   Range range = kAny;
   bool palette = false;  // a Vec3List of colours: also accepts "#rrggbb" strings
+  // Live: Backend::update_params and Simulation::apply_live_params honour a new value without a
+  // rebuild (on every backend that uses the key at all). Not live: it acts at the next build.
+  bool live = false;
+  Slider slider{};
+
+  // Builders for the table's rows: LAHAUT_KEY(...).make_live().in_panel({...}).
+  Key make_live() const {
+    Key k = *this;
+    k.live = true;
+    return k;
+  }
+  Key in_panel(const Slider& s) const {
+    Key k = make_live();  // a slider moves the running scene: only live keys have one
+    k.slider = s;
+    return k;
+  }
+  bool has_panel() const { return !slider.panel.empty(); }
 
   Kind kind() const;
   std::string full_name() const;       // "balloons.count", or "dt" at the top level
   std::string_view type_name() const;  // as docs/scenes.md writes it: "float", "integer", ...
+  std::string default_text() const;    // its value in SceneSpec{}, as the writer writes it
 
   template <class F>
   decltype(auto) visit(SceneSpec& s, F&& f) const {
@@ -96,5 +128,13 @@ void validate(const SceneSpec& spec,
 
 // Shortest text that reads back to the same double ("0.1", "1e+20", "inf").
 std::string format_double(double v);
+
+// The key's value in `spec` as TOML text ("0.1", "[1.0, 0.0, 0.0]", "\"uniform\""): what the
+// writer writes (scene_write.cpp).
+std::string value_text(const Key& key, const SceneSpec& spec);
+
+// Copies every live key's value from `from` to `to`: the one list of what a running scene may
+// change, shared by both backends' update_params and the simulation.
+void copy_live(const SceneSpec& from, SceneSpec& to);
 
 }  // namespace lahaut::scene_keys

@@ -68,7 +68,9 @@ std::string string_text(const std::string& s) {
   return out + "\"";
 }
 
-std::string value_text(const scene_keys::Key& key, const SceneSpec& spec) {
+}  // namespace
+
+std::string scene_keys::value_text(const scene_keys::Key& key, const SceneSpec& spec) {
   return key.visit(spec, [](const auto& v) -> std::string {
     using T = std::decay_t<decltype(v)>;
     if constexpr (std::is_same_v<T, double>) {
@@ -94,8 +96,6 @@ std::string value_text(const scene_keys::Key& key, const SceneSpec& spec) {
   });
 }
 
-}  // namespace
-
 std::string scene_to_toml(const SceneSpec& spec) {
   std::ostringstream out;
   out << "# Lahaut scene, every key given (written by scene_to_toml; the format: "
@@ -106,7 +106,7 @@ std::string scene_to_toml(const SceneSpec& spec) {
       current = key.table;
       out << "\n[" << current << "]\n";
     }
-    out << key.name << " = " << value_text(key, spec) << "\n";
+    out << key.name << " = " << scene_keys::value_text(key, spec) << "\n";
   }
   return out.str();
 }

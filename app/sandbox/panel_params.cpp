@@ -20,17 +20,35 @@ namespace {
 // A slider edits a copy; set_param checks it (a typed nan, inf or absurd value never reaches
 // the simulation) and hands it on.
 void slider(const ParamRow& r, SandboxState& s) {
-  double v = r.ref(s.tunables);
-  const double def = r.ref(s.defaults);
+  double v = r.get(s.tunables);
+  const double def = r.get(s.defaults);
   const double lo = slider_low(r, s.defaults), hi = slider_high(r, s.defaults);
   ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp;
   if (r.logarithmic) flags |= ImGuiSliderFlags_Logarithmic;
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
-  const bool changed =
-      ImGui::SliderScalar(r.label, ImGuiDataType_Double, &v, &lo, &hi, r.format, flags);
+  bool changed = false;
+  switch (r.widget) {
+    case Widget::Checkbox: {
+      bool on = v != 0.0;
+      changed = ImGui::Checkbox(r.label.c_str(), &on);
+      v = on ? 1.0 : 0.0;
+      break;
+    }
+    case Widget::IntSlider: {
+      int n = static_cast<int>(v);
+      changed = ImGui::SliderInt(r.label.c_str(), &n, static_cast<int>(lo), static_cast<int>(hi),
+                                 r.format, flags);
+      v = n;
+      break;
+    }
+    case Widget::Slider:
+      changed = ImGui::SliderScalar(r.label.c_str(), ImGuiDataType_Double, &v, &lo, &hi, r.format,
+                                    flags);
+      break;
+  }
   if (ImGui::IsItemHovered()) {
-    std::string where =
-        r.key.empty() ? std::string("sandbox setting") : "scene key " + std::string(r.key);
+    const std::string where =
+        r.key ? "scene key " + r.key_name() : std::string("sandbox setting");
     ImGui::SetTooltip("%s\n\n%s, scene value %g. Ctrl+click to type a value.", r.tooltip,
                       where.c_str(), def);
   }

@@ -14,6 +14,7 @@ namespace {
 
 std::string text(double v) { return scene_keys::format_double(v); }
 std::string text(int v) { return std::to_string(v); }
+std::string text(long long v) { return std::to_string(v); }
 // Shortest text of a float ("0.3", not the double 0.30000001192092896).
 std::string text(float v) {
   if (!std::isfinite(v)) return text(static_cast<double>(v));
@@ -44,21 +45,30 @@ bool check_value(SandboxState& s, const std::string& name, T& value, T current, 
 
 }  // namespace
 
-double slider_low(const ParamRow& r, Tunables& d) { return std::min(r.min, r.ref(d)); }
-double slider_high(const ParamRow& r, Tunables& d) { return std::max(r.max, r.ref(d)); }
+double slider_low(const ParamRow& r, const Tunables& d) { return std::min(r.min, r.get(d)); }
+double slider_high(const ParamRow& r, const Tunables& d) { return std::max(r.max, r.get(d)); }
 float slider_low(const AnimParamRow& r, Tunables& d) { return std::min(r.min, r.ref(d)); }
 float slider_high(const AnimParamRow& r, Tunables& d) { return std::max(r.max, r.ref(d)); }
 
 bool set_param(SandboxState& s, const ParamRow& r, double value) {
-  const std::string name = name_of(r.panel, r.label);
-  if (!check_value(s, name, value, r.ref(s.tunables), slider_low(r, s.defaults), slider_high(r, s.defaults)))
+  const std::string name = name_of(r.panel, r.label.c_str());
+  const double current = r.get(s.tunables);
+  const double lo = slider_low(r, s.defaults), hi = slider_high(r, s.defaults);
+  if (r.widget == Widget::IntSlider && std::isfinite(value)) {
+    // Integer text in the messages ("1000000", not "1e+06").
+    long long v = std::llround(std::clamp(value, -1e18, 1e18));
+    if (!check_value(s, name, v, static_cast<long long>(current), std::llround(lo), std::llround(hi)))
+      return false;
+    value = static_cast<double>(v);
+  } else if (!check_value(s, name, value, current, lo, hi)) {
     return false;
+  }
   Tunables next = s.tunables;
-  r.ref(next) = value;
+  r.set(next, value);
   try {
     validate_scene(next.scene, name);
   } catch (const SceneError& e) {
-    s.param_error = std::string(e.what()) + "; kept " + text(r.ref(s.tunables));
+    s.param_error = std::string(e.what()) + "; kept " + text(current);
     s.status = "value refused: " + name;
     return false;
   }

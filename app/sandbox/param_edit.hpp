@@ -12,8 +12,8 @@
 namespace lahaut::sandbox {
 
 // The slider's range: the row's, widened to hold the scene's own value.
-double slider_low(const ParamRow& row, Tunables& defaults);
-double slider_high(const ParamRow& row, Tunables& defaults);
+double slider_low(const ParamRow& row, const Tunables& defaults);
+double slider_high(const ParamRow& row, const Tunables& defaults);
 float slider_low(const AnimParamRow& row, Tunables& defaults);
 float slider_high(const AnimParamRow& row, Tunables& defaults);
 

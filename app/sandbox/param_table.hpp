@@ -1,13 +1,19 @@
-// The sandbox's live parameters as one table: for each slider its panel, label, the value it
-// moves (an accessor into Tunables, as physics/scene_keys does for SceneSpec), its range and
-// the tooltip that says what it does. The parameter panels are drawn by walking this table, so
-// a new panel (flock, exhaust) is a few rows and a member of Tunables. Header-only and GL-free.
+// The sandbox's parameter panels, generated from the scene key table (physics/scene_keys.hpp):
+// each key with slider hints (Key::slider) gives one row here, three ("LABEL x/y/z") for an
+// [x, y, z] key, in the table's order; the sandbox's own time scale is the one row of its own.
+// Nothing is retyped: a key gains a slider by gaining a panel in scene_keys.cpp. The panels are
+// drawn by walking these rows (panel_params.cpp). GL-free.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "anim/anim_spec.hpp"
+#include "physics/scene_keys.hpp"
 #include "physics/scene_spec.hpp"
 
 namespace lahaut::sandbox {
@@ -20,124 +26,131 @@ struct Tunables {
   anim::AnimSpec anim;      // the flock and the exhaust (anim_param_table.hpp's rows)
 };
 
-using TunableRef = double& (*)(Tunables&);
+// What a row draws: a slider of a float (or of one component of an [x, y, z]), of an integer,
+// or a checkbox.
+enum class Widget { Slider, IntSlider, Checkbox };
 
 struct ParamRow {
-  std::string_view panel;  // "House", "Balloons", ...
-  const char* label;
-  TunableRef ref;
-  double min, max;       // slider range (widened to hold the scene's own value)
-  const char* format;    // printf format of the value
-  bool logarithmic;      // for quantities that span decades (stiffness, lift)
-  std::string_view key;  // the TOML key ("balloons.lift"), empty for the sandbox's own
-  const char* tooltip;   // what it does
+  std::string_view panel;          // "House", "Balloons", ...
+  std::string label;               // "lift", "wind x"
+  const scene_keys::Key* key;      // the scene key it moves; nullptr for the sandbox's own
+  int component;                   // 0, 1, 2 of an [x, y, z] key; -1 otherwise
+  double min, max;                 // slider range (widened to hold the scene's own value)
+  const char* format;              // printf format of the value
+  bool logarithmic;                // for quantities that span decades (stiffness, lift)
+  const char* tooltip;             // what it does
+  Widget widget = Widget::Slider;
+
+  std::string key_name() const { return key ? key->full_name() : std::string(); }
+  double get(const Tunables& t) const;
+  void set(Tunables& t, double v) const;  // integers are rounded, booleans are v != 0
 };
 
-#define LAHAUT_PARAM(panel, label, member, lo, hi, fmt, log, key, tip)                        \
-  ParamRow {                                                                                  \
-    panel, label, [](Tunables& t) -> double& { return t.member; }, lo, hi, fmt, log, key, tip \
-  }
+// Panels in display order: the key table's panels as they first appear, then "Time".
+const std::vector<std::string_view>& param_panels();
+const std::vector<ParamRow>& param_rows();
 
-// Panels in display order.
-inline const std::vector<std::string_view>& param_panels() {
-  static const std::vector<std::string_view> panels{"House",    "Balloons", "Strings", "Air",
-                                                    "Curtains", "Thrust",   "Time"};
-  return panels;
+// Copies the panel's values from `defaults` (the scene as loaded) into `t`.
+void reset_panel(std::string_view panel, Tunables& t, const Tunables& defaults);
+// True when any of the panel's values differs from its default.
+bool panel_changed(std::string_view panel, const Tunables& t, const Tunables& defaults);
+
+// Implementation (header-only: the sandbox tests compile it without the GUI).
+
+namespace detail {
+
+template <class F>
+inline void visit_number(const ParamRow& r, Tunables& t, F&& f) {
+  if (!r.key) {
+    f(t.time_scale);
+    return;
+  }
+  r.key->visit(t.scene, [&](auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, Vec3>)
+      f(v[r.component]);
+    else if constexpr (std::is_arithmetic_v<T>)
+      f(v);
+  });
 }
 
-inline const std::vector<ParamRow>& param_rows() {
-  static const std::vector<ParamRow> rows{
-      LAHAUT_PARAM("House", "drag", scene.house.drag, 0.0, 10.0, "%.3g", false, "house.drag",
-                   "Air drag on the house, F = -drag (v - wind).\nMore: it climbs and drifts "
-                   "slower and settles sooner."),
-
-      LAHAUT_PARAM("Balloons", "lift", scene.balloons.lift, 0.001, 10.0, "%.4g", true,
-                   "balloons.lift",
-                   "Net lift each tethered balloon gives the house at ground density.\n"
-                   "The house settles where n * lift * rho(y)/rho0 = its weight."),
-      LAHAUT_PARAM("Balloons", "buoyancy", scene.balloons.buoyancy, 0.0, 20.0, "%.3g", false,
-                   "balloons.buoyancy",
-                   "Upward push of the air on each balloon at ground density:\nhow hard the "
-                   "balloons pull their strings taut."),
-      LAHAUT_PARAM("Balloons", "drag", scene.balloons.drag, 0.0, 5.0, "%.3g", false,
-                   "balloons.drag",
-                   "Air drag on each balloon, F = -drag (v - wind).\nMore: the canopy sways less "
-                   "and follows the wind more."),
-      LAHAUT_PARAM("Balloons", "restitution", scene.balloons.restitution, 0.0, 1.0, "%.2f", false,
-                   "balloons.restitution",
-                   "Bounce of balloon-balloon contacts: 0 dead, 1 elastic."),
-      LAHAUT_PARAM("Balloons", "free lifetime", scene.balloons.free_lifetime, 0.0, 30.0, "%.1f s",
-                   false, "balloons.free_lifetime",
-                   "Seconds a released balloon flies before it leaves the simulation."),
-
-      LAHAUT_PARAM("Strings", "stiffness", scene.strings.stiffness, 1.0, 5000.0, "%.4g", true,
-                   "strings.stiffness",
-                   "Spring constant between neighbouring string particles (zero rest length).\n"
-                   "More: tauter strings, less stretch; very high values need a smaller dt."),
-      LAHAUT_PARAM("Strings", "damping", scene.strings.damping, 0.0, 50.0, "%.3g", false,
-                   "strings.damping",
-                   "Damping of the string particles per unit mass, F = -damping m v.\nMore: "
-                   "strings stop swinging sooner."),
-
-      LAHAUT_PARAM("Air", "density", scene.air.density, 0.05, 5.0, "%.3g", true, "air.density",
-                   "Air density at the ground, rho0. Lift and buoyancy scale with rho(y)/rho0."),
-      LAHAUT_PARAM("Air", "scale height", scene.air.scale_height, 0.0, 100.0, "%.3g", false,
-                   "air.scale_height",
-                   "Height over which the air thins by e: rho(y) = rho0 exp(-y / H).\n"
-                   "Higher: the house climbs higher. 0: uniform air (no ceiling)."),
-      LAHAUT_PARAM("Air", "wind x", scene.air.wind.x, -10.0, 10.0, "%.2f", false, "air.wind",
-                   "Wind velocity along x (east). Drags the house, the balloons and the curtains."),
-      LAHAUT_PARAM("Air", "wind y", scene.air.wind.y, -10.0, 10.0, "%.2f", false, "air.wind",
-                   "Wind velocity along y (up): an updraft or a downdraft."),
-      LAHAUT_PARAM("Air", "wind z", scene.air.wind.z, -10.0, 10.0, "%.2f", false, "air.wind",
-                   "Wind velocity along z (towards the default camera)."),
-
-      LAHAUT_PARAM("Curtains", "stiffness", scene.curtains.stiffness, 1.0, 5000.0, "%.4g", true,
-                   "curtains.stiffness",
-                   "Structural springs of the cloth (neighbours along rows and columns).\nMore: "
-                   "the cloth stretches less."),
-      LAHAUT_PARAM("Curtains", "shear", scene.curtains.shear_stiffness, 0.0, 5000.0, "%.4g", false,
-                   "curtains.shear_stiffness",
-                   "Diagonal springs: how much the cloth resists shearing."),
-      LAHAUT_PARAM("Curtains", "bend", scene.curtains.bend_stiffness, 0.0, 5000.0, "%.4g", false,
-                   "curtains.bend_stiffness",
-                   "Springs to neighbours two away: how much the cloth resists folding."),
-      LAHAUT_PARAM("Curtains", "damping", scene.curtains.damping, 0.0, 3.0, "%.3g", false,
-                   "curtains.damping",
-                   "Air friction on each cloth particle, F = -mu v.\nMore: the curtains settle "
-                   "sooner and flutter less."),
-      LAHAUT_PARAM("Curtains", "wind scale", scene.curtains.wind_scale, 0.0, 5.0, "%.2f", false,
-                   "curtains.wind_scale",
-                   "Scales the wind pressure S (w.n) n on the cloth, w = wind - house velocity."),
-
-      LAHAUT_PARAM("Thrust", "per event", scene.thrust.per_event, 0.0, 2.0, "%.2f", false,
-                   "thrust.per_event",
-                   "Force each arrow key press (or key repeat) adds along its axis."),
-      LAHAUT_PARAM("Thrust", "cap", scene.thrust.max, 0.0, 10.0, "%.2f", false, "thrust.max",
-                   "Largest motor force per axis (x and z)."),
-
-      LAHAUT_PARAM("Time", "time scale", time_scale, 0.0, 4.0, "%.2fx", false, "",
-                   "Simulated seconds per wall second. 1 is real time; the physics still takes\n"
-                   "fixed steps of the scene's dt, only more or fewer of them per frame."),
-  };
+inline std::vector<ParamRow> make_rows() {
+  std::vector<ParamRow> rows;
+  for (const scene_keys::Key& k : scene_keys::table()) {
+    if (!k.has_panel()) continue;
+    const scene_keys::Slider& s = k.slider;
+    ParamRow r{s.panel, s.label, &k, -1, s.min, s.max, s.format, s.logarithmic, s.tooltip};
+    switch (k.kind()) {
+      case scene_keys::Kind::Int:
+        r.widget = Widget::IntSlider;
+        break;
+      case scene_keys::Kind::Bool:
+        r.widget = Widget::Checkbox;
+        break;
+      default:
+        break;
+    }
+    if (k.kind() == scene_keys::Kind::Vec3) {
+      for (int c = 0; c < 3; ++c) {
+        ParamRow rc = r;
+        rc.label = std::string(s.label) + " " + "xyz"[c];
+        rc.component = c;
+        rows.push_back(rc);
+      }
+    } else {
+      rows.push_back(r);
+    }
+  }
+  rows.push_back(ParamRow{"Time", "time scale", nullptr, -1, 0.0, 4.0, "%.2fx", false,
+                          "Simulated seconds per wall second. 1 is real time; the physics still "
+                          "takes\nfixed steps of the scene's dt, only more or fewer of them per "
+                          "frame."});
   return rows;
 }
 
-#undef LAHAUT_PARAM
+}  // namespace detail
 
-// Copies the panel's values from `defaults` (the scene as loaded) into `t`.
-inline void reset_panel(std::string_view panel, Tunables& t, const Tunables& defaults) {
-  Tunables& d = const_cast<Tunables&>(defaults);  // accessors take non-const; only read here
-  for (const ParamRow& r : param_rows())
-    if (r.panel == panel) r.ref(t) = r.ref(d);
+inline double ParamRow::get(const Tunables& t) const {
+  double out = 0.0;
+  detail::visit_number(*this, const_cast<Tunables&>(t), [&](auto& v) { out = static_cast<double>(v); });
+  return out;
 }
 
-// True when any of the panel's values differs from its default.
-inline bool panel_changed(std::string_view panel, const Tunables& t, const Tunables& defaults) {
-  Tunables& a = const_cast<Tunables&>(t);
-  Tunables& d = const_cast<Tunables&>(defaults);
+inline void ParamRow::set(Tunables& t, double value) const {
+  detail::visit_number(*this, t, [&](auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, bool>)
+      v = value != 0.0;
+    else if constexpr (std::is_integral_v<T>)
+      v = static_cast<T>(std::llround(value));
+    else
+      v = static_cast<T>(value);
+  });
+}
+
+inline const std::vector<ParamRow>& param_rows() {
+  static const std::vector<ParamRow> rows = detail::make_rows();
+  return rows;
+}
+
+inline const std::vector<std::string_view>& param_panels() {
+  static const std::vector<std::string_view> panels = [] {
+    std::vector<std::string_view> out;
+    for (const ParamRow& r : param_rows())
+      if (std::find(out.begin(), out.end(), r.panel) == out.end()) out.push_back(r.panel);
+    return out;
+  }();
+  return panels;
+}
+
+inline void reset_panel(std::string_view panel, Tunables& t, const Tunables& defaults) {
   for (const ParamRow& r : param_rows())
-    if (r.panel == panel && r.ref(a) != r.ref(d)) return true;
+    if (r.panel == panel) r.set(t, r.get(defaults));
+}
+
+inline bool panel_changed(std::string_view panel, const Tunables& t, const Tunables& defaults) {
+  for (const ParamRow& r : param_rows())
+    if (r.panel == panel && r.get(t) != r.get(defaults)) return true;
   return false;
 }
 

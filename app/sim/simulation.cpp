@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "physics/forces.hpp"
+#include "physics/scene_keys.hpp"
 #include "sim/bounded_record.hpp"
 
 namespace lahaut {
@@ -84,7 +85,7 @@ void Simulation::set_spec(SceneSpec spec) {
 }
 
 void Simulation::apply_live_params(const SceneSpec& spec) {
-  spec_ = spec;
+  scene_keys::copy_live(spec, spec_);  // only what the backend takes live: spec_ stays its scene
   backend_->update_params(spec_);
 }
 

@@ -13,6 +13,7 @@
 #include "bullet_convert.hpp"
 #include "bullet_scene.hpp"
 #include "forces.hpp"
+#include "scene_keys.hpp"
 #include "step_clock.hpp"
 
 namespace lahaut {
@@ -73,32 +74,18 @@ void BulletBackend::update_params(const SceneSpec& spec) {
   log_.record_params(spec);
   bullet::Scene& s = *scene_;
   SceneSpec& cur = s.spec;
-  cur.gravity = spec.gravity;
-  cur.house.drag = spec.house.drag;
-  cur.balloons.buoyancy = spec.balloons.buoyancy;
-  cur.balloons.lift = spec.balloons.lift;
-  cur.balloons.drag = spec.balloons.drag;
-  cur.balloons.restitution = spec.balloons.restitution;
-  cur.balloons.spawn_height = spec.balloons.spawn_height;
-  cur.balloons.spawn_speed = spec.balloons.spawn_speed;
-  cur.balloons.free_lifetime = spec.balloons.free_lifetime;
-  cur.balloons.palette = spec.balloons.palette;
-  cur.strings.stiffness = spec.strings.stiffness;
-  cur.strings.damping = spec.strings.damping;
-  cur.air = spec.air;
-  cur.curtains.stiffness = spec.curtains.stiffness;
-  cur.curtains.shear_stiffness = spec.curtains.shear_stiffness;
-  cur.curtains.bend_stiffness = spec.curtains.bend_stiffness;
-  cur.curtains.damping = spec.curtains.damping;
-  cur.curtains.wind_scale = spec.curtains.wind_scale;
-  cur.curtains.gravity = spec.curtains.gravity;
-  cur.thrust = spec.thrust;
+  // The live keys go into the scene's spec (the balloon factory holds a reference to it: the
+  // spawn keys and the palette act on the next add); what Bullet keeps in its own objects
+  // (gravity, frictions, materials) is set again from it below.
+  scene_keys::copy_live(spec, cur);
 
   const btVector3 g = bullet::to_bt(cur.gravity);
   s.world->setGravity(g);
   s.world->getWorldInfo().m_gravity = g;
   if (!cur.house.fixed) s.house->setGravity(g);
   for (auto& b : s.balloons) b->body->setGravity(g);
+  // Bullet multiplies the frictions of a contact; the house's is 1 (bullet_world.cpp).
+  s.ground->setFriction(static_cast<btScalar>(cur.ground.friction));
   bullet::apply_balloon_materials(s);
   for (auto& b : s.balloons) bullet::apply_rope_material(s, *b->rope);
   bullet::apply_curtain_materials(s);

@@ -1,5 +1,6 @@
 // CustomBackend: building the world, live parameters, and the order of one step.
 #include "custom/custom_backend.hpp"
+#include "scene_keys.hpp"
 #include "step_clock.hpp"
 
 #include <algorithm>
@@ -54,27 +55,13 @@ void CustomBackend::build(const SceneSpec& spec) {
   measure(0.0);
 }
 
+// The live keys (scene_keys::copy_live) go into spec_, which the step reads every time (the
+// balloon factory holds a reference to it: the spawn keys and the palette act on the next add);
+// the strings and curtains keep their own copies of their parameters, refreshed here.
 void CustomBackend::update_params(const SceneSpec& s) {
-  spec_.balloons.lift = s.balloons.lift;
-  spec_.balloons.buoyancy = s.balloons.buoyancy;
-  spec_.balloons.drag = s.balloons.drag;
-  spec_.balloons.restitution = s.balloons.restitution;
-  spec_.balloons.free_lifetime = s.balloons.free_lifetime;
-  spec_.house.drag = s.house.drag;
-  spec_.ground.friction = s.ground.friction;
-  spec_.air = s.air;
-  spec_.strings.stiffness = s.strings.stiffness;
-  spec_.strings.damping = s.strings.damping;
-  spec_.strings.sleep_speed = s.strings.sleep_speed;
-  spec_.strings.sleep_age = s.strings.sleep_age;
+  scene_keys::copy_live(s, spec_);
   strings_.set_params(spec_.strings);  // refactors at the next step
-  spec_.curtains.stiffness = s.curtains.stiffness;
-  spec_.curtains.shear_stiffness = s.curtains.shear_stiffness;
-  spec_.curtains.bend_stiffness = s.curtains.bend_stiffness;
-  spec_.curtains.damping = s.curtains.damping;
-  spec_.curtains.wind_scale = s.curtains.wind_scale;
   curtains_.set_params(spec_.curtains);
-  spec_.thrust = s.thrust;
 }
 
 void CustomBackend::add_balloon() {

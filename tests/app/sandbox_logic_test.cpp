@@ -100,25 +100,39 @@ TEST(SandboxParams, EveryPanelHasRowsAndEveryRowAPanel) {
   EXPECT_EQ(used, panels);
 }
 
-// The row's accessor and the scene key it names reach the same SceneSpec member.
-TEST(SandboxParams, EveryRowMovesTheSceneKeyItNames) {
+// The rows are generated from the key table: each moves its own key's member (the right
+// component of an [x, y, z]) and nothing else of the scene, and every key with slider hints has
+// its rows.
+TEST(SandboxParams, EveryRowMovesTheSceneKeyItNamesAndNothingElse) {
+  size_t with_panel = 0, rows_with_key = 0;
+  for (const auto& k : scene_keys::table())
+    if (k.has_panel()) with_panel += k.kind() == scene_keys::Kind::Vec3 ? 3 : 1;
   for (const ParamRow& r : param_rows()) {
-    if (r.key.empty()) continue;
-    const size_t dot = r.key.find('.');
-    ASSERT_NE(dot, std::string_view::npos) << r.key;
-    const scene_keys::Key* key = scene_keys::find(r.key.substr(0, dot), r.key.substr(dot + 1));
-    ASSERT_NE(key, nullptr) << r.key;
+    if (!r.key) continue;
+    ++rows_with_key;
+    EXPECT_TRUE(r.key->live) << r.key_name() << " has a slider but is not live";
     Tunables t;
-    r.ref(t) = 0.123456;
-    bool seen = false;
-    key->visit(t.scene, [&](auto& v) {
-      using T = std::decay_t<decltype(v)>;
-      if constexpr (std::is_same_v<T, double>) seen = v == 0.123456;
-      if constexpr (std::is_same_v<T, Vec3>)
-        seen = v.x == 0.123456 || v.y == 0.123456 || v.z == 0.123456;
-    });
-    EXPECT_TRUE(seen) << r.label << " does not move " << r.key;
+    const double before = r.get(t);
+    const double moved = r.widget == Widget::Slider ? before + 0.125 : (before != 0.0 ? 0.0 : 1.0);
+    r.set(t, moved);
+    EXPECT_EQ(r.get(t), moved) << r.label;
+    const SceneSpec base;
+    for (const auto& other : scene_keys::table()) {
+      const bool same = other.visit_pair(base, t.scene, [](const auto& a, const auto& b) { return a == b; });
+      EXPECT_EQ(same, &other != r.key) << r.label << " vs " << other.full_name();
+    }
+    if (r.component >= 0) {  // only its own component moved
+      Vec3 was{}, now{};
+      r.key->visit(base, [&](const auto& x) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(x)>, Vec3>) was = x;
+      });
+      r.key->visit(t.scene, [&](const auto& x) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(x)>, Vec3>) now = x;
+      });
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(now[c] != was[c], c == r.component) << r.label << " " << c;
+    }
   }
+  EXPECT_EQ(rows_with_key, with_panel);
 }
 
 TEST(SandboxParams, EverySliderEndIsAValidScene) {
@@ -128,7 +142,7 @@ TEST(SandboxParams, EverySliderEndIsAValidScene) {
       for (double v : {r.min, r.max}) {
         Tunables t;
         t.scene = base;
-        r.ref(t) = v;
+        r.set(t, v);
         EXPECT_NO_THROW(validate_scene(t.scene, "test")) << scene << ": " << r.label << " = " << v;
       }
     }

@@ -1,5 +1,6 @@
 // docs/scenes.md against the key table: every key has a row in its table's section, with the
-// table's type and unit and the default the writer gives; no row documents a key that is gone.
+// table's type and unit, the default the writer gives and where it is set (its sandbox panel,
+// or the file only); no row documents a key that is gone.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -13,7 +14,7 @@ namespace lahaut {
 namespace {
 
 struct Row {
-  std::string type, default_value, unit, meaning;
+  std::string type, default_value, unit, meaning, sandbox;
 };
 using Key = std::pair<std::string, std::string>;  // (table, key); table "" for top-level keys
 
@@ -40,10 +41,10 @@ std::map<Key, Row> docs_rows() {
     std::vector<std::string> cells;
     std::stringstream ss(line.substr(1));
     for (std::string c; std::getline(ss, c, '|');) cells.push_back(trim(c));
-    EXPECT_GE(cells.size(), 5u) << line;
-    if (cells.size() < 5) continue;
+    EXPECT_GE(cells.size(), 6u) << line;
+    if (cells.size() < 6) continue;
     const std::string key = cells[0].substr(1, cells[0].size() - 2);
-    EXPECT_TRUE(rows.emplace(Key{section, key}, Row{cells[1], cells[2], cells[3], cells[4]}).second)
+    EXPECT_TRUE(rows.emplace(Key{section, key}, Row{cells[1], cells[2], cells[3], cells[4], cells[5]}).second)
         << "documented twice: " << section << "." << key;
   }
   return rows;
@@ -79,7 +80,24 @@ TEST(SceneDocs, EveryKeyIsDocumentedWithItsTypeUnitAndDefault) {
     EXPECT_EQ(r.unit, k.unit);
     EXPECT_EQ(r.default_value,
               "`" + defaults.at({std::string(k.table), std::string(k.name)}) + "`");
+    EXPECT_EQ(r.default_value, "`" + k.default_text() + "`");
     EXPECT_FALSE(r.meaning.empty());
+  }
+}
+
+// The last column says where a user sets the key: its sandbox panel ("Balloons panel"), or
+// "file only" for a key without a slider ("file only, live" when a running scene takes it, as
+// Backend::update_params does for the palette). So every key is in a panel or documented as
+// file-only, and the docs cannot claim a slider that is not there.
+TEST(SceneDocs, EveryKeyIsInAPanelOrDocumentedAsFileOnly) {
+  const auto rows = docs_rows();
+  for (const auto& k : scene_keys::table()) {
+    SCOPED_TRACE(k.full_name());
+    const auto it = rows.find({std::string(k.table), std::string(k.name)});
+    ASSERT_NE(it, rows.end());
+    const std::string want = k.has_panel() ? std::string(k.slider.panel) + " panel"
+                                           : (k.live ? "file only, live" : "file only");
+    EXPECT_EQ(it->second.sandbox, want);
   }
 }
 

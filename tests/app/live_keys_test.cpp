@@ -1,0 +1,194 @@
+// Every live key of the scene key table (Key::live) on both backends: a value changed while the
+// scene runs (Backend::update_params, Simulation::apply_live_params) must change what the key is
+// for, without a rebuild. Each key is flown twice through the same script, once unchanged and
+// once with the key changed after a few steps, and the two runs must part: the state hash after
+// the run differs (the default check), or a specific observable moves (the colour of balloons
+// added after the change, the thrust a key press gives, the flock's figures). A key a backend
+// does not use at all (the custom solver's string sleep on Bullet) must then leave that
+// backend's run exactly as it was, so "live" never claims more than a backend does. (That
+// every key is in a sandbox panel or documented as file only: scene_docs_test.)
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "app/sandbox/param_table.hpp"
+#include "app/sandbox/thrust_control.hpp"
+#include "physics/backend.hpp"
+#include "physics/scene_keys.hpp"
+#include "physics/scene_toml.hpp"
+#include "physics/scenes/scenes.hpp"
+#include "sim/simulation.hpp"
+
+namespace lahaut {
+namespace {
+
+using scene_keys::Key;
+
+constexpr int kChangeAt = 10;  // steps flown before the key changes
+constexpr int kSteps = 150;
+
+// The seed scene made to exercise every live key within 2.5 s: the house on the ground (lift
+// below its weight) so that the motor drags it across the lawn against ground friction,
+// curtains in a wind, balloons added after the change (spawn keys, palette) and released
+// (free lifetime).
+SceneSpec test_scene() {
+  SceneSpec s = seed_scene();
+  s.balloons.lift = 0.5;  // 5 * 0.5 = 2.5 < the house's weight of 4: it stays on the lawn
+  s.air.wind = {0.3, 0.0, 0.2};
+  return s;
+}
+
+Controls script(int step, const SceneSpec& spec) {
+  Controls c;
+  c.thrust = {spec.thrust.max, 0.0, 0.0};  // the backends take it capped (Simulation caps it)
+  if (step == 30) c.add_balloons = 3;
+  if (step == 40) c.release_balloons = 2;
+  return c;
+}
+
+// The changed value of a key: one that must show within the run, and passes validation.
+void perturb(const Key& k, SceneSpec& s) {
+  const std::string name = k.full_name();
+  if (name == "ground.friction") return void(s.ground.friction = 0.05);
+  if (name == "strings.sleep_speed") return void(s.strings.sleep_speed = 1.0);
+  if (name == "strings.sleep_age") return void(s.strings.sleep_age = 0.0);
+  if (name == "balloons.free_lifetime") return void(s.balloons.free_lifetime = 0.3);
+  if (name == "balloons.palette") return void(s.balloons.palette = {{0.1, 0.9, 0.1}});
+  k.visit(s, [](auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, double>) v = 1.5 * v + 0.1;
+    else if constexpr (std::is_same_v<T, int>) v = v + 1;
+    else if constexpr (std::is_same_v<T, bool>) v = !v;
+    else if constexpr (std::is_same_v<T, uint64_t>) v = v + 1;
+    else if constexpr (std::is_same_v<T, std::string>) v += "x";
+    else if constexpr (std::is_same_v<T, Vec3>) v = 1.5 * v + Vec3{0.3, 0.2, 0.1};
+    else v.push_back(Vec3{0.5});
+  });
+}
+
+// sleep_age only acts with a sleep speed at which strings can sleep: the base run of that key
+// has a high sleep speed and an age no run reaches, so that the change is the age alone.
+SceneSpec base_for(const Key& k) {
+  SceneSpec s = test_scene();
+  if (k.full_name() == "strings.sleep_age") {
+    s.strings.sleep_speed = 1.0;
+    s.strings.sleep_age = 100.0;
+  }
+  return s;
+}
+
+struct Flight {
+  uint64_t hash = 0;
+  std::vector<glm::vec3> added_colours;  // of the balloons added after the change
+  bool diverged = false;
+};
+
+Flight fly(const std::string& backend, const SceneSpec& base, const SceneSpec* changed) {
+  auto b = make_backend(backend);
+  b->build(base);
+  SceneSpec now = base;
+  for (int i = 0; i < kSteps; ++i) {
+    if (i == kChangeAt && changed) {
+      now = *changed;
+      b->update_params(now);
+    }
+    b->step(now.dt, script(i, now));
+  }
+  Flight r;
+  r.hash = b->state_hash();
+  r.diverged = b->stats().diverged;
+  WorldSnapshot snap;
+  b->snapshot(snap);
+  for (const BalloonView& v : snap.balloons)
+    if (v.attached) r.added_colours.push_back(v.color);
+  // The last three attached were added at step 30 (the releases take the most recent first,
+  // and release 2 of the 3): keep the colours of all attached; the check compares sets.
+  return r;
+}
+
+bool is_anim_key(const Key& k) { return k.table == "flock" || k.table == "exhaust" || k.table == "birds"; }
+bool is_caller_key(const Key& k) { return k.table == "thrust"; }  // read by the caller, not the step
+
+// Keys a backend does not use at all: a change, live or built, leaves its run as it was.
+bool unused_by(const std::string& backend, const Key& k) {
+  return backend == "bullet" && (k.full_name() == "strings.sleep_speed" || k.full_name() == "strings.sleep_age");
+}
+
+TEST(LiveKeys, EveryLivePhysicsKeyChangesTheRunOnEveryBackendThatUsesIt) {
+  int checked = 0;
+  for (const std::string& backend : backend_names()) {
+    for (const Key& k : scene_keys::table()) {
+      if (!k.live || is_anim_key(k) || is_caller_key(k)) continue;
+      SCOPED_TRACE(backend + " " + k.full_name());
+      const SceneSpec base = base_for(k);
+      SceneSpec changed = base;
+      perturb(k, changed);
+      ASSERT_NO_THROW(validate_scene(changed, "test"));
+      ASSERT_FALSE(scene_equal(base, changed));
+      const Flight a = fly(backend, base, nullptr);
+      const Flight b = fly(backend, base, &changed);
+      EXPECT_FALSE(a.diverged || b.diverged);
+      if (unused_by(backend, k)) {
+        EXPECT_EQ(a.hash, b.hash) << "the backend should not use this key";
+        auto built = make_backend(backend);
+        built->build(changed);
+        auto plain = make_backend(backend);
+        plain->build(base);
+        for (int i = 0; i < kSteps; ++i) built->step(base.dt, script(i, base)), plain->step(base.dt, script(i, base));
+        EXPECT_EQ(built->state_hash(), plain->state_hash()) << "not live, yet used at build";
+        continue;
+      }
+      if (k.full_name() == "balloons.palette") {
+        // Colours are not state: the balloons added after the change take the new palette.
+        int green = 0;
+        for (const glm::vec3& c : b.added_colours) green += c == glm::vec3(0.1f, 0.9f, 0.1f);
+        EXPECT_EQ(green, 1) << "the one balloon added at step 30 and still attached";
+        for (const glm::vec3& c : a.added_colours) EXPECT_NE(c, glm::vec3(0.1f, 0.9f, 0.1f));
+      } else {
+        EXPECT_NE(a.hash, b.hash) << "changing it live changed nothing";
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 20);
+}
+
+// thrust.max caps the motor where the simulation hands it to the backend; thrust.per_event is
+// what one arrow key press adds (the sandbox's ThrustControl reads the running scene's).
+TEST(LiveKeys, ThrustKeysActOnTheNextControl) {
+  for (const std::string& backend : backend_names()) {
+    SCOPED_TRACE(backend);
+    Simulation sim(test_scene(), backend);
+    sim.set_thrust({10.0, 0.0, 0.0});
+    EXPECT_DOUBLE_EQ(sim.controls().thrust.x, test_scene().thrust.max);
+    SceneSpec live = sim.spec();
+    live.thrust.max = 2.5;
+    live.thrust.per_event = 0.7;
+    sim.apply_live_params(live);
+    sim.set_thrust({10.0, 0.0, 0.0});
+    EXPECT_DOUBLE_EQ(sim.controls().thrust.x, 2.5);
+    sandbox::ThrustControl control;
+    control.press(sandbox::Arrow::kRight, sim.spec().thrust);
+    EXPECT_DOUBLE_EQ(std::abs(control.thrust().x), 0.7);
+  }
+}
+
+// A key that is not live is not taken by apply_live_params: the running scene keeps its value
+// until a rebuild (the sandbox never sends one, the table says so).
+TEST(LiveKeys, KeysThatAreNotLiveAreNotTakenLive) {
+  Simulation sim(test_scene(), "custom");
+  for (const Key& k : scene_keys::table()) {
+    if (k.live) continue;
+    SCOPED_TRACE(k.full_name());
+    SceneSpec changed = sim.spec();
+    perturb(k, changed);
+    sim.apply_live_params(changed);
+    const bool same = k.visit_pair(sim.spec(), test_scene(), [](const auto& a, const auto& b) { return a == b; });
+    EXPECT_TRUE(same);
+  }
+}
+
+}  // namespace
+}  // namespace lahaut
