@@ -147,7 +147,159 @@ const std::vector<Key> kTable = {
                    "motor or the wind pushes it along the lawn."}),
     LAHAUT_KEY("ground", "size", ground.size, "L", kPositive),
 
-    LAHAUT_KEY("birds", "count", birds.count, "-", closed(0, 100000)),
+    LAHAUT_KEY("birds", "count", birds.count, "-", closed(0, 100000))
+        .in_panel({"Flock", "birds", 0.0, 2000.0, "%d", true,
+                   "Birds in the flock (--birds N on the command line). Changing it re-spawns "
+                   "the flock."}),
+
+    // The flock ([flock]): FlockSpec, flock_exhaust_spec.hpp, where each is explained. Live keys
+    // go to the running flock (anim::Flock::set_params); the spawn keys (centre, radius, speed,
+    // flap jitter, scale_with_count) and the abrupt-turn metric's act when the flock is spawned.
+    LAHAUT_KEY("flock", "centre", flock.centre, "L"),
+    LAHAUT_KEY("flock", "spawn_radius", flock.spawn_radius, "L", kNonNegative),
+    LAHAUT_KEY("flock", "scale_with_count", flock.scale_with_count, "-"),
+    LAHAUT_KEY("flock", "initial_speed", flock.initial_speed, "L/s", kNonNegative),
+    LAHAUT_KEY("flock", "max_speed", flock.max_speed, "L/s", kPositive)
+        .in_panel({"Flock", "max speed", 0.5, 20.0, "%.2f", false,
+                   "Speed limit of the birds (the original's 5)."}),
+    LAHAUT_KEY("flock", "min_speed", flock.min_speed, "L/s", kNonNegative)
+        .in_panel({"Flock", "min speed", 0.0, 10.0, "%.2f", false,
+                   "Birds keep flying at least this fast (no hovering)."}),
+    LAHAUT_KEY("flock", "cohesion", flock.cohesion, "1/s^2", kNonNegative)
+        .in_panel({"Flock", "cohesion", 0.0, 2.0, "%.3g", false,
+                   "Pull toward the flock's centre (lambda * (centre - p)).\nMore: a tighter flock."}),
+    LAHAUT_KEY("flock", "separation", flock.separation, "1/s^2", kNonNegative)
+        .in_panel({"Flock", "separation", 0.0, 10.0, "%.3g", false,
+                   "Push away from neighbours closer than the separation radius."}),
+    LAHAUT_KEY("flock", "separation_radius", flock.separation_radius, "L", kPositive)
+        .in_panel({"Flock", "separation radius", 0.2, 8.0, "%.2f", false,
+                   "delta: neighbours closer than this push each other away (the original's 2 to 5)."}),
+    LAHAUT_KEY("flock", "far_weight", flock.far_weight, "-", kUnit)
+        .in_panel({"Flock", "far weight", 0.0, 1.0, "%.2f", false,
+                   "Weight of neighbours beyond delta in the alignment (the original's 0.25)."}),
+    LAHAUT_KEY("flock", "neighbour_radius", flock.neighbour_radius, "L", kPositive)
+        .in_panel({"Flock", "neighbour radius", 1.0, 20.0, "%.2f", false,
+                   "Birds farther than this are not neighbours (alignment fades to 0 here)."}),
+    LAHAUT_KEY("flock", "max_neighbours", flock.max_neighbours, "-", at_least(1)).make_live(),
+    LAHAUT_KEY("flock", "alignment", flock.alignment, "1/s", kNonNegative)
+        .in_panel({"Flock", "alignment", 0.0, 3.0, "%.3g", false,
+                   "Steer toward the neighbours' mean velocity: the flock flies as one."}),
+    LAHAUT_KEY("flock", "house_attraction", flock.house_attraction, "L/s^2", kNonNegative)
+        .in_panel({"Flock", "house attraction", 0.0, 5.0, "%.3g", false,
+                   "(log(d/dc) + (d/dc)^2) toward the house: pulls from afar, pushes closer than dc."}),
+    LAHAUT_KEY("flock", "house_distance", flock.house_distance, "L", kPositive)
+        .in_panel({"Flock", "house distance", 1.0, 30.0, "%.2f", false,
+                   "dc: the distance to the house the birds settle around."}),
+    LAHAUT_KEY("flock", "house_min_distance", flock.house_min_distance, "L", kPositive).make_live(),
+    LAHAUT_KEY("flock", "house_alignment", flock.house_alignment, "1/s", kNonNegative)
+        .in_panel({"Flock", "house alignment", 0.0, 3.0, "%.3g", false,
+                   "Steer toward the house's velocity: the flock keeps up with it."}),
+    LAHAUT_KEY("flock", "ground_repulsion", flock.ground_repulsion, "L^2/s^2", kNonNegative)
+        .in_panel({"Flock", "ground repulsion", 0.0, 10.0, "%.3g", false,
+                   "lambda / height, upward: keeps the birds off the lawn."}),
+    LAHAUT_KEY("flock", "ground_min_height", flock.ground_min_height, "L", kPositive).make_live(),
+    LAHAUT_KEY("flock", "flap_speed", flock.flap_speed, "1/s", kNonNegative)
+        .in_panel({"Flock", "flap speed", 0.0, 10.0, "%.2f /s", false,
+                   "Wing beats per second (the original's t = 2 time)."}),
+    LAHAUT_KEY("flock", "flap_speed_jitter", flock.flap_speed_jitter, "-", kUnit),
+    LAHAUT_KEY("flock", "flap_extrapolation", flock.flap_extrapolation, "-", kNonNegative)
+        .in_panel({"Flock", "extrapolation", 0.0, 1.5, "%.2f", false,
+                   "e: the blend weight runs from -e to 1 + e, past both wing shapes\n(a wider beat; "
+                   "the original's 0.5)."}),
+    LAHAUT_KEY("flock", "draw_scale", flock.draw_scale, "L", kPositive)
+        .in_panel({"Flock", "bird size", 0.05, 3.0, "%.2f", false,
+                   "Drawn size of a bird (the mesh's wingspan is about 1)."}),
+    LAHAUT_KEY("flock", "steer_to_avoid", flock.steer_to_avoid, "-")
+        .in_panel({"Flock", "steer to avoid", 0.0, 1.0, "", false,
+                   "Look ahead along the velocity and steer sideways around the house, the canopy\n"
+                   "and the ground. Off: the birds only feel the repulsive pushes."}),
+    LAHAUT_KEY("flock", "avoid_distance", flock.avoid_distance, "L", kPositive)
+        .in_panel({"Flock", "avoid distance", 0.5, 20.0, "%.2f", false,
+                   "How far ahead along its velocity a bird looks for obstacles."}),
+    LAHAUT_KEY("flock", "avoid_weight", flock.avoid_weight, "L/s^2", kNonNegative)
+        .in_panel({"Flock", "avoid weight", 0.0, 40.0, "%.3g", false,
+                   "Steer-to-avoid: sideways steering around the house, the canopy and the ground."}),
+    LAHAUT_KEY("flock", "avoid_margin", flock.avoid_margin, "L", kNonNegative)
+        .in_panel({"Flock", "avoid margin", 0.0, 3.0, "%.2f", false,
+                   "Obstacles are inflated by this for steer-to-avoid."}),
+    LAHAUT_KEY("flock", "ground_avoid_height", flock.ground_avoid_height, "L", kNonNegative).make_live(),
+    LAHAUT_KEY("flock", "canopy_cell", flock.canopy_cell, "L", kPositive).make_live(),
+    LAHAUT_KEY("flock", "bird_radius", flock.bird_radius, "L", kNonNegative).make_live(),
+    LAHAUT_KEY("flock", "ground_clearance", flock.ground_clearance, "L", kNonNegative).make_live(),
+    LAHAUT_KEY("flock", "bank_gravity", flock.bank_gravity, "L/s^2", kPositive).make_live(),
+    LAHAUT_KEY("flock", "bank_smoothing", flock.bank_smoothing, "s", kNonNegative).make_live(),
+    LAHAUT_KEY("flock", "max_bank", flock.max_bank, "rad", closed(0.0, 1.5707964))
+        .in_panel({"Flock", "bank", 0.0, 1.5, "%.2f rad", false, "Largest bank angle into turns."}),
+    LAHAUT_KEY("flock", "abrupt_angle", flock.abrupt_angle, "rad", closed(0.0, 3.1415927)),
+    LAHAUT_KEY("flock", "abrupt_window", flock.abrupt_window, "s", kPositive),
+    LAHAUT_KEY("flock", "heading_sample", flock.heading_sample, "s", kPositive),
+
+    // The exhaust ([exhaust]): ExhaustSpec (flock_exhaust_spec.hpp) and the pipes' layout
+    // (PipeLayout, scene_spec.hpp). The layout acts when the exhaust is built.
+    LAHAUT_KEY("exhaust", "pipes", exhaust_pipes.at, "L"),
+    LAHAUT_KEY("exhaust", "pipe_radius", exhaust_pipes.radius, "L", kPositive),
+    LAHAUT_KEY("exhaust", "pipe_length", exhaust_pipes.length, "L", kPositive),
+    LAHAUT_KEY("exhaust", "smoke_period", exhaust.smoke_period, "s", kPositive)
+        .in_panel({"Exhaust", "smoke period", 0.1, 5.0, "%.2f s", false,
+                   "Idle: one smoke puff per pipe every this many seconds (the original's 1 s)."}),
+    LAHAUT_KEY("exhaust", "smoke_per_puff", exhaust.smoke_per_puff, "-", closed(0, 10000)).make_live(),
+    LAHAUT_KEY("exhaust", "smoke_lifetime", exhaust.smoke_lifetime, "s", kPositive)
+        .in_panel({"Exhaust", "smoke lifetime", 0.2, 10.0, "%.2f s", false,
+                   "How long a smoke puff lives, growing and fading."}),
+    LAHAUT_KEY("exhaust", "smoke_speed", exhaust.smoke_speed, "L/s", kNonNegative).make_live(),
+    LAHAUT_KEY("exhaust", "smoke_rise", exhaust.smoke_rise, "L/s")
+        .in_panel({"Exhaust", "smoke rise", 0.0, 3.0, "%.2f", false,
+                   "The smoke relaxes toward rising at this speed."}),
+    LAHAUT_KEY("exhaust", "smoke_drag", exhaust.smoke_drag, "1/s", kNonNegative).make_live(),
+    LAHAUT_KEY("exhaust", "smoke_spread", exhaust.smoke_spread, "L/s", kNonNegative).make_live(),
+    LAHAUT_KEY("exhaust", "smoke_size0", exhaust.smoke_size0, "L", kNonNegative).make_live(),
+    LAHAUT_KEY("exhaust", "smoke_size1", exhaust.smoke_size1, "L", kNonNegative)
+        .in_panel({"Exhaust", "smoke size", 0.05, 3.0, "%.2f", false,
+                   "Side of a smoke billboard when it dies (it is born small)."}),
+    LAHAUT_KEY("exhaust", "smoke_alpha", exhaust.smoke_alpha, "-", kUnit)
+        .in_panel({"Exhaust", "smoke alpha", 0.0, 1.0, "%.2f", false,
+                   "Opacity of a fresh smoke billboard (the original's 0.5)."}),
+    LAHAUT_KEY("exhaust", "smoke_color", exhaust.smoke_color, "linear RGB", kUnit, true).make_live(),
+    LAHAUT_KEY("exhaust", "bulge_speed", exhaust.bulge_speed, "1/s", kPositive)
+        .in_panel({"Exhaust", "bulge speed", 0.2, 10.0, "%.2f", false,
+                   "c: pipe lengths per second the bulge travels."}),
+    LAHAUT_KEY("exhaust", "bulge_width", exhaust.bulge_width, "-", kPositive)
+        .in_panel({"Exhaust", "bulge width", 0.02, 0.5, "%.2f", false,
+                   "w: the Gaussian bulge's width, in pipe lengths."}),
+    LAHAUT_KEY("exhaust", "bulge_amplitude", exhaust.bulge_amplitude, "-", kNonNegative)
+        .in_panel({"Exhaust", "bulge amplitude", 0.0, 2.0, "%.2f", false,
+                   "A: the radius swells by 1 + A at the travelling bulge's peak."}),
+    LAHAUT_KEY("exhaust", "bell_time", exhaust.bell_time, "s", kPositive)
+        .in_panel({"Exhaust", "bell time", 0.05, 2.0, "%.2f s", false,
+                   "Seconds the bell takes to open (and to close)."}),
+    LAHAUT_KEY("exhaust", "bell_flare", exhaust.bell_flare, "-", kNonNegative)
+        .in_panel({"Exhaust", "bell flare", 0.0, 5.0, "%.2f", false,
+                   "Boost: the mouth's radius grows to r0 (1 + flare) when the bell is open."}),
+    LAHAUT_KEY("exhaust", "bell_start", exhaust.bell_start, "-", Range{0.0, 1.0, false, true}).make_live(),
+    LAHAUT_KEY("exhaust", "bell_power", exhaust.bell_power, "-", kPositive).make_live(),
+    LAHAUT_KEY("exhaust", "flame_rate", exhaust.flame_rate, "1/s", kNonNegative)
+        .in_panel({"Exhaust", "flame rate", 0.0, 300.0, "%.0f /s", false,
+                   "Flames per pipe per second with the bell open."}),
+    LAHAUT_KEY("exhaust", "flame_cone", exhaust.flame_cone, "rad", closed(0.0, 3.1415927))
+        .in_panel({"Exhaust", "flame cone", 0.0, 1.2, "%.2f rad", false,
+                   "Half-angle of the random cone the flames shoot in."}),
+    LAHAUT_KEY("exhaust", "flame_speed", exhaust.flame_speed, "L/s", kNonNegative)
+        .in_panel({"Exhaust", "flame speed", 0.0, 15.0, "%.2f", false,
+                   "Speed of the flames out of the mouth."}),
+    LAHAUT_KEY("exhaust", "flame_drag", exhaust.flame_drag, "1/s", kNonNegative).make_live(),
+    LAHAUT_KEY("exhaust", "flame_lifetime", exhaust.flame_lifetime, "s", kPositive)
+        .in_panel({"Exhaust", "flame lifetime", 0.05, 2.0, "%.2f s", false,
+                   "How long a flame lives (shorter than smoke)."}),
+    LAHAUT_KEY("exhaust", "flame_size0", exhaust.flame_size0, "L", kNonNegative).make_live(),
+    LAHAUT_KEY("exhaust", "flame_size1", exhaust.flame_size1, "L", kNonNegative)
+        .in_panel({"Exhaust", "flame size", 0.02, 1.5, "%.2f", false,
+                   "Side of a flame billboard when it dies."}),
+    LAHAUT_KEY("exhaust", "flame_alpha", exhaust.flame_alpha, "-", kUnit).make_live(),
+    LAHAUT_KEY("exhaust", "flame_core", exhaust.flame_core, "linear RGB", kUnit, true).make_live(),
+    LAHAUT_KEY("exhaust", "flame_edge", exhaust.flame_edge, "linear RGB", kUnit, true).make_live(),
+    LAHAUT_KEY("exhaust", "lifetime_jitter", exhaust.lifetime_jitter, "-", kUnit).make_live(),
+    LAHAUT_KEY("exhaust", "inherit_velocity", exhaust.inherit_velocity, "-", kNonNegative).make_live(),
+    LAHAUT_KEY("exhaust", "max_particles", exhaust.max_particles, "-", closed(0, 1000000)).make_live(),
 
     LAHAUT_KEY("meshes", "house", meshes.house, "-"),
     LAHAUT_KEY("meshes", "balloon", meshes.balloon, "-"),
@@ -165,6 +317,10 @@ bool same(const T& a, const T& b) {
 }
 // NaN == NaN here, so that a spec always equals itself.
 bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+bool same(float a, float b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+bool same(const glm::vec3& a, const glm::vec3& b) {
+  return same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z);
+}
 bool same(const Vec3& a, const Vec3& b) {
   return same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z);
 }
@@ -200,6 +356,10 @@ Kind Key::kind() const {
       return Kind::String;
     case 5:
       return Kind::Vec3;
+    case 7:
+      return Kind::Float;
+    case 8:
+      return palette ? Kind::Colour : Kind::Vec3;
     default:
       return palette ? Kind::Palette : Kind::Vec3List;
   }
@@ -236,6 +396,8 @@ std::string_view Key::type_name() const {
       return "array of [x, y, z]";
     case Kind::Palette:
       return "array of colours";
+    case Kind::Colour:
+      return "colour";
   }
   return "?";
 }
@@ -256,6 +418,14 @@ const Key* find(std::string_view table_name, std::string_view name) {
   for (const auto& k : kTable)
     if (k.table == table_name && k.name == name) return &k;
   return nullptr;
+}
+
+std::string format_float(float v) {
+  if (!std::isfinite(v)) return format_double(v);
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  (void)ec;
+  return std::string(buf, end);
 }
 
 std::string format_double(double v) {

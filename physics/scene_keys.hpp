@@ -23,8 +23,9 @@ namespace lahaut::scene_keys {
 // (s.house.mass) that a single pointer-to-member cannot.
 template <class T>
 using Ref = T& (*)(SceneSpec&);
+// float and glm::vec3: the animation layer's parameters ([flock], [exhaust]) are single precision.
 using Accessor = std::variant<Ref<double>, Ref<int>, Ref<uint64_t>, Ref<bool>, Ref<std::string>,
-                              Ref<Vec3>, Ref<std::vector<Vec3>>>;
+                              Ref<Vec3>, Ref<std::vector<Vec3>>, Ref<float>, Ref<glm::vec3>>;
 
 // Where a number (or every component of a vector) must lie; non-finite is always refused.
 struct Range {
@@ -48,7 +49,8 @@ constexpr Range at_least(double lo) {
 }
 constexpr Range closed(double lo, double hi) { return {lo, hi, false, false}; }
 
-enum class Kind { Float, Int, Seed, Bool, String, Vec3, Vec3List, Palette };
+// Float is a double or a float member, Vec3 a Vec3 or a glm::vec3; Colour a glm::vec3 colour.
+enum class Kind { Float, Int, Seed, Bool, String, Vec3, Vec3List, Palette, Colour };
 
 // How the sandbox shows a key: a slider (a checkbox for a boolean, three sliders "LABEL x/y/z"
 // for an [x, y, z] key) in `panel`. A key without a panel is set from the scene file only.
@@ -67,7 +69,7 @@ struct Key {
   Accessor ref;
   std::string_view unit;
   Range range = kAny;
-  bool palette = false;  // a Vec3List of colours: also accepts "#rrggbb" strings
+  bool palette = false;  // colours (a Vec3List or a glm::vec3): also accepts "#rrggbb" strings
   // Live: Backend::update_params and Simulation::apply_live_params honour a new value without a
   // rebuild (on every backend that uses the key at all). Not live: it acts at the next build.
   bool live = false;
@@ -128,6 +130,8 @@ void validate(const SceneSpec& spec,
 
 // Shortest text that reads back to the same double ("0.1", "1e+20", "inf").
 std::string format_double(double v);
+// The same for a float ("0.2", not the double 0.20000000298023224).
+std::string format_float(float v);
 
 // The key's value in `spec` as TOML text ("0.1", "[1.0, 0.0, 0.0]", "\"uniform\""): what the
 // writer writes (scene_write.cpp).

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "flock_exhaust_spec.hpp"
+
 namespace lahaut {
 
 using Vec3 = glm::dvec3;
@@ -95,7 +97,7 @@ struct ThrustSpec {
 };
 
 // The flock that follows the house (drawn by the animation layer, anim/; no physics). Its
-// weights and radii are the animation layer's (anim::FlockSpec), live in the sandbox.
+// weights and radii are SceneSpec::flock ([flock]), live in the sandbox.
 struct BirdsSpec {
   int count = 20;  // the original's 20 birds; 0: none
 };
@@ -109,6 +111,37 @@ struct MeshSpec {
   std::string bird_up;    // the wings-up and wings-down morph targets: same vertex count and order
   std::string bird_down;
 };
+
+// The exhaust pipes on the house's back wall ([exhaust] pipes, pipe_radius, pipe_length): each
+// pipe's base is [x, y, dz] in the house frame, dz measured out from the back wall (0: on it;
+// the wall follows house.size), pointing straight back; their puffs are spread evenly over the
+// smoke period (pipe i of n at phase i / n).
+struct PipeLayout {
+  std::vector<Vec3> at{{-0.9, 0.4, 0.0}, {0.9, 0.4, 0.0}};
+  double radius = 0.07;
+  double length = 0.5;
+};
+
+// The exhaust at house scale, the scene's default: the anim library's defaults suit the
+// original's 0.04 x 0.15 pipe, lost at the house's 4.4 x 2.4 x 3 size, so the smoke and flames
+// are sized to the 0.07 x 0.5 pipes of PipeLayout. (These were anim_spec_for_scene's overrides.)
+inline ExhaustSpec house_exhaust() {
+  ExhaustSpec e;
+  e.smoke_size0 = 0.12f;
+  e.smoke_size1 = 1.1f;
+  e.smoke_lifetime = 3.0f;
+  e.smoke_speed = 0.8f;
+  e.smoke_per_puff = 8;
+  e.smoke_alpha = 0.85f;  // the original's 0.5 fades to nothing on puffs this big
+  e.smoke_color = {0.42f, 0.42f, 0.44f};
+  e.flame_size0 = 0.14f;
+  e.flame_size1 = 0.45f;
+  e.flame_rate = 120.0f;
+  e.flame_alpha = 0.9f;
+  e.flame_speed = 4.0f;
+  e.pipes.clear();  // from PipeLayout, by anim_spec_for_scene
+  return e;
+}
 
 struct SceneSpec {
   std::string name = "custom";
@@ -126,6 +159,12 @@ struct SceneSpec {
   CurtainSpec curtains;
   ThrustSpec thrust;
   BirdsSpec birds;
+  // The animation layer's parameters ([flock], [exhaust]): what the scene file gives of them.
+  // flock.count, flock.seed, flock.threads, exhaust.pipes and exhaust.seed are not keys:
+  // anim_spec_for_scene (app/sim) derives them from birds.count, seed and exhaust_pipes.
+  FlockSpec flock;
+  ExhaustSpec exhaust = house_exhaust();
+  PipeLayout exhaust_pipes;
   MeshSpec meshes;
 
   int balloon_capacity() const { return balloons.capacity > 0 ? balloons.capacity : balloons.count + 64; }

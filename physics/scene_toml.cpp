@@ -287,6 +287,16 @@ class Assigner {
     out = vec3(n, name);
   }
 
+  // The animation layer's single-precision parameters: read as doubles (and range-checked as
+  // such by validate), then narrowed; the writer writes the float's shortest text back.
+  void set(float& out, const toml::node& n, const Key&, const std::string& name) const {
+    out = static_cast<float>(number(n, name));
+  }
+
+  void set(glm::vec3& out, const toml::node& n, const Key& key, const std::string& name) const {
+    out = glm::vec3(key.palette ? colour(n, name) : vec3(n, name));
+  }
+
   void set(std::vector<Vec3>& out, const toml::node& n, const Key& key,
            const std::string& name) const {
     const toml::array* a = n.as_array();

@@ -49,20 +49,29 @@ std::string bytes_text(double b) {
   throw SceneError(where + ": " + what);
 }
 
-void check_number(const std::string& where, const std::string& name, double v,
+// A float (the animation layer's) is shown as the float it is ("-0.2", not -0.200000003).
+template <class T>
+void check_number(const std::string& where, const std::string& name, T value,
                   const scene_keys::Range& r) {
-  if (!std::isfinite(v)) fail(where, "'" + name + "' must be finite, got " + format_double(v));
-  if (!r.contains(v))
-    fail(where, "'" + name + "' must be " + r.describe() + ", got " + format_double(v));
+  const double v = static_cast<double>(value);
+  const auto text = [&] {
+    if constexpr (std::is_same_v<T, float>) return scene_keys::format_float(value);
+    else return format_double(v);
+  };
+  if (!std::isfinite(v)) fail(where, "'" + name + "' must be finite, got " + text());
+  if (!r.contains(v)) fail(where, "'" + name + "' must be " + r.describe() + ", got " + text());
 }
 
 void check_key(const scene_keys::Key& key, const SceneSpec& spec, const std::string& where) {
   const std::string name = key.full_name();
   key.visit(spec, [&](const auto& value) {
     using T = std::decay_t<decltype(value)>;
-    if constexpr (std::is_same_v<T, double> || std::is_same_v<T, int>) {
-      check_number(where, name, static_cast<double>(value), key.range);
-    } else if constexpr (std::is_same_v<T, Vec3>) {
+    if constexpr (std::is_same_v<T, double> || std::is_same_v<T, int> || std::is_same_v<T, float>) {
+      if constexpr (std::is_same_v<T, int>)
+        check_number(where, name, static_cast<double>(value), key.range);
+      else
+        check_number(where, name, value, key.range);
+    } else if constexpr (std::is_same_v<T, Vec3> || std::is_same_v<T, glm::vec3>) {
       for (int i = 0; i < 3; ++i)
         check_number(where, name + "[" + std::to_string(i) + "]", value[i], key.range);
     } else if constexpr (std::is_same_v<T, std::vector<Vec3>>) {

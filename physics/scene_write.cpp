@@ -30,6 +30,22 @@ std::string vec_text(const Vec3& v) {
   return out += "]";
 }
 
+std::string float_text(float v) {
+  std::string t = scene_keys::format_float(v);
+  if (t.find_first_of(".eEni") == std::string::npos) t += ".0";
+  return t;
+}
+
+std::string vec_text(const glm::vec3& v) {
+  std::string out = "[";
+  out += float_text(v.x);
+  out += ", ";
+  out += float_text(v.y);
+  out += ", ";
+  out += float_text(v.z);
+  return out += "]";
+}
+
 std::string string_text(const std::string& s) {
   std::string out = "\"";
   for (unsigned char c : s) {
@@ -73,7 +89,7 @@ std::string string_text(const std::string& s) {
 std::string scene_keys::value_text(const scene_keys::Key& key, const SceneSpec& spec) {
   return key.visit(spec, [](const auto& v) -> std::string {
     using T = std::decay_t<decltype(v)>;
-    if constexpr (std::is_same_v<T, double>) {
+    if constexpr (std::is_same_v<T, double> || std::is_same_v<T, float>) {
       return float_text(v);
     } else if constexpr (std::is_same_v<T, int>) {
       return std::to_string(v);
@@ -86,7 +102,7 @@ std::string scene_keys::value_text(const scene_keys::Key& key, const SceneSpec& 
       return v ? "true" : "false";
     } else if constexpr (std::is_same_v<T, std::string>) {
       return string_text(v);
-    } else if constexpr (std::is_same_v<T, Vec3>) {
+    } else if constexpr (std::is_same_v<T, Vec3> || std::is_same_v<T, glm::vec3>) {
       return vec_text(v);
     } else {
       std::string out = "[";

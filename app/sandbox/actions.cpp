@@ -29,7 +29,6 @@ void init_state(SandboxState& s, SceneSpec spec, const std::string& backend,
                 const std::string& source) {
   s.sim = std::make_unique<Simulation>(spec, backend);
   s.tunables.scene = spec;
-  s.tunables.anim = s.sim->anim_spec();
   s.defaults = s.tunables;
   s.defaults.time_scale = 1.0;
   s.scene_source = source;
@@ -113,9 +112,7 @@ void perform_pending(SandboxState& s) {
 
 void apply_tunables(SandboxState& s) {
   checkpoint_before_change(s);
-  s.tunables.scene.birds.count = s.tunables.anim.flock.count;  // one bird count, two specs
-  s.sim->apply_live_params(s.tunables.scene);
-  s.sim->set_anim_params(s.tunables.anim);
+  s.sim->apply_live_params(s.tunables.scene);  // the flock and the exhaust too
 }
 
 bool load_scene_into(SandboxState& s, const std::string& name_or_path) {
@@ -126,7 +123,6 @@ bool load_scene_into(SandboxState& s, const std::string& name_or_path) {
     auto next = std::make_unique<Simulation>(spec, s.sim->backend_name());
     s.sim = std::move(next);
     s.tunables.scene = spec;
-    s.tunables.anim = s.sim->anim_spec();
     s.defaults = s.tunables;
     s.defaults.time_scale = 1.0;  // the sandbox's own: a new scene keeps the chosen speed
     s.scene_source = name_or_path;

@@ -11,8 +11,7 @@ Checkpoint take_checkpoint(const SandboxState& s) {
   Checkpoint c;
   c.state = s.sim->save_state();
   c.tunables = s.tunables;
-  c.tunables.scene = s.sim->spec();
-  c.tunables.anim = s.sim->anim_spec();
+  c.tunables.scene = s.sim->spec();  // the flock's and exhaust's parameters with it
   c.time = s.sim->time();
   return c;
 }
@@ -28,8 +27,7 @@ bool restore_checkpoint(SandboxState& s, const Checkpoint& c) {
     s.status = std::string("checkpoint not restored: ") + e.what();
     return false;
   }
-  s.tunables = c.tunables;
-  s.sim->set_anim_params(c.tunables.anim);
+  s.tunables = c.tunables;  // restore_state brought the flock's parameters back with the scene
   s.thrust.clear();
   if (s.paused_by_divergence) s.paused = false;
   s.paused_by_divergence = false;

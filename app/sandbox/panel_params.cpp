@@ -1,15 +1,14 @@
-// The parameter panels (House, Balloons, Strings, Air, Curtains, Thrust, Time), drawn from
-// param_table, then Flock and Exhaust from anim_param_table: one slider per row, its tooltip,
-// and a reset to the scene as loaded per panel. A change goes to the simulation at once through
-// set_param (param_edit.hpp: a typed value that is not finite is refused, one out of range
-// clamped, and the reason shown in red above the panels); no rebuild, the bird count re-spawns
-// the flock.
+// The parameter panels (House, Balloons, Strings, Air, Curtains, Thrust, Flock, Exhaust, Time),
+// drawn from param_table's rows (the scene key table's slider hints): one slider (a checkbox for
+// a boolean) per row, its tooltip, and a reset to the scene as loaded per panel. A change goes
+// to the simulation at once through set_param (param_edit.hpp: a typed value that is not finite
+// is refused, one out of range clamped, and the reason shown in red above the panels); no
+// rebuild, the bird count re-spawns the flock.
 #include <imgui.h>
 
 #include <algorithm>
 #include <string>
 
-#include "sandbox/anim_param_table.hpp"
 #include "sandbox/panels.hpp"
 #include "sandbox/param_edit.hpp"
 
@@ -37,7 +36,7 @@ void slider(const ParamRow& r, SandboxState& s) {
     case Widget::IntSlider: {
       int n = static_cast<int>(v);
       changed = ImGui::SliderInt(r.label.c_str(), &n, static_cast<int>(lo), static_cast<int>(hi),
-                                 r.format, flags);
+                                 "%d", flags);
       v = n;
       break;
     }
@@ -53,50 +52,6 @@ void slider(const ParamRow& r, SandboxState& s) {
                       where.c_str(), def);
   }
   if (changed) set_param(s, r, v);
-}
-
-void anim_slider(const AnimParamRow& r, SandboxState& s) {
-  float v = r.ref(s.tunables);
-  const float def = r.ref(s.defaults);
-  const float lo = slider_low(r, s.defaults), hi = slider_high(r, s.defaults);
-  ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp;
-  if (r.logarithmic) flags |= ImGuiSliderFlags_Logarithmic;
-  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
-  const bool changed = ImGui::SliderFloat(r.label, &v, lo, hi, r.format, flags);
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("%s\n\nanimation layer, scene value %g. Ctrl+click to type a value.", r.tooltip, def);
-  if (changed) set_anim_param(s, r, v);
-}
-
-// Flock and Exhaust: the animation layer's parameters.
-bool draw_anim_panels(SandboxState& s) {
-  bool changed = false;
-  for (std::string_view panel : anim_param_panels()) {
-    const std::string name(panel);
-    const bool modified = anim_panel_changed(panel, s.tunables, s.defaults);
-    const std::string header = name + (modified ? "  *###" : "###") + name;
-    if (!ImGui::CollapsingHeader(header.c_str())) continue;
-    ImGui::PushID(name.c_str());
-    if (panel == "Flock") {
-      int n = s.tunables.anim.flock.count;
-      ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
-      if (ImGui::SliderInt("birds", &n, 0, kMaxSliderBirds, "%d",
-                           ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic))
-        set_bird_count(s, n);
-      item_tooltip("Birds in the flock (scene key birds.count; --birds N). Changing it re-spawns the flock.");
-    }
-    for (const AnimParamRow& r : anim_param_rows())
-      if (r.panel == panel) anim_slider(r, s);
-    ImGui::BeginDisabled(!modified);
-    if (ImGui::Button("reset to scene values")) {
-      reset_anim_panel(panel, s.tunables, s.defaults);
-      changed = true;
-    }
-    ImGui::EndDisabled();
-    item_tooltip("Put this panel's sliders back to the scene as it was loaded");
-    ImGui::PopID();
-  }
-  return changed;
 }
 
 }  // namespace
@@ -126,7 +81,6 @@ void draw_param_panels(SandboxState& s) {
     item_tooltip("Put this panel's sliders back to the scene as it was loaded");
     ImGui::PopID();
   }
-  changed |= draw_anim_panels(s);
   if (changed) apply_tunables(s);
 }
 

@@ -6,7 +6,7 @@
 // running scene never sees a refused value. GL-free.
 #pragma once
 
-#include "sandbox/anim_param_table.hpp"
+#include "sandbox/param_table.hpp"
 #include "sandbox/sandbox_state.hpp"
 
 namespace lahaut::sandbox {
@@ -14,15 +14,9 @@ namespace lahaut::sandbox {
 // The slider's range: the row's, widened to hold the scene's own value.
 double slider_low(const ParamRow& row, const Tunables& defaults);
 double slider_high(const ParamRow& row, const Tunables& defaults);
-float slider_low(const AnimParamRow& row, Tunables& defaults);
-float slider_high(const AnimParamRow& row, Tunables& defaults);
 
 // Sets the row's value (clamped) and hands the tunables to the simulation; returns false, with
 // the reason in state.param_error, when the value was refused and nothing changed.
 bool set_param(SandboxState& state, const ParamRow& row, double value);
-bool set_anim_param(SandboxState& state, const AnimParamRow& row, float value);
-bool set_bird_count(SandboxState& state, int count);  // the Flock panel's "birds", 0..2000
-
-inline constexpr int kMaxSliderBirds = 2000;
 
 }  // namespace lahaut::sandbox

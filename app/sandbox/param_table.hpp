@@ -12,18 +12,17 @@
 #include <type_traits>
 #include <vector>
 
-#include "anim/anim_spec.hpp"
 #include "physics/scene_keys.hpp"
 #include "physics/scene_spec.hpp"
 
 namespace lahaut::sandbox {
 
-// Everything a slider may move without a rebuild: the scene's live parameters (handed to
-// Simulation::apply_live_params) and the sandbox's own time scale.
+// Everything a slider may move without a rebuild: the scene's live parameters, the flock's and
+// the exhaust's included (handed to Simulation::apply_live_params), and the sandbox's own time
+// scale.
 struct Tunables {
   SceneSpec scene;
   double time_scale = 1.0;  // simulated seconds per wall second
-  anim::AnimSpec anim;      // the flock and the exhaust (anim_param_table.hpp's rows)
 };
 
 // What a row draws: a slider of a float (or of one component of an [x, y, z]), of an integer,
@@ -67,7 +66,7 @@ inline void visit_number(const ParamRow& r, Tunables& t, F&& f) {
   }
   r.key->visit(t.scene, [&](auto& v) {
     using T = std::decay_t<decltype(v)>;
-    if constexpr (std::is_same_v<T, Vec3>)
+    if constexpr (std::is_same_v<T, Vec3> || std::is_same_v<T, glm::vec3>)
       f(v[r.component]);
     else if constexpr (std::is_arithmetic_v<T>)
       f(v);
@@ -90,7 +89,7 @@ inline std::vector<ParamRow> make_rows() {
       default:
         break;
     }
-    if (k.kind() == scene_keys::Kind::Vec3) {
+    if (k.kind() == scene_keys::Kind::Vec3) {  // also a glm::vec3 (no colour has a slider)
       for (int c = 0; c < 3; ++c) {
         ParamRow rc = r;
         rc.label = std::string(s.label) + " " + "xyz"[c];

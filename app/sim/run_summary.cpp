@@ -38,9 +38,9 @@ nlohmann::json RunSummary::to_json(const Simulation& sim) const {
   j["kinetic_energy"] = st.kinetic_energy;
   j["diverged"] = st.diverged;
   j["divergence"] = st.divergence;
-  j["state_hash"] = hex64(sim.backend().state_hash());
+  j["state_hash"] = hex64(sim.state_hash());  // the physics, and the flock's and exhaust's parameters
   // The flock against the house, when there is one (the animation layer: no effect on the
-  // physics or its state hash).
+  // physics).
   if (sim.anim().has_birds()) {
     const anim::FlockFigures f = sim.anim().flock_figures();
     j["birds"] = f.birds;

@@ -6,33 +6,37 @@
 
 #include "physics/forces.hpp"
 #include "physics/scene_keys.hpp"
+#include "physics/state_hash.hpp"
 #include "sim/bounded_record.hpp"
 
 namespace lahaut {
 
 anim::AnimSpec anim_spec_for_scene(const SceneSpec& spec) {
   anim::AnimSpec a;
+  a.flock = spec.flock;
   a.flock.count = std::max(0, spec.birds.count);
-  a.flock.centre = glm::vec3(spec.house.position) + a.flock.centre;  // 10 above the house
+  a.flock.centre = glm::vec3(spec.house.position) + spec.flock.centre;  // relative in the scene
   a.flock.seed = spec.seed;
+  a.exhaust = spec.exhaust;
+  a.exhaust.pipes.clear();
   const float back = -0.5f * static_cast<float>(spec.house.size.z);
-  a.exhaust.pipes = {{{-0.9f, 0.4f, back}, {0.0f, 0.0f, -1.0f}, 0.07f, 0.5f, 0.0f},
-                     {{0.9f, 0.4f, back}, {0.0f, 0.0f, -1.0f}, 0.07f, 0.5f, 0.5f}};
-  // Particles sized for that pipe (the anim defaults suit the original's 0.04 pipe).
-  a.exhaust.smoke_size0 = 0.12f;
-  a.exhaust.smoke_size1 = 1.1f;
-  a.exhaust.smoke_lifetime = 3.0f;
-  a.exhaust.smoke_speed = 0.8f;
-  a.exhaust.smoke_per_puff = 8;
-  a.exhaust.smoke_alpha = 0.85f;  // the original's 0.5 fades to nothing on puffs this big
-  a.exhaust.smoke_color = {0.42f, 0.42f, 0.44f};
-  a.exhaust.flame_size0 = 0.14f;
-  a.exhaust.flame_size1 = 0.45f;
-  a.exhaust.flame_rate = 120.0f;
-  a.exhaust.flame_alpha = 0.9f;
-  a.exhaust.flame_speed = 4.0f;
+  const std::vector<Vec3>& at = spec.exhaust_pipes.at;
+  for (size_t i = 0; i < at.size(); ++i) {
+    anim::PipeSpec p;
+    p.base = {static_cast<float>(at[i].x), static_cast<float>(at[i].y),
+              back + static_cast<float>(at[i].z)};
+    p.direction = {0.0f, 0.0f, -1.0f};
+    p.radius = static_cast<float>(spec.exhaust_pipes.radius);
+    p.length = static_cast<float>(spec.exhaust_pipes.length);
+    p.phase = static_cast<float>(i) / static_cast<float>(at.size());
+    a.exhaust.pipes.push_back(p);
+  }
   a.exhaust.seed = spec.seed + 6;
   return a;
+}
+
+bool is_anim_key(const scene_keys::Key& key) {
+  return key.table == "birds" || key.table == "flock" || key.table == "exhaust";
 }
 
 Simulation::Simulation(SceneSpec spec, const std::string& backend_name)
@@ -53,21 +57,8 @@ void Simulation::rebuild() {
 }
 
 void Simulation::rebuild_anim() {
-  anim_spec_.flock.count = std::max(0, spec_.birds.count);
+  anim_spec_ = anim_spec_for_scene(spec_);
   anim_.reset(anim_spec_, static_cast<float>(spec_.ground.height));
-  anim_.snapshot(anim_snapshot_);
-}
-
-void Simulation::set_anim_params(const anim::AnimSpec& spec) {
-  const bool respawn = spec.flock.count != anim_spec_.flock.count ||
-                       spec.exhaust.pipes.size() != anim_spec_.exhaust.pipes.size();
-  anim_spec_ = spec;
-  if (respawn) {
-    spec_.birds.count = spec.flock.count;
-    anim_.reset(anim_spec_, static_cast<float>(spec_.ground.height));
-  } else {
-    anim_.set_params(anim_spec_);
-  }
   anim_.snapshot(anim_snapshot_);
 }
 
@@ -80,13 +71,33 @@ void Simulation::set_backend(const std::string& name) {
 
 void Simulation::set_spec(SceneSpec spec) {
   spec_ = std::move(spec);
-  anim_spec_ = anim_spec_for_scene(spec_);
   rebuild();
 }
 
 void Simulation::apply_live_params(const SceneSpec& spec) {
-  scene_keys::copy_live(spec, spec_);  // only what the backend takes live: spec_ stays its scene
+  scene_keys::copy_live(spec, spec_);  // only the live keys: spec_ stays the scene that runs
   backend_->update_params(spec_);
+  // The flock and the exhaust take their live keys too; a new bird count re-spawns the flock.
+  anim::AnimSpec next = anim_spec_for_scene(spec_);
+  const bool respawn = next.flock.count != anim_spec_.flock.count ||
+                       next.exhaust.pipes.size() != anim_spec_.exhaust.pipes.size();
+  anim_spec_ = std::move(next);
+  if (respawn)
+    anim_.reset(anim_spec_, static_cast<float>(spec_.ground.height));
+  else
+    anim_.set_params(anim_spec_);
+  anim_.snapshot(anim_snapshot_);
+}
+
+uint64_t Simulation::state_hash() const {
+  StateHasher h;
+  h.add(backend_->state_hash());
+  for (const scene_keys::Key& key : scene_keys::table()) {
+    if (!is_anim_key(key)) continue;
+    const std::string text = key.full_name() + "=" + scene_keys::value_text(key, spec_);
+    h.add_bytes(text.data(), text.size());
+  }
+  return h.value();
 }
 
 void Simulation::set_thrust(const Vec3& thrust) { pending_.thrust = forces::cap_thrust(spec_.thrust, thrust); }

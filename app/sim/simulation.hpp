@@ -9,17 +9,21 @@
 #include "anim/anim_snapshot.hpp"
 #include "anim/anim_world.hpp"
 #include "physics/backend.hpp"
+#include "physics/scene_keys.hpp"
 #include "physics/scene_spec.hpp"
 #include "physics/snapshot.hpp"
 #include "sim/run_maxima.hpp"
 
 namespace lahaut {
 
-// The animation layer's parameters for a scene: the flock of spec.birds.count birds around the
-// house, and the two exhaust pipes at house scale on its back wall. The anim library's PipeSpec
-// defaults are the original's 0.04 x 0.15 (lost at the house's 4.4 x 2.4 x 3 size); here they
-// are radius 0.07, length 0.5, at (+-0.9, 0.4, -size.z / 2), with smoke and flames sized to match.
+// The animation layer's parameters for a scene: its [flock] and [exhaust] (SceneSpec::flock,
+// ::exhaust) with what the file does not give filled in: spec.birds.count birds, starting at
+// flock.centre above the house's start, seeded from the scene's seed; the pipes of
+// exhaust_pipes on the house's back wall (-size.z / 2), pointing back, puffs evenly phased.
+// The step command, the renderer and the sandbox all take it from here: one scene, one flock.
 anim::AnimSpec anim_spec_for_scene(const SceneSpec& spec);
+// The keys of the animation layer ([birds], [flock], [exhaust]).
+bool is_anim_key(const scene_keys::Key& key);
 
 class Simulation {
  public:
@@ -41,12 +45,15 @@ class Simulation {
   void reset();                                   // rebuild the same scene on the same backend
   void set_backend(const std::string& name);      // rebuild the same scene on another backend
   void set_spec(SceneSpec spec);                  // rebuild with a new scene
-  void apply_live_params(const SceneSpec& spec);  // sliders: no rebuild
+  // Sliders: the live keys of `spec` (scene_keys::copy_live) go to the backend and to the flock
+  // and exhaust, without a rebuild; a new bird count re-spawns the flock. Other keys are ignored.
+  void apply_live_params(const SceneSpec& spec);
 
   // The whole state: the scene with its live parameters, the backend and its state
   // (Backend::save_state), the steps, the queued controls, the run's maxima. Restoring continues
   // exactly where it was saved, bit for bit, on the backend it was saved on (switching to it).
-  // The animation layer (flock, exhaust) is not part of it: it starts again. restore_state
+  // The animation layer's parameters are in it (they are the scene's [flock] and [exhaust]); its
+  // birds and particles are not: they start again. restore_state
   // throws StateError on bytes it cannot take and leaves the simulation as it was.
   std::vector<uint8_t> save_state() const;
   void restore_state(const std::vector<uint8_t>& state);
@@ -71,8 +78,10 @@ class Simulation {
   const anim::AnimWorld& anim() const { return anim_; }
   const AnimSnapshot& anim_snapshot() const { return anim_snapshot_; }  // refreshed after each step
   const anim::AnimSpec& anim_spec() const { return anim_spec_; }
-  // Live flock and exhaust parameters (sliders); a different bird count re-spawns the flock.
-  void set_anim_params(const anim::AnimSpec& spec);
+  // The backend's state hash together with the animation layer's parameters: what `lahaut
+  // step` reports as the state hash (same scene and seed, same hash; a different flock, a
+  // different hash). The birds' positions are not in it: a restored state starts them again.
+  uint64_t state_hash() const;
   double anim_ms() const { return anim_ms_; }  // wall ms of the last anim step
 
  private:

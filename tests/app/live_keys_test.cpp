@@ -19,6 +19,7 @@
 #include "physics/scene_keys.hpp"
 #include "physics/scene_toml.hpp"
 #include "physics/scenes/scenes.hpp"
+#include "physics/state_hash.hpp"
 #include "sim/simulation.hpp"
 
 namespace lahaut {
@@ -64,6 +65,8 @@ void perturb(const Key& k, SceneSpec& s) {
     else if constexpr (std::is_same_v<T, uint64_t>) v = v + 1;
     else if constexpr (std::is_same_v<T, std::string>) v += "x";
     else if constexpr (std::is_same_v<T, Vec3>) v = 1.5 * v + Vec3{0.3, 0.2, 0.1};
+    else if constexpr (std::is_same_v<T, float>) v = 1.5f * v + 0.1f;
+    else if constexpr (std::is_same_v<T, glm::vec3>) v = 0.5f * v + glm::vec3(0.1f);
     else v.push_back(Vec3{0.5});
   });
 }
@@ -108,7 +111,6 @@ Flight fly(const std::string& backend, const SceneSpec& base, const SceneSpec* c
   return r;
 }
 
-bool is_anim_key(const Key& k) { return k.table == "flock" || k.table == "exhaust" || k.table == "birds"; }
 bool is_caller_key(const Key& k) { return k.table == "thrust"; }  // read by the caller, not the step
 
 // Keys a backend does not use at all: a change, live or built, leaves its run as it was.
@@ -153,6 +155,88 @@ TEST(LiveKeys, EveryLivePhysicsKeyChangesTheRunOnEveryBackendThatUsesIt) {
     }
   }
   EXPECT_GT(checked, 20);
+}
+
+// What the renderer draws of the animation layer, hashed: birds (position, orientation, wing
+// beat, size), pipes (their radius profile) and billboards (position, size, colour).
+uint64_t anim_hash(const AnimSnapshot& a) {
+  StateHasher h;
+  for (const AnimBird& b : a.birds) h.add(b.position), h.add(b.orientation), h.add(b.flap), h.add(b.scale);
+  for (const AnimPipe& p : a.pipes) h.add(p.base), h.add(p.radius), h.add(p.length), h.add(p.profile);
+  for (const AnimBillboard& b : a.billboards) h.add(b.position), h.add(b.size), h.add(b.color), h.add(b.glow);
+  h.add(a.bell);
+  return h.value();
+}
+
+void perturb_anim(const Key& k, SceneSpec& s) {
+  const std::string name = k.full_name();
+  if (name == "birds.count") return void(s.birds.count = 7);
+  if (name == "flock.max_neighbours") return void(s.flock.max_neighbours = 2.0f);
+  // Clamps and bounds that the seed's flock meets only when they are made large (or small).
+  if (name == "flock.house_min_distance") return void(s.flock.house_min_distance = 5.0f);
+  if (name == "flock.ground_min_height") return void(s.flock.ground_min_height = 20.0f);
+  if (name == "flock.ground_clearance") return void(s.flock.ground_clearance = 8.0f);
+  if (name == "flock.canopy_cell") return void(s.flock.canopy_cell = 0.4f);
+  if (name == "flock.max_bank") return void(s.flock.max_bank = 0.05f);
+  if (name == "exhaust.max_particles") return void(s.exhaust.max_particles = 5);
+  if (name == "exhaust.bell_start") return void(s.exhaust.bell_start = 0.8f);
+  k.visit(s, [&](auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    if constexpr (std::is_same_v<T, float>) v = k.range.contains(1.5f * v + 0.1f) ? 1.5f * v + 0.1f : 0.5f * v;
+    else if constexpr (std::is_same_v<T, int>) v = v + 3;
+    else if constexpr (std::is_same_v<T, bool>) v = !v;
+    else if constexpr (std::is_same_v<T, glm::vec3>) v = glm::vec3(0.2f, 0.7f, 0.3f);
+  });
+}
+
+// The flock and the exhaust: 20 birds around the seed house, the motor idle for 1.5 s (smoke
+// puffs) and then on (bell, flames); the key changes at step 10 through apply_live_params.
+uint64_t fly_anim(const SceneSpec& base, const SceneSpec* changed) {
+  Simulation sim(base, "custom");
+  for (int i = 0; i < kSteps; ++i) {
+    if (i == kChangeAt && changed) sim.apply_live_params(*changed);
+    sim.set_thrust(i < 90 ? Vec3{0.0} : Vec3{sim.spec().thrust.max, 0.0, 0.0});
+    sim.step();
+  }
+  return anim_hash(sim.anim_snapshot());
+}
+
+TEST(LiveKeys, EveryLiveFlockAndExhaustKeyChangesWhatIsDrawn) {
+  const SceneSpec seed = seed_scene(), up = up_scene();
+  ASSERT_EQ(seed.birds.count, 20);
+  const uint64_t plain_seed = fly_anim(seed, nullptr);
+  EXPECT_EQ(fly_anim(seed, nullptr), plain_seed);  // deterministic, so a difference is the key's
+  const uint64_t plain_up = fly_anim(up, nullptr);
+  int checked = 0;
+  for (const Key& k : scene_keys::table()) {
+    if (!k.live || !is_anim_key(k)) continue;
+    SCOPED_TRACE(k.full_name());
+    // The balloon canopy's cells matter only where there is a canopy: `up`'s 400 balloons.
+    const bool canopy = k.full_name() == "flock.canopy_cell";
+    const SceneSpec& base = canopy ? up : seed;
+    const uint64_t plain = canopy ? plain_up : plain_seed;
+    SceneSpec changed = base;
+    perturb_anim(k, changed);
+    ASSERT_NO_THROW(validate_scene(changed, "test"));
+    ASSERT_FALSE(scene_equal(base, changed));
+    EXPECT_NE(fly_anim(base, &changed), plain) << "changing it live changed nothing drawn";
+    ++checked;
+  }
+  EXPECT_GT(checked, 40);
+}
+
+// Steer-to-avoid off from a scene file reaches the flock: the same file in any command (they
+// all build the Simulation from the scene) gives the flock without it, and another flight.
+TEST(LiveKeys, SteerToAvoidTurnsOffFromASceneFile) {
+  const SceneSpec off = load_scene_string("extends = \"seed\"\n[flock]\nsteer_to_avoid = false\n", "t.toml", {});
+  EXPECT_FALSE(off.flock.steer_to_avoid);
+  Simulation a(seed_scene(), "custom"), b(off, "custom");
+  EXPECT_TRUE(a.anim().flock().spec().steer_to_avoid);
+  EXPECT_FALSE(b.anim().flock().spec().steer_to_avoid);
+  for (int i = 0; i < 120; ++i) a.step(), b.step();
+  EXPECT_NE(anim_hash(a.anim_snapshot()), anim_hash(b.anim_snapshot()));
+  EXPECT_EQ(a.backend().state_hash(), b.backend().state_hash());  // the physics is the same
+  EXPECT_NE(a.state_hash(), b.state_hash());                      // the state hash is not
 }
 
 // thrust.max caps the motor where the simulation hands it to the backend; thrust.per_event is

@@ -115,7 +115,7 @@ TEST(SandboxParams, EveryRowMovesTheSceneKeyItNamesAndNothingElse) {
     const double before = r.get(t);
     const double moved = r.widget == Widget::Slider ? before + 0.125 : (before != 0.0 ? 0.0 : 1.0);
     r.set(t, moved);
-    EXPECT_EQ(r.get(t), moved) << r.label;
+    EXPECT_FLOAT_EQ(r.get(t), moved) << r.label;  // a float key holds it to float precision
     const SceneSpec base;
     for (const auto& other : scene_keys::table()) {
       const bool same = other.visit_pair(base, t.scene, [](const auto& a, const auto& b) { return a == b; });

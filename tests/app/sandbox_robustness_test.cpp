@@ -25,12 +25,6 @@ const ParamRow& row(std::string_view panel, std::string_view label) {
   throw std::runtime_error("no row " + std::string(label));
 }
 
-const AnimParamRow& anim_row(std::string_view panel, std::string_view label) {
-  for (const AnimParamRow& r : anim_param_rows())
-    if (r.panel == panel && r.label == label) return r;
-  throw std::runtime_error("no anim row " + std::string(label));
-}
-
 class SandboxBadInput : public ::testing::Test {
  protected:
   void SetUp() override { init_state(s_, resolve_scene("seed"), "custom", "seed"); }
@@ -103,18 +97,23 @@ TEST_F(SandboxBadInput, ATypedAbsurdValueIsClampedToTheSlidersRange) {
 }
 
 TEST_F(SandboxBadInput, TypedAnimationValuesAreCheckedToo) {
-  const AnimParamRow& cohesion = anim_row("Flock", "cohesion");
+  const ParamRow& cohesion = row("Flock", "cohesion");
   const float before = s_.sim->anim_spec().flock.cohesion;
-  EXPECT_FALSE(set_anim_param(s_, cohesion, std::numeric_limits<float>::quiet_NaN()));
+  EXPECT_FALSE(set_param(s_, cohesion, std::numeric_limits<double>::quiet_NaN()));
   EXPECT_NE(s_.param_error.find("Flock > cohesion: nan refused"), std::string::npos) << s_.param_error;
   EXPECT_EQ(s_.sim->anim_spec().flock.cohesion, before);
-  EXPECT_TRUE(set_anim_param(s_, cohesion, 1e30f));
+  EXPECT_TRUE(set_param(s_, cohesion, 1e30));
   EXPECT_EQ(s_.sim->anim_spec().flock.cohesion, 2.0f);  // the row's top
   EXPECT_NE(s_.param_error.find("clamped to 2"), std::string::npos) << s_.param_error;
-  EXPECT_TRUE(set_bird_count(s_, 1000000));
-  EXPECT_EQ(s_.sim->anim_spec().flock.count, kMaxSliderBirds);
+  EXPECT_TRUE(set_param(s_, row("Flock", "birds"), 1000000));
+  EXPECT_EQ(s_.sim->anim_spec().flock.count, 2000);
+  EXPECT_EQ(s_.sim->anim().flock_figures().birds, 2000);  // re-spawned
   EXPECT_NE(s_.param_error.find("Flock > birds: 1000000 is outside [0, 2000]"), std::string::npos)
       << s_.param_error;
+  // Steer-to-avoid is a checkbox of the same table: off, then the running flock has it off.
+  EXPECT_TRUE(set_param(s_, row("Flock", "steer to avoid"), 0.0));
+  EXPECT_FALSE(s_.sim->anim_spec().flock.steer_to_avoid);
+  EXPECT_FALSE(s_.sim->anim().flock().spec().steer_to_avoid);
   expect_still_stepping(10);
 }
 

@@ -20,6 +20,8 @@ using scene_keys::table;
 // Change one value so that it differs from before.
 struct Perturb {
   void operator()(double& v) const { v += 1.0; }
+  void operator()(float& v) const { v += 1.0f; }
+  void operator()(glm::vec3& v) const { v += glm::vec3(1.0f); }
   void operator()(int& v) const { v += 1; }
   void operator()(uint64_t& v) const { v += 1; }
   void operator()(bool& v) const { v = !v; }
@@ -62,7 +64,8 @@ TEST(SceneKeys, AsManyKeysAsSceneSpecHasFields) {
   EXPECT_EQ(count[""], 7);  // name description units gravity dt substeps seed
   EXPECT_EQ(sizeof(SceneSpec) - sizeof(GroundSpec) - sizeof(HouseSpec) - sizeof(BalloonSpec) -
                 sizeof(StringSpec) - sizeof(AirSpec) - sizeof(CurtainSpec) - sizeof(ThrustSpec) -
-                sizeof(BirdsSpec) - sizeof(MeshSpec),
+                sizeof(BirdsSpec) - sizeof(FlockSpec) - sizeof(ExhaustSpec) - sizeof(PipeLayout) -
+                sizeof(MeshSpec),
             3 * str + v + d + 8 /* int substeps, padded */ + sizeof(uint64_t) +
                 4 /* BirdsSpec's padding at the end */);
   EXPECT_EQ(count["house"], 6);
@@ -83,7 +86,19 @@ TEST(SceneKeys, AsManyKeysAsSceneSpecHasFields) {
   EXPECT_EQ(sizeof(BirdsSpec), sizeof(int));
   EXPECT_EQ(count["meshes"], 4);
   EXPECT_EQ(sizeof(MeshSpec), 4 * str);
-  EXPECT_EQ(count.size(), 10u);
+  // FlockSpec: 34 float keys, 2 boolean keys (scale_with_count, steer_to_avoid) and the centre;
+  // count (birds.count), threads and seed are no keys (anim_spec_for_scene sets them).
+  constexpr size_t f = sizeof(float), fv = sizeof(glm::vec3), i = sizeof(int);
+  EXPECT_EQ(count["flock"], 37);
+  EXPECT_EQ(sizeof(FlockSpec), 34 * f + fv + 2 * 4 /* bools, padded */ + 2 * i /* count threads */ +
+                                   4 /* padding */ + sizeof(uint64_t));
+  // ExhaustSpec: 26 float keys, 2 integer keys, 3 colours; pipes and seed are no keys. The
+  // [exhaust] table adds the pipes' layout (PipeLayout: pipes, pipe_radius, pipe_length).
+  EXPECT_EQ(count["exhaust"], 26 + 2 + 3 + 3);
+  EXPECT_EQ(sizeof(ExhaustSpec), sizeof(std::vector<PipeSpec>) + 26 * f + 2 * i + 3 * fv +
+                                     4 /* padding */ + sizeof(uint64_t));
+  EXPECT_EQ(sizeof(PipeLayout), vec + 2 * d);
+  EXPECT_EQ(count.size(), 12u);
 }
 
 TEST(SceneKeys, RangesDescribeThemselves) {
