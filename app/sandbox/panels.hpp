@@ -20,7 +20,7 @@ void draw_panels(SandboxState& state, const Layout& layout);  // all of the belo
 void draw_controls(SandboxState& state);  // balloons, pause/step/reset, backend, motor, screenshot
 void draw_scene_loader(SandboxState& state);  // "Load scene..." field and the named scenes
 void draw_view_toggles(SandboxState& state);  // show/hide per part, camera follow
-void draw_param_panels(SandboxState& state);  // House, Balloons, ..., Time: from param_table
+void draw_param_panels(SandboxState& state);  // House, ..., Flock, Exhaust, Time: from param_table
 void draw_key_help();
 void draw_stats(SandboxState& state);  // numbers and plots of the last ~10 s
 void draw_status_bar(SandboxState& state, const Layout& layout);

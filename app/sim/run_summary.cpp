@@ -39,6 +39,7 @@ nlohmann::json RunSummary::to_json(const Simulation& sim) const {
   j["diverged"] = st.diverged;
   j["divergence"] = st.divergence;
   j["state_hash"] = hex64(sim.state_hash());  // the physics, and the flock's and exhaust's parameters
+  j["physics_hash"] = hex64(sim.backend().state_hash());  // the physics alone
   // The flock against the house, when there is one (the animation layer: no effect on the
   // physics).
   if (sim.anim().has_birds()) {

@@ -55,6 +55,28 @@ TEST(SimulationState, LiveParametersAndQueuedControlsAreKept) {
   EXPECT_EQ(a.stats().balloons_attached, b.stats().balloons_attached);
 }
 
+// The flock's and the exhaust's parameters are scene keys, so a saved state carries them (the
+// birds themselves start again) and the state hash covers them.
+TEST(SimulationState, FlockAndExhaustParametersAreInTheStateAndItsHash) {
+  Simulation a(resolve_scene("seed"), "custom");
+  SceneSpec live = a.spec();
+  live.flock.cohesion = 0.7f;
+  live.flock.steer_to_avoid = false;
+  live.exhaust.flame_cone = 0.6f;
+  const uint64_t before = a.state_hash();
+  a.apply_live_params(live);
+  EXPECT_EQ(a.anim_spec().flock.cohesion, 0.7f);
+  EXPECT_NE(a.state_hash(), before);  // the same physics, another flock
+  for (int i = 0; i < 10; ++i) a.step();
+  Simulation b(resolve_scene("seed"), "custom");
+  b.restore_state(a.save_state());
+  EXPECT_EQ(b.anim_spec().flock.cohesion, 0.7f);
+  EXPECT_FALSE(b.anim_spec().flock.steer_to_avoid);
+  EXPECT_FALSE(b.anim().flock().spec().steer_to_avoid);
+  EXPECT_EQ(b.anim_spec().exhaust.flame_cone, 0.6f);
+  EXPECT_EQ(b.state_hash(), a.state_hash());
+}
+
 TEST(SimulationState, MaximaCoverEveryStepNotOnlyTheLastOfAFrame) {
   // The same run twice: one looked at after every step, one advanced 10 steps per "frame".
   Simulation each(small_up(), "custom"), frames(small_up(), "custom");

@@ -114,8 +114,10 @@ TEST(StepCommand, BirdsZeroRemovesTheFlockFigures) {
   const auto j = step_json("--scene seed --seconds 1 --birds 0");
   EXPECT_FALSE(j.contains("birds"));
   EXPECT_FALSE(j.contains("min_bird_distance"));
-  // The birds are drawn only: the physics is the same with or without them.
-  EXPECT_EQ(j["state_hash"], step_json("--scene seed --seconds 1 --birds 35")["state_hash"]);
+  // The birds are drawn only: the physics is the same with or without them; the state hash,
+  // which covers the flock's parameters, is not.
+  EXPECT_EQ(j["physics_hash"], step_json("--scene seed --seconds 1 --birds 35")["physics_hash"]);
+  EXPECT_NE(j["state_hash"], step_json("--scene seed --seconds 1 --birds 35")["state_hash"]);
   EXPECT_EQ(step_json("--scene seed --seconds 1 --birds 35")["birds"], 35);
 }
 

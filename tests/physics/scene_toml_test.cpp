@@ -65,6 +65,13 @@ TEST(SceneRoundTrip, AwkwardValuesSurviveExactly) {
   s.curtains.count = 3;
   s.curtains.rods = {{0, 0, 0}, {1, 2, 3}, {-0.5, 1e-9, 7}};
   s.balloons.capacity = 1000;
+  // Single-precision keys: written as the float's shortest text, read back to the same float.
+  s.flock.cohesion = 0.1f + 0.2f;
+  s.flock.centre = {1.0f / 3.0f, 1e-30f, 3.4e38f};
+  s.flock.steer_to_avoid = false;
+  s.exhaust.smoke_color = {1.0f / 255.0f, 0.5f, 1.0f / 3.0f};
+  s.exhaust.max_particles = 7;
+  s.exhaust_pipes.at = {{0.1, 0.2, -0.3}};
   ASSERT_NO_THROW(validate_scene(s, "awkward"));
   const std::string text = scene_to_toml(s);
   SceneSpec back;
