@@ -3,7 +3,8 @@
 // for, without a rebuild. Each key is flown twice through the same script, once unchanged and
 // once with the key changed after a few steps, and the two runs must part: the state hash after
 // the run differs (the default check), or a specific observable moves (the colour of balloons
-// added after the change, the thrust a key press gives, the flock's figures). A key a backend
+// added after the change, the thrust a key press gives); for the flock's and the exhaust's keys,
+// what the renderer draws of them (birds, pipes, billboards) after the run. A key a backend
 // does not use at all (the custom solver's string sleep on Bullet) must then leave that
 // backend's run exactly as it was, so "live" never claims more than a backend does. (That
 // every key is in a sandbox panel or documented as file only: scene_docs_test.)
