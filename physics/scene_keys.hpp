@@ -1,6 +1,9 @@
-// The one table of TOML scene keys: for each key its table, name, the SceneSpec member it
-// reads and writes, its unit and the range a sane value lies in. The loader, the writer,
-// validate_scene, scene_equal and the docs test all walk this table, so a key is declared once.
+// The one table of scene parameters: for each TOML key its table, name, the SceneSpec member it
+// reads and writes, its unit, the range a sane value lies in, whether it is live (takes effect
+// without a rebuild) and, when the sandbox shows it, its slider hints. Its default is the
+// SceneSpec default (default_text). The loader, the writer, validate_scene, scene_equal, both
+// backends' live update (copy_live), the sandbox's parameter panels and the docs test all walk
+// this table, so a parameter is declared once.
 #pragma once
 
 #include <cstdint>
@@ -20,8 +23,9 @@ namespace lahaut::scene_keys {
 // (s.house.mass) that a single pointer-to-member cannot.
 template <class T>
 using Ref = T& (*)(SceneSpec&);
+// float and glm::vec3: the animation layer's parameters ([flock], [exhaust]) are single precision.
 using Accessor = std::variant<Ref<double>, Ref<int>, Ref<uint64_t>, Ref<bool>, Ref<std::string>,
-                              Ref<Vec3>, Ref<std::vector<Vec3>>>;
+                              Ref<Vec3>, Ref<std::vector<Vec3>>, Ref<float>, Ref<glm::vec3>>;
 
 // Where a number (or every component of a vector) must lie; non-finite is always refused.
 struct Range {
@@ -45,7 +49,19 @@ constexpr Range at_least(double lo) {
 }
 constexpr Range closed(double lo, double hi) { return {lo, hi, false, false}; }
 
-enum class Kind { Float, Int, Seed, Bool, String, Vec3, Vec3List, Palette };
+// Float is a double or a float member, Vec3 a Vec3 or a glm::vec3; Colour a glm::vec3 colour.
+enum class Kind { Float, Int, Seed, Bool, String, Vec3, Vec3List, Palette, Colour };
+
+// How the sandbox shows a key: a slider (a checkbox for a boolean, three sliders "LABEL x/y/z"
+// for an [x, y, z] key) in `panel`. A key without a panel is set from the scene file only.
+struct Slider {
+  std::string_view panel;  // "House", "Balloons", ...; "" for none
+  const char* label = "";
+  double min = 0.0, max = 1.0;  // slider range (widened to hold the scene's own value)
+  const char* format = "%.3g";  // printf format of the value
+  bool logarithmic = false;     // for quantities that span decades (stiffness, lift)
+  const char* tooltip = "";     // what it does
+};
 
 struct Key {
   std::string_view table;  // "" for top-level keys
@@ -53,11 +69,29 @@ struct Key {
   Accessor ref;
   std::string_view unit;
   Range range = kAny;
-  bool palette = false;  // a Vec3List of colours: also accepts "#rrggbb" strings
+  bool palette = false;  // colours (a Vec3List or a glm::vec3): also accepts "#rrggbb" strings
+  // Live: Backend::update_params and Simulation::apply_live_params honour a new value without a
+  // rebuild (on every backend that uses the key at all). Not live: it acts at the next build.
+  bool live = false;
+  Slider slider{};
+
+  // Builders for the table's rows: LAHAUT_KEY(...).make_live().in_panel({...}).
+  Key make_live() const {
+    Key k = *this;
+    k.live = true;
+    return k;
+  }
+  Key in_panel(const Slider& s) const {
+    Key k = make_live();  // a slider moves the running scene: only live keys have one
+    k.slider = s;
+    return k;
+  }
+  bool has_panel() const { return !slider.panel.empty(); }
 
   Kind kind() const;
   std::string full_name() const;       // "balloons.count", or "dt" at the top level
   std::string_view type_name() const;  // as docs/scenes.md writes it: "float", "integer", ...
+  std::string default_text() const;    // its value in SceneSpec{}, as the writer writes it
 
   template <class F>
   decltype(auto) visit(SceneSpec& s, F&& f) const {
@@ -96,5 +130,15 @@ void validate(const SceneSpec& spec,
 
 // Shortest text that reads back to the same double ("0.1", "1e+20", "inf").
 std::string format_double(double v);
+// The same for a float ("0.2", not the double 0.20000000298023224).
+std::string format_float(float v);
+
+// The key's value in `spec` as TOML text ("0.1", "[1.0, 0.0, 0.0]", "\"uniform\""): what the
+// writer writes (scene_write.cpp).
+std::string value_text(const Key& key, const SceneSpec& spec);
+
+// Copies every live key's value from `from` to `to`: the one list of what a running scene may
+// change, shared by both backends' update_params and the simulation.
+void copy_live(const SceneSpec& from, SceneSpec& to);
 
 }  // namespace lahaut::scene_keys
