@@ -3,7 +3,7 @@ project(lahaut VERSION 0.1 LANGUAGES CXX)
 
 # Every dependency comes from Debian's packages through find_package/pkg-config: nothing is vendored.
 option(LAHAUT_APP "Build the lahaut command" ON)
-option(LAHAUT_GUI "Build the renderer and the sandbox (GLFW, epoxy, assimp, imgui)" ON)
+option(LAHAUT_GUI "Build the renderer and the sandbox (GLFW, epoxy, imgui); OFF: a lahaut that links no GL" ON)
 option(LAHAUT_TESTS "Build the GoogleTest suite" ON)
 option(LAHAUT_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(LAHAUT_FUZZ "Build the libFuzzer targets in fuzz/ (clang; tools/fuzz.sh)" OFF)
@@ -47,6 +47,7 @@ endif()
 set(LAHAUT_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(physics)
+add_subdirectory(asset_io)  # meshes and images without GL (assimp, stb)
 add_subdirectory(anim)
 if(LAHAUT_GUI)
   add_subdirectory(render)

@@ -1,5 +1,9 @@
-# The `lahaut` command. Its headless part (sim/, commands/) needs no display; the sandbox
-# and the render command are added when LAHAUT_GUI is on.
+# The `lahaut` command. Its headless part (sim/, commands/) needs no display and links no GL; the
+# sandbox and the render/run commands (commands/gui/) are added when LAHAUT_GUI is on.
+#   lahaut_commands  step, bench, compare (compiled once, shared by both executables below)
+#   lahaut_headless  main.cpp without LAHAUT_WITH_GUI: what `-DLAHAUT_GUI=OFF` builds as `lahaut`,
+#                    built in every configuration so a test can check it links no GL (ldd)
+#   lahaut           the command users run (with the GUI when LAHAUT_GUI is on)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
@@ -10,8 +14,15 @@ target_include_directories(lahaut_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lahaut_sim PUBLIC lahaut_physics lahaut_anim nlohmann_json::nlohmann_json)
 
 file(GLOB COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-add_executable(lahaut main.cpp ${COMMAND_SOURCES})
-target_link_libraries(lahaut PRIVATE lahaut_sim CLI11::CLI11 Threads::Threads)
+add_library(lahaut_commands STATIC ${COMMAND_SOURCES})
+# lahaut_assets: meshes and images without GL, for the headless commands (an exporter) to read.
+target_link_libraries(lahaut_commands PUBLIC lahaut_sim lahaut_assets CLI11::CLI11 Threads::Threads)
+
+add_executable(lahaut_headless main.cpp)
+target_link_libraries(lahaut_headless PRIVATE lahaut_commands)
+
+add_executable(lahaut main.cpp)
+target_link_libraries(lahaut PRIVATE lahaut_commands)
 
 if(LAHAUT_GUI)
   # Dear ImGui comes from Debian's libimgui-dev (imgui.pc + libimgui.a); its GLFW and OpenGL 3

@@ -62,7 +62,7 @@ OcclusionSphere balloon_bounding_sphere(const BalloonInstance& b, BalloonLevel l
           0.5f * (1.0f - lo) * glm::length(glm::vec3(b.model[0]))};
 }
 
-BalloonBatch::BalloonBatch(const MeshData& mesh, const MeshData& low_mesh) : mesh_(mesh), low_mesh_(low_mesh) {
+BalloonBatch::BalloonBatch(const assets::MeshData& mesh, const assets::MeshData& low_mesh) : mesh_(mesh), low_mesh_(low_mesh) {
   glGenBuffers(1, &instance_vbo_);
   glGenVertexArrays(1, &low_vao_);
   glBindVertexArray(low_vao_);

@@ -51,7 +51,7 @@ OcclusionSphere balloon_bounding_sphere(const BalloonInstance& b, BalloonLevel l
 
 class BalloonBatch {
  public:
-  BalloonBatch(const MeshData& mesh, const MeshData& low_mesh);
+  BalloonBatch(const assets::MeshData& mesh, const assets::MeshData& low_mesh);
   ~BalloonBatch();
   BalloonBatch(const BalloonBatch&) = delete;
   BalloonBatch& operator=(const BalloonBatch&) = delete;

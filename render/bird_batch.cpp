@@ -8,7 +8,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "render/assets.hpp"
+#include "asset_io/asset_paths.hpp"
 #include "render/render_error.hpp"
 
 namespace lahaut::render {
@@ -51,7 +51,7 @@ BirdMesh make_procedural_bird() {
   // A flat bird: a body diamond along z and two wing triangles raised or lowered at the tips.
   BirdMesh m;
   const auto build = [](float tip_y) {
-    MeshData d;
+    assets::MeshData d;
     const glm::vec3 p[] = {{0, 0, 0.28f},    {0.06f, 0, 0}, {0, 0, -0.3f}, {-0.06f, 0, 0},
                            {0.5f, tip_y, -0.05f}, {0.05f, 0, 0.08f}, {0.05f, 0, -0.1f},
                            {-0.5f, tip_y, -0.05f}, {-0.05f, 0, 0.08f}, {-0.05f, 0, -0.1f}};
@@ -63,7 +63,7 @@ BirdMesh make_procedural_bird() {
         d.vertices.push_back({p[k], n, {0, 0}});
       }
     }
-    MeshPart part;
+    assets::MeshPart part;
     part.index_count = static_cast<uint32_t>(d.indices.size());
     part.material.name = "bird";
     part.material.color = {0.05f, 0.05f, 0.06f};
@@ -96,8 +96,8 @@ void fit_bird(BirdMesh& m) {
   const float span = std::max(hi.x - lo.x, hi.z - lo.z);
   const float s = span > 0.0f && std::isfinite(span) ? kBirdSpan / span : 1.0f;
   const glm::vec3 centre = 0.5f * (lo + hi);
-  for (MeshData* d : {&m.up, &m.down}) {
-    for (Vertex& v : d->vertices) v.position = (v.position - centre) * s;
+  for (assets::MeshData* d : {&m.up, &m.down}) {
+    for (assets::Vertex& v : d->vertices) v.position = (v.position - centre) * s;
     d->compute_bounds();
   }
 }
@@ -105,22 +105,22 @@ void fit_bird(BirdMesh& m) {
 }  // namespace
 
 BirdMesh load_bird_meshes(const std::filesystem::path& up_mesh, const std::filesystem::path& down_mesh) {
-  MeshLoadOptions keep;
+  assets::MeshLoadOptions keep;
   keep.join_vertices = false;  // morph targets: the vertex order must stay as written
   if (!up_mesh.empty() || !down_mesh.empty()) {
     // A user's pair (an empty side is the generated mesh): both must load and match.
-    BirdMesh m{load_mesh(up_mesh.empty() ? asset_path("meshes/bird_up.obj") : up_mesh, keep),
-               load_mesh(down_mesh.empty() ? asset_path("meshes/bird_down.obj") : down_mesh, keep)};
+    BirdMesh m{assets::load_mesh(up_mesh.empty() ? assets::asset_path("meshes/bird_up.obj") : up_mesh, keep),
+               assets::load_mesh(down_mesh.empty() ? assets::asset_path("meshes/bird_down.obj") : down_mesh, keep)};
     check_pair(m);
     fit_bird(m);
     return m;
   }
-  const auto up = asset_path("meshes/bird_up.obj"), down = asset_path("meshes/bird_down.obj");
+  const auto up = assets::asset_path("meshes/bird_up.obj"), down = assets::asset_path("meshes/bird_down.obj");
   if (!std::filesystem::exists(up) || !std::filesystem::exists(down)) {
-    warn("bird mesh " + up.string() + " or " + down.string() + " not found: drawing a procedural bird");
+    assets::warn("bird mesh " + up.string() + " or " + down.string() + " not found: drawing a procedural bird");
     return make_procedural_bird();
   }
-  return {load_mesh(up, keep), load_mesh(down, keep)};
+  return {assets::load_mesh(up, keep), assets::load_mesh(down, keep)};
 }
 
 BirdBatch::BirdBatch(const BirdMesh& mesh) {

@@ -11,7 +11,7 @@
 
 #include "anim/anim_snapshot.hpp"
 #include "render/frame_stats.hpp"
-#include "render/mesh_data.hpp"
+#include "asset_io/mesh_data.hpp"
 
 namespace lahaut::render {
 
@@ -27,7 +27,7 @@ std::vector<BirdInstance> bird_instances(const AnimSnapshot& snapshot, int* skip
 // Two morph targets of one mesh: same vertex count and order, the indices of `up`.
 // Throws RenderError when they do not match.
 struct BirdMesh {
-  MeshData up, down;
+  assets::MeshData up, down;
 };
 BirdMesh make_procedural_bird();  // a stand-in when the generated meshes are missing
 // Both paths empty: assets/meshes/bird_up.obj and bird_down.obj, vertex order kept; the
@@ -47,14 +47,14 @@ class BirdBatch {
   void draw(FrameStats& stats) const;  // one draw call (none without birds)
   void draw_shadow(FrameStats& stats) const;
   int count() const { return count_; }
-  const Material& material() const { return material_; }
+  const assets::Material& material() const { return material_; }
 
  private:
   unsigned vao_ = 0, vbo_ = 0, ebo_ = 0, instance_vbo_ = 0;
   unsigned index_count_ = 0;
   size_t capacity_ = 0;
   int count_ = 0;
-  Material material_;
+  assets::Material material_;
   std::vector<BirdInstance> scratch_;
 };
 

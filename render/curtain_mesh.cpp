@@ -10,8 +10,8 @@ namespace {
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 }  // namespace
 
-MeshData build_curtain_mesh(const std::vector<CurtainView>& curtains) {
-  MeshData m;
+assets::MeshData build_curtain_mesh(const std::vector<CurtainView>& curtains) {
+  assets::MeshData m;
   for (const CurtainView& c : curtains) {
     if (c.rows < 2 || c.cols < 2 || c.points.size() < static_cast<size_t>(c.rows) * c.cols) continue;
     const auto base = static_cast<uint32_t>(m.vertices.size());
@@ -25,7 +25,7 @@ MeshData build_curtain_mesh(const std::vector<CurtainView>& curtains) {
     };
     for (int r = 0; r < c.rows; ++r)
       for (int k = 0; k < c.cols; ++k) {
-        Vertex v;
+        assets::Vertex v;
         v.position = at(r, k);
         const glm::vec3 du = at(r, k + 1) - at(r, k - 1);
         const glm::vec3 dv = at(r + 1, k) - at(r - 1, k);
@@ -41,7 +41,7 @@ MeshData build_curtain_mesh(const std::vector<CurtainView>& curtains) {
         for (uint32_t i : {a, b, a + 1, a + 1, b, b + 1}) m.indices.push_back(i);
       }
   }
-  MeshPart part;
+  assets::MeshPart part;
   part.index_count = static_cast<uint32_t>(m.indices.size());
   part.material.name = "curtain";
   m.parts.push_back(part);

@@ -9,7 +9,7 @@ namespace lahaut::render {
 
 // All curtains in one mesh: uv (col/(cols-1), row/(rows-1)), normals from central differences
 // across the grid; non-finite points are replaced by a finite neighbour (the rod point).
-MeshData build_curtain_mesh(const std::vector<CurtainView>& curtains);
+assets::MeshData build_curtain_mesh(const std::vector<CurtainView>& curtains);
 
 class CurtainMesh {
  public:
@@ -20,7 +20,7 @@ class CurtainMesh {
   GpuMesh mesh_;
   bool has_mesh_ = false;
   size_t layout_ = 0;  // hash of the grid sizes: indices are rebuilt when it changes
-  MeshData data_;
+  assets::MeshData data_;
 };
 
 }  // namespace lahaut::render

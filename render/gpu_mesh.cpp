@@ -7,13 +7,13 @@
 
 namespace lahaut::render {
 
-GpuMesh::GpuMesh(const MeshData& data, bool dynamic) : parts_(data.parts), min_(data.bounds_min), max_(data.bounds_max) {
+GpuMesh::GpuMesh(const assets::MeshData& data, bool dynamic) : parts_(data.parts), min_(data.bounds_min), max_(data.bounds_max) {
   glGenVertexArrays(1, &vao_);
   glGenBuffers(1, &vbo_);
   glGenBuffers(1, &ebo_);
   glBindVertexArray(vao_);
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  glBufferData(GL_ARRAY_BUFFER, data.vertices.size() * sizeof(Vertex), data.vertices.data(),
+  glBufferData(GL_ARRAY_BUFFER, data.vertices.size() * sizeof(assets::Vertex), data.vertices.data(),
                dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, data.indices.size() * sizeof(uint32_t), data.indices.data(),
@@ -23,19 +23,19 @@ GpuMesh::GpuMesh(const MeshData& data, bool dynamic) : parts_(data.parts), min_(
   index_count_ = static_cast<uint32_t>(data.indices.size());
   vertex_capacity_ = data.vertices.size();
   index_capacity_ = data.indices.size();
-  for (const MeshPart& p : parts_)
-    textures_.push_back(p.material.texture.empty() ? Texture() : make_texture(load_image(p.material.texture)));
+  for (const assets::MeshPart& p : parts_)
+    textures_.push_back(p.material.texture.empty() ? Texture() : make_texture(assets::load_image(p.material.texture)));
 }
 
 void GpuMesh::attach_vertices() const {
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, position)));
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(assets::Vertex), reinterpret_cast<void*>(offsetof(assets::Vertex, position)));
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, normal)));
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(assets::Vertex), reinterpret_cast<void*>(offsetof(assets::Vertex, normal)));
   glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, uv)));
+  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, sizeof(assets::Vertex), reinterpret_cast<void*>(offsetof(assets::Vertex, uv)));
 }
 
 void GpuMesh::release() {
@@ -76,18 +76,18 @@ GpuMesh& GpuMesh::operator=(GpuMesh&& o) noexcept {
   return *this;
 }
 
-void GpuMesh::update_vertices(const std::vector<Vertex>& vertices) {
+void GpuMesh::update_vertices(const std::vector<assets::Vertex>& vertices) {
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
   if (vertices.size() > vertex_capacity_) {
-    glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(Vertex), vertices.data(), GL_DYNAMIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(assets::Vertex), vertices.data(), GL_DYNAMIC_DRAW);
     vertex_capacity_ = vertices.size();
   } else {
-    glBufferSubData(GL_ARRAY_BUFFER, 0, vertices.size() * sizeof(Vertex), vertices.data());
+    glBufferSubData(GL_ARRAY_BUFFER, 0, vertices.size() * sizeof(assets::Vertex), vertices.data());
   }
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-void GpuMesh::update(const MeshData& data) {
+void GpuMesh::update(const assets::MeshData& data) {
   update_vertices(data.vertices);
   glBindVertexArray(vao_);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "render/frame_stats.hpp"
-#include "render/mesh_data.hpp"
+#include "asset_io/mesh_data.hpp"
 #include "render/texture.hpp"
 
 namespace lahaut::render {
@@ -14,7 +14,7 @@ class GpuMesh {
  public:
   GpuMesh() = default;
   // Loads the textures the materials name (a texture that exists but cannot be decoded throws).
-  explicit GpuMesh(const MeshData& data, bool dynamic = false);
+  explicit GpuMesh(const assets::MeshData& data, bool dynamic = false);
   ~GpuMesh();
   GpuMesh(GpuMesh&& o) noexcept;
   GpuMesh& operator=(GpuMesh&& o) noexcept;
@@ -22,15 +22,15 @@ class GpuMesh {
   GpuMesh& operator=(const GpuMesh&) = delete;
 
   // Replaces the vertices (same count or fewer); for dynamic meshes (curtains).
-  void update_vertices(const std::vector<Vertex>& vertices);
-  void update(const MeshData& data);  // new vertices and indices, same single part layout
+  void update_vertices(const std::vector<assets::Vertex>& vertices);
+  void update(const assets::MeshData& data);  // new vertices and indices, same single part layout
 
   unsigned vao() const { return vao_; }
   unsigned vbo() const { return vbo_; }
   unsigned ebo() const { return ebo_; }
   // Points attributes 0..2 of the bound VAO at this mesh's buffers (another VAO over the same data).
   void attach_vertices() const;
-  const std::vector<MeshPart>& parts() const { return parts_; }
+  const std::vector<assets::MeshPart>& parts() const { return parts_; }
   const Texture* texture(size_t part) const { return part < textures_.size() && textures_[part] ? &textures_[part] : nullptr; }
   glm::vec3 bounds_min() const { return min_; }
   glm::vec3 bounds_max() const { return max_; }
@@ -46,7 +46,7 @@ class GpuMesh {
   unsigned vao_ = 0, vbo_ = 0, ebo_ = 0;
   uint32_t index_count_ = 0;
   size_t vertex_capacity_ = 0, index_capacity_ = 0;
-  std::vector<MeshPart> parts_;
+  std::vector<assets::MeshPart> parts_;
   std::vector<Texture> textures_;
   glm::vec3 min_{0.0f}, max_{0.0f};
 };

@@ -7,13 +7,13 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <optional>
 
-#include "render/assets.hpp"
+#include "asset_io/asset_paths.hpp"
 #include "render/balloon_batch.hpp"
 #include "render/billboard_batch.hpp"
 #include "render/bird_batch.hpp"
 #include "render/curtain_mesh.hpp"
 #include "render/gpu_mesh.hpp"
-#include "render/procedural.hpp"
+#include "asset_io/procedural.hpp"
 #include "render/render_error.hpp"
 #include "render/shader_program.hpp"
 #include "render/shadow_map.hpp"
@@ -40,27 +40,27 @@ const glm::vec3 kPipeBase[2] = {{-0.9f, 0.4f, -1.5f}, {0.9f, 0.4f, -1.5f}};
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 // A generated asset: a procedural stand-in (and a warning) only when the file is missing.
-MeshData generated_mesh(const char* relative, const char* what, MeshData (*fallback)()) {
-  const fs::path path = asset_path(relative);
+assets::MeshData generated_mesh(const char* relative, const char* what, assets::MeshData (*fallback)()) {
+  const fs::path path = assets::asset_path(relative);
   if (!fs::exists(path)) {
-    MeshData m = fallback();
-    warn(std::string(what) + " mesh " + path.string() + " not found: drawing a " + m.source);
+    assets::MeshData m = fallback();
+    assets::warn(std::string(what) + " mesh " + path.string() + " not found: drawing a " + m.source);
     return m;
   }
-  return load_mesh(path);
+  return assets::load_mesh(path);
 }
 
-Texture generated_texture(const char* relative, const char* what, Image (*fallback)()) {
-  const fs::path path = asset_path(relative);
+Texture generated_texture(const char* relative, const char* what, assets::Image (*fallback)()) {
+  const fs::path path = assets::asset_path(relative);
   if (!fs::exists(path)) {
-    warn(std::string(what) + " texture " + path.string() + " not found: using a procedural one");
+    assets::warn(std::string(what) + " texture " + path.string() + " not found: using a procedural one");
     return make_texture(fallback());
   }
-  return make_texture(load_image(path));
+  return make_texture(assets::load_image(path));
 }
 
-Image procedural_grass() {
-  return make_image(128, 128, [](float u, float v) {
+assets::Image procedural_grass() {
+  return assets::make_image(128, 128, [](float u, float v) {
     // Cheap value noise from a few sines: a mottled lawn, seamless on the unit square.
     const float k = 6.2831853f;
     const float n = 0.5f + 0.18f * std::sin(k * (3 * u + 2 * v)) + 0.14f * std::sin(k * (7 * u - 5 * v)) +
@@ -69,10 +69,10 @@ Image procedural_grass() {
   });
 }
 
-MeshData default_balloon() { return make_balloon(); }
-MeshData low_balloon() { return make_balloon(12, 8); }
-MeshData default_house() { return make_box_house(); }
-MeshData default_pipe() { return make_pipe(); }
+assets::MeshData default_balloon() { return assets::make_balloon(); }
+assets::MeshData low_balloon() { return assets::make_balloon(12, 8); }
+assets::MeshData default_house() { return assets::make_box_house(); }
+assets::MeshData default_pipe() { return assets::make_pipe(); }
 
 // An animation-layer pipe: the unit cylinder (+y, radius 1, length 1) turned onto its axis,
 // scaled to its rest radius and length, at its base (world).
@@ -145,7 +145,7 @@ struct SceneRenderer::Impl {
     const glm::vec2 want{stage.ground_height, stage.ground_size};
     if (ground && want == ground_built) return;
     // The lawn runs on past the physics' slab towards the horizon (fog hides its edge).
-    ground.emplace(make_ground(std::max(stage.ground_size, 1200.0f), stage.ground_height, 7.0f));
+    ground.emplace(assets::make_ground(std::max(stage.ground_size, 1200.0f), stage.ground_height, 7.0f));
     ground_built = want;
   }
 
@@ -197,7 +197,7 @@ struct SceneRenderer::Impl {
   }
 
   // mode: 0 opaque, 1 glass, 2 curtain cloth, 3 ground (see lit.frag).
-  static void set_material(const ShaderProgram& p, const Material& m, const Texture* tex, int mode) {
+  static void set_material(const ShaderProgram& p, const assets::Material& m, const Texture* tex, int mode) {
     p.set("u_color", m.color);
     p.set("u_specular", m.specular);
     p.set("u_shininess", std::max(1.0f, m.shininess));
@@ -235,7 +235,7 @@ struct SceneRenderer::Impl {
     lit.set("u_two_sided", glass ? 1 : 0);
     house->bind();
     for (size_t i = 0; i < house->parts().size(); ++i) {
-      const MeshPart& part = house->parts()[i];
+      const assets::MeshPart& part = house->parts()[i];
       if (part.material.glass != glass) continue;
       set_material(lit, part.material, house->texture(i), glass ? 1 : 0);
       house->draw_part(st, i);
@@ -307,7 +307,7 @@ struct SceneRenderer::Impl {
     use_with_frame(lit, f, L);
     lit.set("u_model", glm::mat4(1.0f));
     lit.set("u_two_sided", 1);
-    Material cloth;
+    assets::Material cloth;
     cloth.color = {0.85f, 0.42f, 0.38f};
     cloth.specular = 0.02f;
     set_material(lit, cloth, nullptr, 2);
@@ -378,19 +378,19 @@ SceneRenderer::SceneRenderer(const RendererOptions& options) : impl_(std::make_u
   r.birds.emplace(load_bird_meshes(options.bird_up_mesh, options.bird_down_mesh));
   r.billboards.emplace();
 
-  MeshData house = options.house_mesh.empty() ? generated_mesh("meshes/house.obj", "house", default_house)
-                                              : load_mesh(options.house_mesh);
+  assets::MeshData house = options.house_mesh.empty() ? generated_mesh("meshes/house.obj", "house", default_house)
+                                              : assets::load_mesh(options.house_mesh);
   r.user_house = !options.house_mesh.empty();
   r.house_source = house.source;
   r.house.emplace(house);
 
-  MeshData balloon, balloon_low;
+  assets::MeshData balloon, balloon_low;
   if (options.balloon_mesh.empty()) {
     balloon = generated_mesh("meshes/balloon.obj", "balloon", default_balloon);
     balloon_low = generated_mesh("meshes/balloon_low.obj", "low balloon", low_balloon);
   } else {
     // A user's balloon: big sphere radius 1 at the origin is assumed, as for the generated one.
-    balloon = load_mesh(options.balloon_mesh);
+    balloon = assets::load_mesh(options.balloon_mesh);
     balloon_low = balloon;
   }
   r.balloon_source = balloon.source;

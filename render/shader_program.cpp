@@ -7,7 +7,7 @@
 #include <sstream>
 #include <utility>
 
-#include "render/assets.hpp"
+#include "asset_io/asset_paths.hpp"
 #include "render/render_error.hpp"
 
 namespace lahaut::render {
@@ -99,7 +99,7 @@ ShaderProgram::ShaderProgram(const fs::path& vertex, const fs::path& fragment) {
 }
 
 ShaderProgram ShaderProgram::from_assets(const std::string& vertex_name, const std::string& fragment_name) {
-  const fs::path dir = asset_dir() / "shaders";
+  const fs::path dir = assets::asset_dir() / "shaders";
   return ShaderProgram(dir / (vertex_name + ".vert"), dir / (fragment_name + ".frag"));
 }
 

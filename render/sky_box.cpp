@@ -7,7 +7,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "render/assets.hpp"
+#include "asset_io/asset_paths.hpp"
 #include "render/render_error.hpp"
 
 namespace lahaut::render {
@@ -20,7 +20,7 @@ float srgb_to_linear(uint8_t v) {
 }
 
 // Mean linear colour of a band of rows of a side face (rows as fractions from the top).
-glm::vec3 band_mean(const Image& img, float from, float to) {
+glm::vec3 band_mean(const assets::Image& img, float from, float to) {
   glm::vec3 sum(0.0f);
   int n = 0;
   for (int y = static_cast<int>(from * img.height); y < static_cast<int>(to * img.height); ++y)
@@ -43,28 +43,28 @@ glm::vec3 procedural_sky(const glm::vec3& dir) {
 
 SkyBox::SkyBox() {
   static const char* kFaces[6] = {"px", "nx", "py", "ny", "pz", "nz"};
-  std::array<Image, 6> faces;
+  std::array<assets::Image, 6> faces;
   bool all = true;
   for (int i = 0; i < 6; ++i) {
-    const auto path = asset_path(std::string("textures/sky_") + kFaces[i] + ".png");
+    const auto path = assets::asset_path(std::string("textures/sky_") + kFaces[i] + ".png");
     if (!std::filesystem::exists(path)) {
       all = false;
       break;
     }
-    faces[i] = load_image(path);
+    faces[i] = assets::load_image(path);
   }
   if (all) {
     for (int i = 1; i < 6; ++i)
       if (faces[i].width != faces[0].width || faces[i].height != faces[0].height || faces[i].width != faces[i].height)
-        throw RenderError("sky cubemap faces in " + asset_path("textures").string() +
+        throw RenderError("sky cubemap faces in " + assets::asset_path("textures").string() +
                           " must be square and of one size");
     // Side faces (+x, -x, +z, -z): the rows just above the middle are the horizon.
     horizon_ = 0.25f * (band_mean(faces[0], 0.40f, 0.50f) + band_mean(faces[1], 0.40f, 0.50f) +
                         band_mean(faces[4], 0.40f, 0.50f) + band_mean(faces[5], 0.40f, 0.50f));
     zenith_ = band_mean(faces[2], 0.4f, 0.6f);
   } else {
-    warn("sky cubemap " + asset_path("textures/sky_*.png").string() + " not found: drawing a procedural sky");
-    faces = make_cube_faces(64, [](const glm::vec3& d) {
+    assets::warn("sky cubemap " + assets::asset_path("textures/sky_*.png").string() + " not found: drawing a procedural sky");
+    faces = assets::make_cube_faces(64, [](const glm::vec3& d) {
       const glm::vec3 c = procedural_sky(d);
       // Faces are stored sRGB-encoded, as the files would be.
       return glm::vec3(std::pow(c.r, 1 / 2.2f), std::pow(c.g, 1 / 2.2f), std::pow(c.b, 1 / 2.2f));

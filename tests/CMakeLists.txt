@@ -28,7 +28,24 @@ function(lahaut_tests folder)
 endfunction()
 
 lahaut_tests(physics lahaut_physics)
+lahaut_tests(assets lahaut_assets)  # the GL-free mesh and image loaders: no display needed
 lahaut_tests(anim lahaut_anim lahaut_physics)
+
+# The layers docs/architecture.md draws: every project include points down, GL-free layers include
+# no GL header (a script over the sources, so it runs in every configuration).
+add_test(NAME layers_include_down COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                                          -P ${CMAKE_CURRENT_SOURCE_DIR}/checks/layers.cmake)
+set_tests_properties(layers_include_down PROPERTIES LABELS layers)
+# The headless `lahaut` (what -DLAHAUT_GUI=OFF builds; lahaut_headless in every build) links no GL.
+if(TARGET lahaut_headless)
+  set(gui_exe "")
+  if(LAHAUT_GUI)
+    set(gui_exe "-DGUI=$<TARGET_FILE:lahaut>")
+  endif()
+  add_test(NAME headless_links_no_gl COMMAND ${CMAKE_COMMAND} -DHEADLESS=$<TARGET_FILE:lahaut_headless> ${gui_exe}
+                                             -P ${CMAKE_CURRENT_SOURCE_DIR}/checks/links_no_gl.cmake)
+  set_tests_properties(headless_links_no_gl PROPERTIES LABELS layers)
+endif()
 if(LAHAUT_GUI)
   add_subdirectory(render)
 endif()

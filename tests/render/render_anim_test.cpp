@@ -21,7 +21,7 @@ class AnimPictures : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     if (!have_display()) return;
-    set_warning_stream(nullptr);
+    assets::set_warning_stream(nullptr);
     context();
     renderer_ = new SceneRenderer();
   }
@@ -44,7 +44,7 @@ Picture draw_anim(SceneRenderer& r, const WorldSnapshot& s, const AnimSnapshot* 
     static int n = 0;
     char name[32];
     std::snprintf(name, sizeof name, "/anim_%03d.png", n++);
-    write_png(std::string(dir) + name, kW, kH, pic.rgb);
+    assets::write_png(std::string(dir) + name, kW, kH, pic.rgb);
   }
   return pic;
 }

@@ -8,8 +8,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "render/assets.hpp"
+#include "asset_io/asset_paths.hpp"
 #include "render/bird_batch.hpp"
+#include "asset_io/asset_error.hpp"
 #include "render/render_error.hpp"
 #include "render_test_support.hpp"
 
@@ -30,7 +31,7 @@ class Assets : public ::testing::Test {
   void TearDown() override {
     if (!dir_.empty()) fs::remove_all(dir_);
     unsetenv("LAHAUT_ASSETS");
-    set_warning_stream(&std::cerr);
+    assets::set_warning_stream(&std::cerr);
   }
   fs::path dir_;
 };
@@ -39,6 +40,8 @@ std::string error_of(const RendererOptions& o) {
   try {
     SceneRenderer r(o);
   } catch (const RenderError& e) {
+    return e.what();
+  } catch (const assets::AssetError& e) {  // the meshes and textures it names
     return e.what();
   }
   return "";
@@ -65,7 +68,7 @@ TEST_F(Assets, AnUnreadableMeshIsAClearError) {
 TEST_F(Assets, AUserBirdPairIsScaledToTheGeneratedBirdsSpan) {
   // The generated pair, ten times bigger and off to the side: drawn the generated bird's size.
   const auto grow = [&](const char* name) {
-    std::ifstream in(asset_path(std::string("meshes/") + name));
+    std::ifstream in(assets::asset_path(std::string("meshes/") + name));
     const fs::path out = dir_ / name;
     std::ofstream o(out);
     for (std::string line; std::getline(in, line);) {
@@ -116,10 +119,10 @@ TEST_F(Assets, AUserMeshIsScaledToTheHouseSize) {
 
 TEST_F(Assets, MissingGeneratedAssetsFallBackWithAWarning) {
   // An asset folder with the shaders only.
-  fs::create_directory_symlink(asset_path("shaders"), dir_ / "shaders");
+  fs::create_directory_symlink(assets::asset_path("shaders"), dir_ / "shaders");
   setenv("LAHAUT_ASSETS", dir_.c_str(), 1);
   std::ostringstream warnings;
-  set_warning_stream(&warnings);
+  assets::set_warning_stream(&warnings);
   SceneRenderer r;
   const std::string w = warnings.str();
   EXPECT_NE(w.find("house mesh " + (dir_ / "meshes/house.obj").string() + " not found"), std::string::npos) << w;

@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "app/bad_input_runner.hpp"
-#include "render/assets.hpp"
-#include "render/mesh_data.hpp"
+#include "asset_io/asset_paths.hpp"
+#include "asset_io/mesh_data.hpp"
 #include "render/render_error.hpp"
 
 namespace fs = std::filesystem;
@@ -104,10 +104,10 @@ TEST(RobustnessDocs, EveryRenderCaseHasARowInTheTable) {
 // short is reported as a warning naming the file.
 TEST(BadMesh, ATruncatedObjLoadsItsCompleteFacesAndWarns) {
   std::ostringstream warnings;
-  lahaut::render::set_warning_stream(&warnings);
+  lahaut::assets::set_warning_stream(&warnings);
   const fs::path file = fs::path(LAHAUT_TEST_DATA) / "bad" / "truncated.obj";
-  const lahaut::render::MeshData m = lahaut::render::load_mesh(file);
-  lahaut::render::set_warning_stream(&std::cerr);
+  const lahaut::assets::MeshData m = lahaut::assets::load_mesh(file);
+  lahaut::assets::set_warning_stream(&std::cerr);
   EXPECT_EQ(m.indices.size(), 3u);  // "f 1 2 3" whole, "f 2 4" cut
   EXPECT_NE(warnings.str().find("mesh " + file.string() + ": 1 points or lines ignored"), std::string::npos)
       << warnings.str();

@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "render/assets.hpp"
-#include "render/texture.hpp"
+#include "asset_io/asset_paths.hpp"
+#include "asset_io/image.hpp"
 #include "render_test_support.hpp"
 
 namespace {
@@ -56,7 +56,7 @@ TEST_F(RenderCommand, WritesA1280x720PngOfTheUpScene) {
   const CommandRun r = run("--scene up --seconds 2 --out " + png.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("wrote " + png.string()), std::string::npos) << r.out;
-  const lahaut::render::Image img = lahaut::render::load_image(png);
+  const lahaut::assets::Image img = lahaut::assets::load_image(png);
   EXPECT_EQ(img.width, 1280);
   EXPECT_EQ(img.height, 720);
 }
@@ -125,8 +125,8 @@ TEST_F(RenderCommand, BadInputIsOneLineAndExitCode2) {
 TEST_F(RenderCommand, UserBirdMeshesDrawOrMismatchedOnesAreOneLineExit2) {
   // A user's pair that loads: copies of the generated bird, elsewhere.
   const fs::path up = dir_ / "my_up.obj", down = dir_ / "my_down.obj", tri = dir_ / "tri.obj";
-  fs::copy_file(lahaut::render::asset_path("meshes/bird_up.obj"), up);
-  fs::copy_file(lahaut::render::asset_path("meshes/bird_down.obj"), down);
+  fs::copy_file(lahaut::assets::asset_path("meshes/bird_up.obj"), up);
+  fs::copy_file(lahaut::assets::asset_path("meshes/bird_down.obj"), down);
   const fs::path png = dir_ / "birds.png";
   CommandRun r = run("--seconds 0.5 --json --width 320 --height 180 --bird-meshes " + up.string() + "," +
                      down.string() + " --out " + png.string());
@@ -164,7 +164,7 @@ TEST_F(RenderCommand, AScenesMeshesResolveFromItsDirectoryAndTheOptionsOverrideT
 
   // --house-mesh overrides the scene's key.
   const fs::path house = dir_ / "house.obj";
-  fs::copy_file(lahaut::render::asset_path("meshes/house.obj"), house);
+  fs::copy_file(lahaut::assets::asset_path("meshes/house.obj"), house);
   r = run("--scene " + scene.string() + " --seconds 0.1 --width 320 --height 180 --house-mesh " + house.string() +
           " --out " + (dir_ / "x.png").string());
   EXPECT_EQ(r.exit_code, 0) << r.err;

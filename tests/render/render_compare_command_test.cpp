@@ -10,7 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "render/texture.hpp"
+#include "asset_io/image.hpp"
 #include "render_test_support.hpp"
 
 namespace lahaut::render {
@@ -43,7 +43,7 @@ class CompareCommand : public ::testing::Test {
 };
 
 // Saturated pixels (balloon colours) in the upper half of the columns [x0, x1) (above the house).
-int saturated(const Image& img, int x0, int x1) {
+int saturated(const assets::Image& img, int x0, int x1) {
   int n = 0;
   for (int y = 0; y < img.height / 2; y += 2)
     for (int x = x0; x < x1; x += 2) {
@@ -71,7 +71,7 @@ TEST_F(CompareCommand, SplitRunsBothBackendsInLockstepAndDrawsBothHalves) {
   EXPECT_EQ(c["bullet"]["balloons_attached"], c["custom"]["balloons_attached"]);
   // The seed scene's red and yellow balloons (the blue one is left out with the sky) in both
   // halves of the scene, right of the 360-pixel panel: each balloon is some 250 samples.
-  const Image img = load_image(dir_ / "p.png");
+  const assets::Image img = assets::load_image(dir_ / "p.png");
   const int mid = (360 + img.width) / 2;
   EXPECT_GT(saturated(img, 360, mid), 200);
   EXPECT_GT(saturated(img, mid, img.width), 200);
@@ -91,7 +91,7 @@ TEST_F(CompareCommand, GhostCarriesBothBackendsAndABadModeIsExit2) {
 }
 
 TEST_F(CompareCommand, TheGhostPassDrawsTheSecondSnapshotOverTheFirst) {
-  set_warning_stream(nullptr);
+  assets::set_warning_stream(nullptr);
   context();
   SceneRenderer renderer;
   const glm::vec3 house{0.0f};

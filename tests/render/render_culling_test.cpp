@@ -59,7 +59,7 @@ class Culling : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     if (!have_display()) return;
-    set_warning_stream(nullptr);
+    assets::set_warning_stream(nullptr);
     context();
     on_ = new SceneRenderer(culling(true));
     off_ = new SceneRenderer(culling(false));

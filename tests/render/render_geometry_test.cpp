@@ -10,13 +10,13 @@
 #include <glm/gtc/quaternion.hpp>
 #include <limits>
 
-#include "render/assets.hpp"
+#include "asset_io/asset_paths.hpp"
 #include "render/balloon_batch.hpp"
 #include "render/camera.hpp"
 #include "render/curtain_mesh.hpp"
-#include "render/mesh_data.hpp"
-#include "render/procedural.hpp"
-#include "render/render_error.hpp"
+#include "asset_io/mesh_data.hpp"
+#include "asset_io/procedural.hpp"
+#include "asset_io/asset_error.hpp"
 #include "render/string_batch.hpp"
 #include "render_test_support.hpp"
 
@@ -86,10 +86,10 @@ TEST(CurtainMesh, NormalsComeFromTheGridAndBadPointsAreReplaced) {
   c.cols = 5;
   for (int r = 0; r < c.rows; ++r)
     for (int k = 0; k < c.cols; ++k) c.points.push_back({0.2f * k, 2.0f - 0.3f * r, 1.4f});
-  MeshData flat = build_curtain_mesh({c});
+  assets::MeshData flat = build_curtain_mesh({c});
   ASSERT_EQ(flat.vertices.size(), 20u);
   EXPECT_EQ(flat.indices.size(), 3u * 2 * 3 * 4);
-  for (const Vertex& v : flat.vertices) EXPECT_NEAR(std::abs(v.normal.z), 1.0f, 1e-5f);
+  for (const assets::Vertex& v : flat.vertices) EXPECT_NEAR(std::abs(v.normal.z), 1.0f, 1e-5f);
 
   // Bend the grid round the y axis: normals follow the surface.
   for (int r = 0; r < c.rows; ++r)
@@ -98,13 +98,13 @@ TEST(CurtainMesh, NormalsComeFromTheGridAndBadPointsAreReplaced) {
       c.points[r * c.cols + k] = {std::sin(a), 2.0f - 0.3f * r, std::cos(a)};
     }
   c.points[7] = glm::vec3(std::numeric_limits<float>::quiet_NaN());
-  const MeshData bent = build_curtain_mesh({c, c});
+  const assets::MeshData bent = build_curtain_mesh({c, c});
   ASSERT_EQ(bent.vertices.size(), 40u);
-  for (const Vertex& v : bent.vertices) {
+  for (const assets::Vertex& v : bent.vertices) {
     EXPECT_TRUE(std::isfinite(v.position.x) && std::isfinite(v.normal.x));
     EXPECT_NEAR(glm::length(v.normal), 1.0f, 1e-4f);
   }
-  const Vertex& mid = bent.vertices[2 * c.cols + 2];
+  const assets::Vertex& mid = bent.vertices[2 * c.cols + 2];
   EXPECT_GT(std::abs(glm::dot(mid.normal, glm::normalize(glm::vec3(mid.position.x, 0, mid.position.z)))), 0.95f);
 }
 
@@ -127,29 +127,29 @@ TEST(Instances, NonFiniteBalloonsAndStringsAreLeftOut) {
 }
 
 TEST(Meshes, GeneratedMeshesLoadInTheFramesTheRendererAssumes) {
-  set_warning_stream(nullptr);
-  const auto balloon_file = asset_path("meshes/balloon.obj");
+  assets::set_warning_stream(nullptr);
+  const auto balloon_file = assets::asset_path("meshes/balloon.obj");
   if (!std::filesystem::exists(balloon_file)) GTEST_SKIP() << "generated meshes not there yet";
-  const MeshData balloon = load_mesh(balloon_file);
+  const assets::MeshData balloon = assets::load_mesh(balloon_file);
   EXPECT_NEAR(balloon.bounds_max.y, 1.0f, 0.05f);  // big sphere radius 1 at the origin
   EXPECT_NEAR(balloon.bounds_min.y, -1.75f, 0.1f);  // knot below
-  const MeshData house = load_mesh(asset_path("meshes/house.obj"));
+  const assets::MeshData house = assets::load_mesh(assets::asset_path("meshes/house.obj"));
   EXPECT_NEAR(house.bounds_min.x, -2.2f, 0.4f);
   EXPECT_NEAR(house.bounds_max.x, 2.2f, 0.4f);
   EXPECT_NEAR(house.bounds_max.y, 3.45f, 0.2f);  // chimney top 3.35, ridge 3.4
   bool glass = false;
-  for (const MeshPart& p : house.parts) glass = glass || p.material.glass;
+  for (const assets::MeshPart& p : house.parts) glass = glass || p.material.glass;
   EXPECT_TRUE(glass);
-  const MeshData pipe = load_mesh(asset_path("meshes/pipe.obj"));
+  const assets::MeshData pipe = assets::load_mesh(assets::asset_path("meshes/pipe.obj"));
   EXPECT_NEAR(pipe.bounds_min.y, 0.0f, 1e-3f);
   EXPECT_NEAR(pipe.bounds_max.y, 1.0f, 1e-3f);
 }
 
 TEST(Meshes, AMissingOrBrokenFileIsAOneLineErrorNamingIt) {
   try {
-    load_mesh("/nonexistent/house.obj");
+    assets::load_mesh("/nonexistent/house.obj");
     FAIL() << "no error";
-  } catch (const RenderError& e) {
+  } catch (const assets::AssetError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot load mesh /nonexistent/house.obj"), std::string::npos) << e.what();
     EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
   }
@@ -158,9 +158,9 @@ TEST(Meshes, AMissingOrBrokenFileIsAOneLineErrorNamingIt) {
     std::ofstream(bad) << "this is not a mesh\n\x01\x02\x03 v v v f 1 2\n";
   }
   try {
-    load_mesh(bad);
+    assets::load_mesh(bad);
     FAIL() << "no error";
-  } catch (const RenderError& e) {
+  } catch (const assets::AssetError& e) {
     EXPECT_NE(std::string(e.what()).find(bad.string()), std::string::npos) << e.what();
     EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
   }
@@ -168,13 +168,13 @@ TEST(Meshes, AMissingOrBrokenFileIsAOneLineErrorNamingIt) {
 }
 
 TEST(Meshes, ProceduralFallbacksAreInTheSameFrames) {
-  const MeshData b = make_balloon();
+  const assets::MeshData b = assets::make_balloon();
   EXPECT_NEAR(b.bounds_max.y, 1.0f, 1e-4f);
   EXPECT_NEAR(b.bounds_min.y, -1.75f, 1e-4f);
-  const MeshData h = make_box_house();
+  const assets::MeshData h = assets::make_box_house();
   EXPECT_NEAR(h.bounds_min.x, -2.2f, 0.3f);  // walls at -2.2, eaves a little beyond
   EXPECT_NEAR(h.bounds_max.y, 3.4f, 1e-4f);
-  const MeshData p = make_pipe(32);
+  const assets::MeshData p = assets::make_pipe(32);
   EXPECT_NEAR(p.bounds_max.y, 1.0f, 1e-6f);
   EXPECT_EQ(p.vertices.size() % 32, 0u);
 }

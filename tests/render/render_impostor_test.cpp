@@ -27,7 +27,7 @@ class Impostors : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     if (!have_display()) return;
-    set_warning_stream(nullptr);
+    assets::set_warning_stream(nullptr);
     context();
     meshes_ = new SceneRenderer(with_lod(0.0f, 0.0f));        // every balloon the detailed mesh
     impostors_ = new SceneRenderer(with_lod(1e9f, 1e9f));     // every balloon an impostor

@@ -38,7 +38,7 @@ class Parts : public ::testing::Test {
  protected:
   void SetUp() override {
     LAHAUT_REQUIRE_DISPLAY();
-    set_warning_stream(nullptr);
+    assets::set_warning_stream(nullptr);
     context();
     snapshot_ = hand_made_snapshot({0, 0, 0}, balloon_grid({0, 0, 0}, 4, 3, 0.9f, 7.0f), test_palette(), 0.4f);
     camera_ = *camera_preset("default", snapshot_, static_cast<float>(kW) / kH);

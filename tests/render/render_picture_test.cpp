@@ -22,7 +22,7 @@ class Pictures : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     if (!have_display()) return;
-    set_warning_stream(nullptr);
+    assets::set_warning_stream(nullptr);
     context();
     renderer_ = new SceneRenderer();
   }

@@ -13,10 +13,10 @@
 #include <sstream>
 
 #include "physics/snapshot.hpp"
-#include "render/assets.hpp"
+#include "asset_io/asset_paths.hpp"
 #include "render/camera.hpp"
 #include "render/gl_context.hpp"
-#include "render/image_io.hpp"
+#include "asset_io/image.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/scene_renderer.hpp"
 
@@ -65,7 +65,7 @@ inline Picture draw(SceneRenderer& r, const WorldSnapshot& s, const Camera& cam,
     static int n = 0;
     char name[32];
     std::snprintf(name, sizeof name, "/test_%03d.png", n++);
-    write_png(std::string(dir) + name, w, h, pic.rgb);
+    assets::write_png(std::string(dir) + name, w, h, pic.rgb);
   }
   return pic;
 }

@@ -8,8 +8,9 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "asset_io/asset_error.hpp"
+#include "asset_io/image.hpp"
 #include "commands/pending_file.hpp"
-#include "render/image_io.hpp"
 #include "render/render_error.hpp"
 
 namespace lahaut::cli {
@@ -59,8 +60,8 @@ class PngFile final : public FrameSink {
   void close() override {
     if (last_.empty()) return;
     try {
-      render::write_png(file_.temp_path(), w_, h_, last_);
-    } catch (const RenderError&) {
+      assets::write_png(file_.temp_path(), w_, h_, last_);
+    } catch (const assets::AssetError&) {
       throw RenderError("cannot write " + out_ + " (disk full or not writable); no file written");
     }
     commit(file_);
@@ -86,7 +87,7 @@ class PngSequence final : public FrameSink {
   void write(const std::vector<uint8_t>& rgb) override {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%05d.png", index_++);
-    render::write_png(dir_ / name, w_, h_, rgb);
+    assets::write_png(dir_ / name, w_, h_, rgb);
   }
   void close() override {}
   Kind kind() const override { return Kind::kDirectory; }

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 
+#include "asset_io/asset_error.hpp"
 #include "commands/commands.hpp"
 #include "commands/gui/frame_sink.hpp"
 #include "commands/gui/gui_commands.hpp"
@@ -257,6 +258,9 @@ void add_render_command(CLI::App& app, int& exit_code) {
     try {
       exit_code = run_render(*opts);
     } catch (const render::RenderError& e) {
+      std::cerr << "lahaut render: " << e.what() << "\n";
+      exit_code = kBadInput;
+    } catch (const assets::AssetError& e) {  // a mesh or texture the scene or the command line names
       std::cerr << "lahaut render: " << e.what() << "\n";
       exit_code = kBadInput;
     }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "asset_io/asset_error.hpp"
 #include "commands/commands.hpp"
 #include "commands/gui/gui_commands.hpp"
 #include "commands/scene_options.hpp"
@@ -104,6 +105,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
     try {
       exit_code = sandbox::run_sandbox(o);
     } catch (const render::RenderError& e) {
+      std::cerr << "lahaut run: " << e.what() << "\n";
+      exit_code = kBadInput;
+    } catch (const assets::AssetError& e) {  // a mesh or texture the scene or the command line names
       std::cerr << "lahaut run: " << e.what() << "\n";
       exit_code = kBadInput;
     }

@@ -1,10 +1,11 @@
-#include "render/procedural.hpp"
+// The procedural meshes (procedural.hpp): CPU geometry, no GL.
+#include "asset_io/procedural.hpp"
 
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <numbers>
 
-namespace lahaut::render {
+namespace lahaut::assets {
 
 namespace {
 
@@ -198,4 +199,4 @@ MeshData make_quad() {
   return std::move(b.mesh);
 }
 
-}  // namespace lahaut::render
+}  // namespace lahaut::assets

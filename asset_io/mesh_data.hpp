@@ -1,5 +1,6 @@
 // MeshData: triangles on the CPU (positions, normals, uvs, indices) in parts, one per material.
-// load_mesh reads a file with assimp; procedural.hpp makes the fallbacks.
+// load_mesh reads a file with assimp (load_mesh_from_memory: bytes with a format hint, the same
+// checks); procedural.hpp makes the fallbacks. No GL: the renderer uploads what these return.
 #pragma once
 
 #include <glm/vec2.hpp>
@@ -8,9 +9,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
-namespace lahaut::render {
+namespace lahaut::assets {
 
 struct Vertex {
   glm::vec3 position{0.0f};
@@ -50,7 +52,17 @@ struct MeshLoadOptions {
   bool join_vertices = true;
 };
 
-// Throws RenderError "cannot load mesh FILE: reason" (missing file, parse error, no triangles).
+// Throws AssetError "cannot load mesh FILE: reason" (missing file, parse error, no triangles,
+// a texture it names that exists but cannot be decoded).
 MeshData load_mesh(const std::filesystem::path& file, const MeshLoadOptions& options = {});
 
-}  // namespace lahaut::render
+// The same import from bytes already in memory. `format` is the file extension without its dot
+// (obj, ply, stl, off, gltf, glb, fbx, dae, 3ds, ...): assimp asks only the importers that claim
+// that extension instead of probing every one. `name` stands for the file in messages, and its
+// folder is where the textures a material names are looked for. Files the format refers to by
+// name (an OBJ's .mtl, a glTF's .bin) are not read: only embedded data is. Throws AssetError
+// "cannot load mesh NAME: reason".
+MeshData load_mesh_from_memory(std::string_view bytes, std::string_view format, const std::filesystem::path& name,
+                               const MeshLoadOptions& options = {});
+
+}  // namespace lahaut::assets

@@ -2,9 +2,9 @@
 // mesh file is missing (box house, egg-shaped balloon, open pipe). Same frames as the files.
 #pragma once
 
-#include "render/mesh_data.hpp"
+#include "asset_io/mesh_data.hpp"
 
-namespace lahaut::render {
+namespace lahaut::assets {
 
 // House frame: base centre at the origin, front +z, walls x in [-w/2, w/2], z in [-d/2, d/2],
 // y in [0, h]; a gable roof to h + 1, a chimney, two front windows (glass part) and a door.
@@ -18,4 +18,4 @@ MeshData make_ground(float size, float top, float tile);
 // A unit square in the xy plane, normal +z (used for debugging and the sky's fallback).
 MeshData make_quad();
 
-}  // namespace lahaut::render
+}  // namespace lahaut::assets

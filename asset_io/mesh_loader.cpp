@@ -1,9 +1,13 @@
-// load_mesh: assimp import, node transforms baked in, triangles grouped by material so a house
-// of many objects costs one draw call per material.
+// load_mesh and load_mesh_from_memory: assimp import, node transforms baked in, triangles grouped
+// by material so a house of many objects costs one draw call per material. Both entry points
+// share every check after the bytes are found (known assimp failures refused first, then the
+// scene's shape), so fuzzing the memory one (fuzz/mesh_load_fuzz.cpp) fuzzes what users hit.
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <assimp/IOStream.hpp>
+#include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
 #include <glm/common.hpp>
 #include <cctype>
@@ -12,12 +16,12 @@
 #include <map>
 #include <string_view>
 
-#include "render/assets.hpp"
-#include "render/mesh_data.hpp"
-#include "render/render_error.hpp"
-#include "render/texture.hpp"
+#include "asset_io/asset_error.hpp"
+#include "asset_io/asset_paths.hpp"
+#include "asset_io/image.hpp"
+#include "asset_io/mesh_data.hpp"
 
-namespace lahaut::render {
+namespace lahaut::assets {
 
 namespace fs = std::filesystem;
 
@@ -44,11 +48,13 @@ std::string lower(std::string s) {
 fs::path resolve_texture(const fs::path& mesh_file, const std::string& name) {
   if (name.empty()) return {};
   fs::path p(name);
-  if (p.is_absolute() && fs::exists(p)) return p;
+  // Regular files only: a name such as /dev/stdin or a folder is no texture (and would block or fail).
+  std::error_code ec;
+  if (p.is_absolute() && fs::is_regular_file(p, ec)) return p;
   const fs::path near = mesh_file.parent_path() / p;
-  if (fs::exists(near)) return near;
+  if (fs::is_regular_file(near, ec)) return near;
   const fs::path shared = asset_dir() / "textures" / p.filename();
-  if (fs::exists(shared)) return shared;
+  if (fs::is_regular_file(shared, ec)) return shared;
   warn("texture " + name + " named by " + mesh_file.string() + " not found; using the material colour");
   return {};
 }
@@ -58,8 +64,8 @@ fs::path resolve_texture(const fs::path& mesh_file, const std::string& name) {
 void check_texture(const fs::path& mesh_file, const fs::path& texture) {
   try {
     (void)load_image(texture);
-  } catch (const RenderError& e) {
-    throw RenderError(std::string(e.what()) + "; named by " + mesh_file.string());
+  } catch (const AssetError& e) {
+    throw AssetError(std::string(e.what()) + "; named by " + mesh_file.string());
   }
 }
 
@@ -126,20 +132,27 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     collect(scene, node->mChildren[c], transform, groups, glass_meshes, ignored);
 }
 
-// assimp 5.2.4's PLY reader loops forever on a header that never ends (found by fuzz/mesh_load_fuzz):
-// a .ply file whose first 64 KiB hold no line "end_header" is refused before assimp sees it.
-bool ply_without_end_header(const fs::path& file) {
-  if (lower(file.extension().string()) != ".ply") return false;
-  std::ifstream in(file, std::ios::binary);
-  std::string head(64 * 1024, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<size_t>(in.gcount()));
+// assimp 5.2's PLY reader loops forever on a header that never ends (found by fuzz/mesh_load_fuzz):
+// a PLY whose first 64 KiB hold no line "end_header" is refused before assimp sees it.
+constexpr size_t kPlyHeaderScan = 64 * 1024;
+
+bool ply_head_without_end_header(std::string_view head) {
+  head = head.substr(0, kPlyHeaderScan);
   const std::string_view line = "\nend_header";
-  for (size_t at = head.find(line); at != std::string::npos; at = head.find(line, at + 1)) {
+  for (size_t at = head.find(line); at != std::string_view::npos; at = head.find(line, at + 1)) {
     const size_t end = at + line.size();
     if (end == head.size() || head[end] == '\n' || head[end] == '\r') return false;
   }
   return true;
+}
+
+bool ply_without_end_header(const fs::path& file) {
+  if (lower(file.extension().string()) != ".ply") return false;
+  std::ifstream in(file, std::ios::binary);
+  std::string head(kPlyHeaderScan, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  return ply_head_without_end_header(head);
 }
 
 bool has_empty_face(const aiScene& scene) {
@@ -149,25 +162,33 @@ bool has_empty_face(const aiScene& scene) {
   return false;
 }
 
-}  // namespace
+// An IO system that has no files: what load_mesh_from_memory gives assimp behind the buffer, so
+// an OBJ's mtllib or a glTF's buffer uri never reads a file next to the process's working folder.
+class NoFiles : public Assimp::IOSystem {
+ public:
+  bool Exists(const char*) const override { return false; }
+  char getOsSeparator() const override { return '/'; }
+  Assimp::IOStream* Open(const char*, const char*) override { return nullptr; }
+  void Close(Assimp::IOStream* stream) override { delete stream; }
+};
 
-MeshData load_mesh(const fs::path& file, const MeshLoadOptions& options) {
+constexpr unsigned kPostProcess = aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_SortByPType;
+
+// The scene assimp read (without post-processing) into triangles grouped by material. `file`
+// names the mesh in messages and anchors its textures.
+MeshData to_mesh_data(Assimp::Importer& importer, const aiScene* scene, const fs::path& file,
+                      const MeshLoadOptions& options) {
   const std::string what = "cannot load mesh " + file.string() + ": ";
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) throw RenderError(what + "file not found");
-  if (ply_without_end_header(file)) throw RenderError(what + "PLY header without end_header (truncated?)");
-  Assimp::Importer importer;
-  unsigned flags = aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_SortByPType;
+  unsigned flags = kPostProcess;
   if (options.join_vertices) flags |= aiProcess_JoinIdenticalVertices;
-  // Read, then post-process: assimp 5.2.4 aborts (ai_assert in its triangulation) on a face with no
+  // Read, then post-process: assimp 5.2 aborts (ai_assert in its triangulation) on a face with no
   // vertices, which a malformed PLY yields (found by fuzz/mesh_load_fuzz), so those are refused first.
-  const aiScene* scene = importer.ReadFile(file.string(), 0);
-  if (scene != nullptr && has_empty_face(*scene)) throw RenderError(what + "a face with no vertices");
+  if (scene != nullptr && has_empty_face(*scene)) throw AssetError(what + "a face with no vertices");
   if (scene != nullptr) scene = importer.ApplyPostProcessing(flags);
   if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || scene->mRootNode == nullptr) {
     std::string reason = importer.GetErrorString();
     if (const auto nl = reason.find('\n'); nl != std::string::npos) reason.resize(nl);
-    throw RenderError(what + (reason.empty() ? "unreadable" : reason));
+    throw AssetError(what + (reason.empty() ? "unreadable" : reason));
   }
   std::vector<bool> glass_meshes(scene->mNumMeshes, false);
   for (unsigned i = 0; i < scene->mNumMeshes; ++i)
@@ -194,18 +215,43 @@ MeshData load_mesh(const fs::path& file, const MeshLoadOptions& options) {
     for (uint32_t i : g.indices) out.indices.push_back(base + i);
     out.parts.push_back(std::move(part));
   }
-  if (scene->mNumMeshes == 0) throw RenderError(what + "no mesh in the file (is it a mesh?)");
-  if (out.indices.empty()) throw RenderError(what + "no triangles in the file, only points or lines");
+  if (scene->mNumMeshes == 0) throw AssetError(what + "no mesh in the file (is it a mesh?)");
+  if (out.indices.empty()) throw AssetError(what + "no triangles in the file, only points or lines");
   if (ignored > 0)
     warn("mesh " + file.string() + ": " + std::to_string(ignored) +
          " points or lines ignored, only triangles are drawn (a face cut short: a truncated file?)");
   for (size_t i = 0; i < out.vertices.size(); ++i) {
     const glm::vec3& p = out.vertices[i].position;
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw RenderError(what + "vertex " + std::to_string(i) + " is not finite (nan or inf)");
+      throw AssetError(what + "vertex " + std::to_string(i) + " is not finite (nan or inf)");
   }
   out.compute_bounds();
   return out;
 }
 
-}  // namespace lahaut::render
+}  // namespace
+
+MeshData load_mesh(const fs::path& file, const MeshLoadOptions& options) {
+  const std::string what = "cannot load mesh " + file.string() + ": ";
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw AssetError(what + "file not found");
+  if (ply_without_end_header(file)) throw AssetError(what + "PLY header without end_header (truncated?)");
+  Assimp::Importer importer;
+  return to_mesh_data(importer, importer.ReadFile(file.string(), 0), file, options);
+}
+
+MeshData load_mesh_from_memory(std::string_view bytes, std::string_view format, const fs::path& name,
+                               const MeshLoadOptions& options) {
+  const std::string what = "cannot load mesh " + name.string() + ": ";
+  if (bytes.empty()) throw AssetError(what + "empty file");
+  const std::string hint = lower(std::string(format));
+  if (hint.empty() || hint.size() > Assimp::Importer::MaxLenHint || hint.find_first_of("./\\") != std::string::npos)
+    throw AssetError(what + "no format given (a file extension such as obj or ply)");
+  if (hint == "ply" && ply_head_without_end_header(bytes))
+    throw AssetError(what + "PLY header without end_header (truncated?)");
+  Assimp::Importer importer;
+  importer.SetIOHandler(new NoFiles);  // owned by the importer
+  return to_mesh_data(importer, importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, hint.c_str()), name, options);
+}
+
+}  // namespace lahaut::assets

@@ -1,9 +1,10 @@
-#include "render/assets.hpp"
+// The asset directory lookup and the warning sink (asset_paths.hpp).
+#include "asset_io/asset_paths.hpp"
 
 #include <cstdlib>
 #include <iostream>
 
-namespace lahaut::render {
+namespace lahaut::assets {
 
 namespace {
 std::ostream* g_warnings = &std::cerr;
@@ -22,4 +23,4 @@ void warn(const std::string& message) {
   if (g_warnings != nullptr) *g_warnings << "lahaut: warning: " << message << "\n";
 }
 
-}  // namespace lahaut::render
+}  // namespace lahaut::assets
