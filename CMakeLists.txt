@@ -7,6 +7,7 @@ option(LAHAUT_GUI "Build the renderer and the sandbox (GLFW, epoxy, imgui); OFF:
 option(LAHAUT_TESTS "Build the GoogleTest suite" ON)
 option(LAHAUT_BENCH "Build the Google Benchmark microbenchmarks" ON)
 option(LAHAUT_FUZZ "Build the libFuzzer targets in fuzz/ (clang; tools/fuzz.sh)" OFF)
+option(LAHAUT_FUZZ_ASAN "With LAHAUT_FUZZ: AddressSanitizer too (OFF: UBSan only, for long mesh runs)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,9 +22,17 @@ if(LAHAUT_FUZZ)
     message(FATAL_ERROR "LAHAUT_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
   # Everything instrumented for coverage and checked; fuzz/ links libFuzzer's main into its targets.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+  # Without ASan (LAHAUT_FUZZ_ASAN=OFF) the mesh targets run 10-100x faster: assimp's OBJ and PLY
+  # readers allocate a 16 MiB and a 1 MiB buffer per file, which ASan maps fresh (and the kernel
+  # zero-fills) every time; glibc reuses them. Findings are then replayed under ASan (ctest -L fuzz
+  # in an ASan fuzz build, and the asan preset's mesh_fuzz_corpus_test).
+  set(lahaut_fuzz_sanitizers undefined)
+  if(LAHAUT_FUZZ_ASAN)
+    set(lahaut_fuzz_sanitizers address,undefined)
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,${lahaut_fuzz_sanitizers} -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer -g)
-  add_link_options(-fsanitize=address,undefined)
+  add_link_options(-fsanitize=${lahaut_fuzz_sanitizers})
   # toml++ header-only (not Debian's libtomlplusplus.so), so the TOML parser is instrumented too.
   add_library(lahaut_toml_header_only INTERFACE)
   target_compile_definitions(lahaut_toml_header_only INTERFACE TOML_HEADER_ONLY=1)

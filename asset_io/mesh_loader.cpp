@@ -13,6 +13,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <string_view>
 
@@ -155,11 +156,95 @@ bool ply_without_end_header(const fs::path& file) {
   return ply_head_without_end_header(head);
 }
 
-bool has_empty_face(const aiScene& scene) {
-  for (unsigned m = 0; m < scene.mNumMeshes; ++m)
-    for (unsigned f = 0; f < scene.mMeshes[m]->mNumFaces; ++f)
-      if (scene.mMeshes[m]->mFaces[f].mNumIndices == 0) return true;
-  return false;
+// assimp 5.2's OFF reader trusts the file: a face line whose corner count is 0 or above 9 makes it
+// read freed memory (a SEGV, found by fuzz/mesh_off_fuzz), a line of 4096 characters or more
+// overruns its line buffer, and header counts beyond the lines given drive its allocations. So an
+// OFF text is read the way assimp reads it (lines are runs between line ends, the text stops at a
+// NUL) and refused unless the header is [ST][C][N][4]OFF with three counts, the vertex lines are
+// all there, and each face line lists 1 to 9 corners that name vertices. Empty when sound.
+std::string off_problem(std::string_view text) {
+  text = text.substr(0, text.find('\0'));
+  const auto line_end = [](char c) { return c == '\n' || c == '\r' || c == '\f'; };
+  const auto space = [&](char c) { return c == ' ' || c == '\t' || line_end(c); };
+  size_t at = 0;
+  const auto token = [&]() {
+    while (at < text.size() && space(text[at])) ++at;
+    const size_t from = at;
+    while (at < text.size() && !space(text[at])) ++at;
+    return text.substr(from, at - from);
+  };
+  const auto count = [](std::string_view t, uint64_t& n) {
+    if (t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string_view::npos) return false;
+    n = std::stoull(std::string(t));
+    return true;
+  };
+  std::string_view head = token();
+  for (const std::string_view prefix : {"ST", "C", "N", "4"})
+    if (head.substr(0, prefix.size()) == prefix && head.size() > 3) head.remove_prefix(prefix.size());
+  if (head != "OFF") return "no OFF header (OFF, COFF, NOFF, STOFF or 4OFF)";
+  uint64_t vertices = 0, faces = 0, edges = 0;
+  if (!count(token(), vertices) || !count(token(), faces) || !count(token(), edges))
+    return "the OFF header needs three counts: vertices, faces, edges";
+  while (at < text.size() && space(text[at])) ++at;  // as assimp's NextToken, so the lines align
+  if (at < text.size() && text[at] == '#') return "a comment right after the OFF header";
+  std::vector<std::string_view> lines;
+  while (at < text.size() && lines.size() < vertices + faces) {
+    while (at < text.size() && line_end(text[at])) ++at;
+    const size_t from = at;
+    while (at < text.size() && !line_end(text[at])) ++at;
+    if (at > from) lines.push_back(text.substr(from, at - from));
+  }
+  for (size_t i = 0; i < lines.size(); ++i)
+    if (lines[i].size() >= 4096) return "line " + std::to_string(i + 2) + " is 4096 characters or longer";
+  if (lines.size() < vertices + faces)
+    return "the header counts " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+           " faces, the file has " + std::to_string(lines.size()) + " lines after it";
+  for (uint64_t f = 0; f < faces; ++f) {
+    const std::string_view line = lines[vertices + f];
+    size_t pos = 0;
+    const auto next = [&]() {
+      while (pos < line.size() && space(line[pos])) ++pos;
+      const size_t from = pos;
+      while (pos < line.size() && !space(line[pos])) ++pos;
+      return line.substr(from, pos - from);
+    };
+    uint64_t corners = 0;
+    if (!count(next(), corners) || corners == 0 || corners > 9)
+      return "face " + std::to_string(f) + " does not start with its corner count (1 to 9)";
+    for (uint64_t k = 0; k < corners; ++k) {
+      uint64_t index = 0;
+      if (!count(next(), index) || index >= vertices)
+        return "face " + std::to_string(f) + " names no vertex of the " + std::to_string(vertices) + " (corner " +
+               std::to_string(k) + ")";
+    }
+  }
+  return "";
+}
+
+std::string off_file_problem(const fs::path& file) {
+  if (lower(file.extension().string()) != ".off") return "";
+  std::ifstream in(file, std::ios::binary);
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return off_problem(text);
+}
+
+// What assimp 5.2 can hand back from a malformed file that its post-processing (or the GPU) would
+// read out of bounds: a face with no vertices (a malformed PLY; assimp's triangulation aborts on
+// it) or a face naming a vertex its mesh does not have (a PLY face list with an index past the
+// vertex count; found by fuzz/mesh_ply_fuzz). Empty when the faces are sound.
+std::string bad_face(const aiScene& scene) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[m];
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices == 0) return "a face with no vertices";
+      for (unsigned k = 0; k < face.mNumIndices; ++k)
+        if (face.mIndices[k] >= mesh.mNumVertices)
+          return "face " + std::to_string(f) + " names vertex " + std::to_string(face.mIndices[k]) + " of " +
+                 std::to_string(mesh.mNumVertices);
+    }
+  }
+  return "";
 }
 
 // An IO system that has no files: what load_mesh_from_memory gives assimp behind the buffer, so
@@ -182,8 +267,10 @@ MeshData to_mesh_data(Assimp::Importer& importer, const aiScene* scene, const fs
   unsigned flags = kPostProcess;
   if (options.join_vertices) flags |= aiProcess_JoinIdenticalVertices;
   // Read, then post-process: assimp 5.2 aborts (ai_assert in its triangulation) on a face with no
-  // vertices, which a malformed PLY yields (found by fuzz/mesh_load_fuzz), so those are refused first.
-  if (scene != nullptr && has_empty_face(*scene)) throw AssetError(what + "a face with no vertices");
+  // vertices, which a malformed PLY yields (found by fuzz/mesh_load_fuzz), and reads past a mesh's
+  // vertices for an index out of range, so those are refused first.
+  if (scene != nullptr)
+    if (const std::string why = bad_face(*scene); !why.empty()) throw AssetError(what + why);
   if (scene != nullptr) scene = importer.ApplyPostProcessing(flags);
   if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || scene->mRootNode == nullptr) {
     std::string reason = importer.GetErrorString();
@@ -236,6 +323,7 @@ MeshData load_mesh(const fs::path& file, const MeshLoadOptions& options) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw AssetError(what + "file not found");
   if (ply_without_end_header(file)) throw AssetError(what + "PLY header without end_header (truncated?)");
+  if (const std::string why = off_file_problem(file); !why.empty()) throw AssetError(what + why);
   Assimp::Importer importer;
   return to_mesh_data(importer, importer.ReadFile(file.string(), 0), file, options);
 }
@@ -249,6 +337,8 @@ MeshData load_mesh_from_memory(std::string_view bytes, std::string_view format, 
     throw AssetError(what + "no format given (a file extension such as obj or ply)");
   if (hint == "ply" && ply_head_without_end_header(bytes))
     throw AssetError(what + "PLY header without end_header (truncated?)");
+  if (hint == "off")
+    if (const std::string why = off_problem(bytes); !why.empty()) throw AssetError(what + why);
   Assimp::Importer importer;
   importer.SetIOHandler(new NoFiles);  // owned by the importer
   return to_mesh_data(importer, importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, hint.c_str()), name, options);

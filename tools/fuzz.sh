@@ -7,7 +7,8 @@
 # Each target starts from its seed corpus tests/fuzz_corpus/NAME (read only; mesh/FORMAT for the
 # mesh targets) and keeps what it finds in build/fuzz/corpus/NAME; a crashing input is written to
 # build/fuzz/artifacts/ and the script exits 1 (add the input to tests/fuzz_corpus/NAME once fixed:
-# docs/robustness.md). FUZZ_NICE=1 runs the fuzzers under `nice -n 19`.
+# docs/robustness.md). FUZZ_NICE=1 runs the fuzzers under `nice -n 19`. FUZZ_ASAN=0 builds without
+# AddressSanitizer (UBSan only) into build/fuzz-noasan: the mesh targets' long runs (CMakeLists.txt).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -34,23 +35,26 @@ nice=()
 
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
+build=build/fuzz
+asan=ON
+if [ "${FUZZ_ASAN:-1}" = 0 ]; then build=build/fuzz-noasan; asan=OFF; fi
+cmake -S . -B "$build" -DLAHAUT_FUZZ_ASAN=$asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
   -DLAHAUT_FUZZ=ON -DLAHAUT_APP=OFF -DLAHAUT_GUI=OFF -DLAHAUT_TESTS=OFF -DLAHAUT_BENCH=OFF "${launcher[@]}" >/dev/null
-cmake --build build/fuzz --target "${targets[@]}" -j "$(nproc)"
+cmake --build "$build" --target "${targets[@]}" -j "$(nproc)"
 
 # Leaks inside third-party libraries (assimp's importers) are not findings: tools/sanitizers/lsan.supp.
 export LSAN_OPTIONS="suppressions=$PWD/tools/sanitizers/lsan.supp:print_suppressions=0"
 status=0
 for target in "${targets[@]}"; do
   corpus="${corpus_of[$target]}"
-  mkdir -p "build/fuzz/corpus/$corpus" build/fuzz/artifacts
-  log="build/fuzz/$target.log"
+  mkdir -p "$build/corpus/$corpus" "$build/artifacts"
+  log="$build/$target.log"
   dict=()
   [ -f "fuzz/$corpus.dict" ] && dict=(-dict="../../fuzz/$corpus.dict")
   seeds="../../tests/fuzz_corpus/$corpus"
   echo "fuzz: $target for ${seconds}s (log: $log)"
   # Run from build/fuzz so a relative `extends` never reads the source tree's files by accident.
-  if ! (cd build/fuzz && "${nice[@]}" "./fuzz/$target" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 \
+  if ! (cd "$build" && "${nice[@]}" "./fuzz/$target" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 \
         -print_final_stats=1 -artifact_prefix="artifacts/$target-" "${dict[@]}" \
         "corpus/$corpus" "$seeds") >"$log" 2>&1; then
     status=1

@@ -150,6 +150,39 @@ TEST(MeshFromMemory, ReadsNoFileTheBytesName) {
   EXPECT_EQ(from_file.indices, from_memory.indices);
 }
 
+// A PLY face naming a vertex past the vertex count (found by fuzz/mesh_ply_fuzz): assimp passes it
+// on, and the renderer would have drawn out of its vertex buffer; load_mesh refuses it.
+TEST(MeshFuzzCorpus, PlyFaceIndexPastTheVerticesIsRefused) {
+  const std::string why = refusal(kCorpus / "ply" / "index_past_vertices.ply");
+  EXPECT_NE(why.find("face 4 names vertex 4 of 4"), std::string::npos) << why;
+}
+
+// assimp 5.2's OFF reader reads freed memory (SEGV) on a face line whose corner count is 40
+// (found by fuzz/mesh_off_fuzz); load_mesh checks the OFF text first.
+TEST(MeshFuzzCorpus, OffFaceCornerCountOutOfRangeIsRefusedBeforeAssimp) {
+  const std::string why = refusal(kCorpus / "off" / "segv_off_face_corner_count.off");
+  EXPECT_NE(why.find("face 0 does not start with its corner count (1 to 9)"), std::string::npos) << why;
+  const std::string text = "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
+  for (const auto& [bytes, reason] :
+       {std::pair<std::string, std::string>{text, "the header counts 4 vertices and 1 faces, the file has 4 lines"},
+        {text + "4 0 1 2 7\n", "face 0 names no vertex of the 4"},
+        {text + "4 0 1 2\n", "face 0 names no vertex of the 4 (corner 3)"},
+        {"OFF\n4 1\n", "three counts"},
+        {"4 1 0\n", "no OFF header"},
+        {text + "4 0 1 2 3 " + std::string(5000, ' ') + "\n", "4096 characters or longer"}}) {
+    try {
+      (void)load_mesh_from_memory(bytes, "off", "m.off");
+      ADD_FAILURE() << "loaded: " << reason;
+    } catch (const AssetError& e) {
+      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(load_mesh_from_memory(text + "4 0 1 2 3\n", "off", "m.off").indices.size(), 6u);
+  EXPECT_EQ(load_mesh_from_memory("COFF 3 1 0\n0 0 0 1 0 0 1\n1 0 0 1 0 0 1\n0 1 0 1 0 0 1\n3 0 1 2\n", "off", "c.off")
+                .indices.size(),
+            3u);
+}
+
 // assimp 5.2.4 loops forever on a PLY header without end_header; load_mesh refuses it first.
 TEST(MeshFuzzCorpus, PlyWithoutEndHeaderIsRefused) {
   const std::string why = refusal(kCorpus / "ply" / "hang_ply_no_end_header.ply");
