@@ -9,6 +9,8 @@
 # build/fuzz/artifacts/ and the script exits 1 (add the input to tests/fuzz_corpus/NAME once fixed:
 # docs/robustness.md). FUZZ_NICE=1 runs the fuzzers under `nice -n 19`. FUZZ_ASAN=0 builds without
 # AddressSanitizer (UBSan only) into build/fuzz-noasan: the mesh targets' long runs (CMakeLists.txt).
+# FUZZ_KEEP_GOING=1 runs libFuzzer in fork mode past crashes, timeouts and OOMs (assimp's own bugs,
+# docs/robustness.md), writing each to the artifacts folder, and counts them at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -32,6 +34,8 @@ for target in "${targets[@]}"; do
 done
 nice=()
 [ "${FUZZ_NICE:-0}" = 1 ] && nice=(nice -n 19)
+keep_going=()
+[ "${FUZZ_KEEP_GOING:-0}" = 1 ] && keep_going=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
 
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
@@ -55,7 +59,7 @@ for target in "${targets[@]}"; do
   echo "fuzz: $target for ${seconds}s (log: $log)"
   # Run from build/fuzz so a relative `extends` never reads the source tree's files by accident.
   if ! (cd "$build" && "${nice[@]}" "./fuzz/$target" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 \
-        -print_final_stats=1 -artifact_prefix="artifacts/$target-" "${dict[@]}" \
+        -print_final_stats=1 -artifact_prefix="artifacts/$target-" "${keep_going[@]}" "${dict[@]}" \
         "corpus/$corpus" "$seeds") >"$log" 2>&1; then
     status=1
     echo "fuzz: $target STOPPED ON AN INPUT (crash, leak or timeout): $(grep -m1 -E '^==[0-9]+==ERROR|SUMMARY|deadly signal|Test unit written' "$log" || tail -1 "$log")"
@@ -63,6 +67,13 @@ for target in "${targets[@]}"; do
   last=$(grep -E '^#[0-9]+' "$log" | tail -1 || true)
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log")
+  if [ ${#keep_going[@]} -gt 0 ]; then  # fork mode: the parent's last "#N: ... exec/s R ... time: Ts" line
+    last=$(grep -E '^#[0-9]+: cov' "$log" | tail -1 || true)
+    execs=$(sed -n 's/^#\([0-9]*\): .*/\1/p' <<<"$last")
+    elapsed=$(sed -n 's/.* time: \([0-9]*\)s.*/\1/p' <<<"$last")
+    rate=$(( ${execs:-0} / ${elapsed:-1} ))
+    echo "fuzz: $target: $(ls "$build/artifacts" | grep -c "^$target-" || true) inputs kept in $build/artifacts"
+  fi
   echo "fuzz: $target: ${execs:-?} execs (${rate:-?}/s); last status: ${last:-none}"
 done
 exit "$status"
