@@ -221,11 +221,61 @@ std::string off_problem(std::string_view text) {
   return "";
 }
 
-std::string off_file_problem(const fs::path& file) {
-  if (lower(file.extension().string()) != ".off") return "";
+// assimp 5.2's COLLADA reader sizes each <float_array> (and int, Name, bool, IDREF arrays) by its
+// count attribute and reads the values into it: a count below the values given, or none, makes it
+// write out of bounds or through a null pointer (a SEGV, found by fuzz/mesh_dae_fuzz). So each
+// such array must say a count equal to the number of values it holds. Empty when sound.
+std::string dae_problem(std::string_view text) {
+  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  for (size_t at = text.find('<'); at != std::string_view::npos; at = text.find('<', at + 1)) {
+    size_t name_end = at + 1;
+    while (name_end < text.size() && !space(text[name_end]) && text[name_end] != '>' && text[name_end] != '/') ++name_end;
+    const std::string_view name = text.substr(at + 1, name_end - at - 1);
+    if (name.size() <= 6 || name.substr(name.size() - 6) != "_array") continue;
+    std::string label = "<";  // built by appending: GCC 12 warns (-Wrestrict, falsely) on "<" + string
+    label.append(name).append(">");
+    const size_t close = text.find('>', name_end);
+    if (close == std::string_view::npos) return label + " is not closed";
+    const std::string_view tag = text.substr(name_end, close - name_end);
+    const size_t attr = tag.find("count=");
+    if (attr == std::string_view::npos || attr + 7 > tag.size()) return label + " without a count";
+    const char quote = tag[attr + 6];
+    const size_t value_end = tag.find(quote, attr + 7);
+    const std::string_view value =
+        value_end == std::string_view::npos ? std::string_view() : tag.substr(attr + 7, value_end - attr - 7);
+    if ((quote != '"' && quote != '\'') || value.empty() || value.size() > 9 ||
+        value.find_first_not_of("0123456789") != std::string_view::npos)
+      return label + " count is not a whole number";
+    const uint64_t count = std::stoull(std::string(value));
+    uint64_t values = 0;
+    if (tag.empty() || tag.back() != '/') {
+      const size_t content_end = std::min(text.find('<', close), text.size());
+      const std::string_view content = text.substr(close + 1, content_end - close - 1);
+      for (size_t i = 0; i < content.size();) {
+        while (i < content.size() && space(content[i])) ++i;
+        if (i < content.size()) ++values;
+        while (i < content.size() && !space(content[i])) ++i;
+      }
+    }
+    if (values != count)
+      return label + " holds " + std::to_string(values) + " values, its count says " + std::to_string(count);
+  }
+  return "";
+}
+
+std::string text_problem(std::string_view format, std::string_view text) {
+  if (format == "off") return off_problem(text);
+  if (format == "dae") return dae_problem(text);
+  return "";
+}
+
+// The checks above for a file, by its extension (assimp picks its reader the same way).
+std::string file_problem(const fs::path& file) {
+  const std::string format = lower(file.extension().string());
+  if (format != ".off" && format != ".dae") return "";
   std::ifstream in(file, std::ios::binary);
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  return off_problem(text);
+  return text_problem(format.substr(1), text);
 }
 
 // What assimp 5.2 can hand back from a malformed file that its post-processing (or the GPU) would
@@ -323,7 +373,7 @@ MeshData load_mesh(const fs::path& file, const MeshLoadOptions& options) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw AssetError(what + "file not found");
   if (ply_without_end_header(file)) throw AssetError(what + "PLY header without end_header (truncated?)");
-  if (const std::string why = off_file_problem(file); !why.empty()) throw AssetError(what + why);
+  if (const std::string why = file_problem(file); !why.empty()) throw AssetError(what + why);
   Assimp::Importer importer;
   return to_mesh_data(importer, importer.ReadFile(file.string(), 0), file, options);
 }
@@ -337,8 +387,7 @@ MeshData load_mesh_from_memory(std::string_view bytes, std::string_view format, 
     throw AssetError(what + "no format given (a file extension such as obj or ply)");
   if (hint == "ply" && ply_head_without_end_header(bytes))
     throw AssetError(what + "PLY header without end_header (truncated?)");
-  if (hint == "off")
-    if (const std::string why = off_problem(bytes); !why.empty()) throw AssetError(what + why);
+  if (const std::string why = text_problem(hint, bytes); !why.empty()) throw AssetError(what + why);
   Assimp::Importer importer;
   importer.SetIOHandler(new NoFiles);  // owned by the importer
   return to_mesh_data(importer, importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, hint.c_str()), name, options);

@@ -183,6 +183,17 @@ TEST(MeshFuzzCorpus, OffFaceCornerCountOutOfRangeIsRefusedBeforeAssimp) {
             3u);
 }
 
+// assimp 5.2's COLLADA reader writes past (or through a null) <float_array> sized by a count that
+// is missing or below its values (found by fuzz/mesh_dae_fuzz); load_mesh checks the counts first.
+TEST(MeshFuzzCorpus, DaeArrayCountThatDisagreesIsRefusedBeforeAssimp) {
+  EXPECT_NE(refusal(kCorpus / "dae" / "segv_float_array_without_count.dae").find("<float_array> without a count"),
+            std::string::npos);
+  EXPECT_NE(refusal(kCorpus / "dae" / "segv_float_array_count_below_values.dae")
+                .find("<float_array> holds 9 values, its count says 0"),
+            std::string::npos);
+  EXPECT_TRUE(refusal(kCorpus / "dae" / "tri.dae").empty());  // the seed's counts agree
+}
+
 // assimp 5.2.4 loops forever on a PLY header without end_header; load_mesh refuses it first.
 TEST(MeshFuzzCorpus, PlyWithoutEndHeaderIsRefused) {
   const std::string why = refusal(kCorpus / "ply" / "hang_ply_no_end_header.ply");
