@@ -263,16 +263,37 @@ std::string dae_problem(std::string_view text) {
   return "";
 }
 
+// assimp 5.2's GLB reader trusts the chunk lengths in the binary header: a JSON chunk said to be
+// gigabytes long had it allocate and read for minutes (a timeout, found by fuzz/mesh_gltf_fuzz).
+// So the header's total length and each chunk's must fit in the bytes there are. `head` is the
+// file's start (at least its first two chunk headers when there), `size` its whole length.
+std::string glb_problem(std::string_view head, uint64_t size) {
+  const auto u32 = [&](size_t at) {
+    uint32_t v = 0;
+    for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<unsigned char>(head[at + k]);
+    return v;
+  };
+  if (head.size() < 20 || head.substr(0, 4) != "glTF") return "not a GLB file (no glTF header)";
+  if (u32(8) > size) return "the GLB header says " + std::to_string(u32(8)) + " bytes, the file has " + std::to_string(size);
+  const uint64_t json = u32(12);
+  if (20 + json > size) return "the GLB JSON chunk runs past the end of the file";
+  const uint64_t bin_at = 20 + ((json + 3) / 4) * 4;
+  if (bin_at + 8 <= size && bin_at + 8 <= head.size() && bin_at + 8 + u32(bin_at) > size)
+    return "the GLB binary chunk runs past the end of the file";
+  return "";
+}
+
 std::string text_problem(std::string_view format, std::string_view text) {
   if (format == "off") return off_problem(text);
   if (format == "dae") return dae_problem(text);
+  if (format == "glb") return glb_problem(text, text.size());
   return "";
 }
 
 // The checks above for a file, by its extension (assimp picks its reader the same way).
 std::string file_problem(const fs::path& file) {
   const std::string format = lower(file.extension().string());
-  if (format != ".off" && format != ".dae") return "";
+  if (format != ".off" && format != ".dae" && format != ".glb") return "";
   std::ifstream in(file, std::ios::binary);
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   return text_problem(format.substr(1), text);

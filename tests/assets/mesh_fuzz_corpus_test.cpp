@@ -194,6 +194,21 @@ TEST(MeshFuzzCorpus, DaeArrayCountThatDisagreesIsRefusedBeforeAssimp) {
   EXPECT_TRUE(refusal(kCorpus / "dae" / "tri.dae").empty());  // the seed's counts agree
 }
 
+// assimp 5.2's GLB reader allocates and reads what the chunk lengths say: a JSON chunk of 2.4 GB
+// in a 401-byte file ran for minutes (found by fuzz/mesh_gltf_fuzz); load_mesh checks the lengths.
+TEST(MeshFuzzCorpus, GlbChunkPastTheEndIsRefusedBeforeAssimp) {
+  EXPECT_NE(refusal(kCorpus / "gltf" / "timeout_glb_json_chunk_length.glb").find("GLB"), std::string::npos);
+  EXPECT_TRUE(refusal(kCorpus / "gltf" / "tri.glb").empty());  // the seed's lengths fit
+  std::string glb = read_bytes(kCorpus / "gltf" / "tri.glb");
+  glb.resize(glb.size() - 8);  // cut into the binary chunk
+  try {
+    (void)load_mesh_from_memory(glb, "glb", "cut.glb");
+    ADD_FAILURE() << "a cut GLB loaded";
+  } catch (const AssetError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot load mesh cut.glb: the GLB header says"), std::string::npos) << e.what();
+  }
+}
+
 // assimp 5.2.4 loops forever on a PLY header without end_header; load_mesh refuses it first.
 TEST(MeshFuzzCorpus, PlyWithoutEndHeaderIsRefused) {
   const std::string why = refusal(kCorpus / "ply" / "hang_ply_no_end_header.ply");
