@@ -9,6 +9,7 @@
 #include <assimp/IOStream.hpp>
 #include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
+#include <assimp/MemoryIOWrapper.h>
 #include <glm/common.hpp>
 #include <cctype>
 #include <cmath>
@@ -16,6 +17,7 @@
 #include <iterator>
 #include <map>
 #include <string_view>
+#include <utility>
 
 #include "asset_io/asset_error.hpp"
 #include "asset_io/asset_paths.hpp"
@@ -318,14 +320,26 @@ std::string bad_face(const aiScene& scene) {
   return "";
 }
 
-// An IO system that has no files: what load_mesh_from_memory gives assimp behind the buffer, so
-// an OBJ's mtllib or a glTF's buffer uri never reads a file next to the process's working folder.
-class NoFiles : public Assimp::IOSystem {
+// The IO system load_mesh_from_memory gives assimp: one file, named "memory_input.FORMAT", holding
+// the bytes, and no other. Not assimp's own ReadFileFromMemory: its MemoryIOSystem answers "yes"
+// for every name that starts with its magic file name, so an OBJ's mtllib, missing, fell back to
+// "$$$___magic___$$$.mtl" and the OBJ's own bytes were read again as a material library
+// (assimp's MTL parser then crashed on them; found by fuzz/mesh_obj_fuzz). Here an mtllib or a
+// glTF buffer uri names a file that does not exist, as the docs of load_mesh_from_memory say.
+class OneMemoryFile : public Assimp::IOSystem {
  public:
-  bool Exists(const char*) const override { return false; }
+  OneMemoryFile(std::string name, std::string_view bytes) : name_(std::move(name)), bytes_(bytes) {}
+  bool Exists(const char* file) const override { return file != nullptr && name_ == file; }
   char getOsSeparator() const override { return '/'; }
-  Assimp::IOStream* Open(const char*, const char*) override { return nullptr; }
+  Assimp::IOStream* Open(const char* file, const char*) override {
+    if (!Exists(file)) return nullptr;
+    return new Assimp::MemoryIOStream(reinterpret_cast<const uint8_t*>(bytes_.data()), bytes_.size(), false);
+  }
   void Close(Assimp::IOStream* stream) override { delete stream; }
+
+ private:
+  std::string name_;
+  std::string_view bytes_;  // the caller's, alive for the import
 };
 
 constexpr unsigned kPostProcess = aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_SortByPType;
@@ -404,14 +418,15 @@ MeshData load_mesh_from_memory(std::string_view bytes, std::string_view format, 
   const std::string what = "cannot load mesh " + name.string() + ": ";
   if (bytes.empty()) throw AssetError(what + "empty file");
   const std::string hint = lower(std::string(format));
-  if (hint.empty() || hint.size() > Assimp::Importer::MaxLenHint || hint.find_first_of("./\\") != std::string::npos)
+  if (hint.empty() || hint.size() > 16 || hint.find_first_of("./\\") != std::string::npos)
     throw AssetError(what + "no format given (a file extension such as obj or ply)");
   if (hint == "ply" && ply_head_without_end_header(bytes))
     throw AssetError(what + "PLY header without end_header (truncated?)");
   if (const std::string why = text_problem(hint, bytes); !why.empty()) throw AssetError(what + why);
+  const std::string file = "memory_input." + hint;  // assimp picks its reader by this extension
   Assimp::Importer importer;
-  importer.SetIOHandler(new NoFiles);  // owned by the importer
-  return to_mesh_data(importer, importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, hint.c_str()), name, options);
+  importer.SetIOHandler(new OneMemoryFile(file, bytes));  // owned by the importer
+  return to_mesh_data(importer, importer.ReadFile(file, 0), name, options);
 }
 
 }  // namespace lahaut::assets

@@ -209,6 +209,25 @@ TEST(MeshFuzzCorpus, GlbChunkPastTheEndIsRefusedBeforeAssimp) {
   }
 }
 
+// From memory, assimp's own ReadFileFromMemory answered "exists" for the OBJ's fallback material
+// file and parsed the OBJ's bytes again as MTL, where assimp's MTL parser crashed (found by
+// fuzz/mesh_obj_fuzz; a file on disk never did this). load_mesh_from_memory serves one file only.
+TEST(MeshFuzzCorpus, ObjFromMemoryNeverReadsItselfAsItsMaterialLibrary) {
+  const fs::path file = kCorpus / "obj" / "segv_memory_read_obj_as_mtl.obj";
+  std::string memory_error, file_error;
+  try {
+    (void)load_mesh_from_memory(read_bytes(file), "obj", file);
+  } catch (const AssetError& e) {
+    memory_error = e.what();
+  }
+  try {
+    (void)load_mesh(file);
+  } catch (const AssetError& e) {
+    file_error = e.what();
+  }
+  EXPECT_EQ(memory_error.empty(), file_error.empty()) << memory_error << " | " << file_error;
+}
+
 // assimp 5.2.4 loops forever on a PLY header without end_header; load_mesh refuses it first.
 TEST(MeshFuzzCorpus, PlyWithoutEndHeaderIsRefused) {
   const std::string why = refusal(kCorpus / "ply" / "hang_ply_no_end_header.ply");
