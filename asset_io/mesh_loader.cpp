@@ -285,17 +285,73 @@ std::string glb_problem(std::string_view head, uint64_t size) {
   return "";
 }
 
+// assimp 5.2's FBX converter follows the Connections section's links from each object to its
+// parents recursively: an object linked to itself, or any cycle of links, recurses until the stack
+// overflows (found by fuzz/mesh_fbx_fuzz: `C: "OO",200,200`). So, in an ASCII FBX, the links
+// (C: "OO"/"OP"/"PO"/"PP", child, parent) must not form a cycle. Binary FBX files are not checked
+// (their links are binary records). Empty when sound.
+std::string fbx_problem(std::string_view text) {
+  if (text.substr(0, 18) == "Kaydara FBX Binary") return "";
+  std::map<std::string, std::vector<std::string>> parents;
+  for (size_t at = text.find("C:"); at != std::string_view::npos; at = text.find("C:", at + 2)) {
+    size_t i = at + 2;
+    const auto skip = [&] {
+      while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == ',')) ++i;
+    };
+    const auto id = [&] {
+      skip();
+      const size_t from = i;
+      if (i < text.size() && text[i] == '-') ++i;
+      while (i < text.size() && text[i] >= '0' && text[i] <= '9') ++i;
+      return std::string(text.substr(from, i - from));
+    };
+    skip();
+    if (i >= text.size() || text[i] != '"') continue;
+    const size_t type_end = text.find('"', i + 1);
+    if (type_end == std::string_view::npos || type_end - i != 3) continue;  // "OO", "OP", ...
+    i = type_end + 1;
+    const std::string child = id(), parent = id();
+    if (child.empty() || parent.empty() || child == "-") continue;
+    if (child == parent) return "object " + child + " is linked to itself in Connections";
+    parents[child].push_back(parent);
+  }
+  // A cycle: depth-first from every object, colouring those on the current path.
+  std::map<std::string, int> state;  // 0 unseen, 1 on the path, 2 done
+  for (const auto& start : parents) {
+    if (state[start.first] != 0) continue;
+    std::vector<std::pair<std::string, size_t>> path{{start.first, 0}};
+    state[start.first] = 1;
+    while (!path.empty()) {
+      auto& [node, next] = path.back();
+      const auto it = parents.find(node);
+      if (it == parents.end() || next >= it->second.size()) {
+        state[node] = 2;
+        path.pop_back();
+        continue;
+      }
+      const std::string up = it->second[next++];
+      if (state[up] == 1) return "the Connections links of object " + up + " form a cycle";
+      if (state[up] == 0) {
+        state[up] = 1;
+        path.emplace_back(up, 0);
+      }
+    }
+  }
+  return "";
+}
+
 std::string text_problem(std::string_view format, std::string_view text) {
   if (format == "off") return off_problem(text);
   if (format == "dae") return dae_problem(text);
   if (format == "glb") return glb_problem(text, text.size());
+  if (format == "fbx") return fbx_problem(text);
   return "";
 }
 
 // The checks above for a file, by its extension (assimp picks its reader the same way).
 std::string file_problem(const fs::path& file) {
   const std::string format = lower(file.extension().string());
-  if (format != ".off" && format != ".dae" && format != ".glb") return "";
+  if (format != ".off" && format != ".dae" && format != ".glb" && format != ".fbx") return "";
   std::ifstream in(file, std::ios::binary);
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   return text_problem(format.substr(1), text);

@@ -228,6 +228,24 @@ TEST(MeshFuzzCorpus, ObjFromMemoryNeverReadsItselfAsItsMaterialLibrary) {
   EXPECT_EQ(memory_error.empty(), file_error.empty()) << memory_error << " | " << file_error;
 }
 
+// assimp 5.2's FBX converter recurses without end along a cycle of Connections links: an object
+// linked to itself overflowed the stack (found by fuzz/mesh_fbx_fuzz); load_mesh refuses cycles.
+TEST(MeshFuzzCorpus, FbxConnectionCycleIsRefusedBeforeAssimp) {
+  EXPECT_NE(refusal(kCorpus / "fbx" / "stack_overflow_self_link.fbx").find("object 200 is linked to itself"),
+            std::string::npos);
+  std::string cycle = read_bytes(kCorpus / "fbx" / "tri_ascii.fbx");
+  const std::string link = "C: \"OO\",200,0";
+  ASSERT_NE(cycle.find(link), std::string::npos);
+  cycle.replace(cycle.find(link), link.size(), "C: \"OO\",200,100");  // model under its geometry, geometry under it
+  try {
+    (void)load_mesh_from_memory(cycle, "fbx", "cycle.fbx");
+    ADD_FAILURE() << "a cycle loaded";
+  } catch (const AssetError& e) {
+    EXPECT_NE(std::string(e.what()).find("form a cycle"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(refusal(kCorpus / "fbx" / "tri_ascii.fbx").empty());
+}
+
 // assimp 5.2.4 loops forever on a PLY header without end_header; load_mesh refuses it first.
 TEST(MeshFuzzCorpus, PlyWithoutEndHeaderIsRefused) {
   const std::string why = refusal(kCorpus / "ply" / "hang_ply_no_end_header.ply");
