@@ -300,18 +300,24 @@ std::string fbx_problem(std::string_view text) {
     };
     const auto id = [&] {
       skip();
+      // As a number (assimp reads 0200 as 200): the sign, then the digits without leading zeros.
+      std::string out;
+      if (i < text.size() && text[i] == '-') out += text[i++];
       const size_t from = i;
-      if (i < text.size() && text[i] == '-') ++i;
+      while (i < text.size() && text[i] == '0') ++i;
+      const size_t significant = i;
       while (i < text.size() && text[i] >= '0' && text[i] <= '9') ++i;
-      return std::string(text.substr(from, i - from));
+      if (i == from) return std::string();  // no digits: not a link
+      out += i > significant ? text.substr(significant, i - significant) : std::string_view("0");
+      return out;
     };
     skip();
     if (i >= text.size() || text[i] != '"') continue;
     const size_t type_end = text.find('"', i + 1);
-    if (type_end == std::string_view::npos || type_end - i != 3) continue;  // "OO", "OP", ...
+    if (type_end == std::string_view::npos) continue;  // "OO", "OP", ... (assimp takes any)
     i = type_end + 1;
     const std::string child = id(), parent = id();
-    if (child.empty() || parent.empty() || child == "-") continue;
+    if (child.empty() || parent.empty()) continue;
     if (child == parent) return "object " + child + " is linked to itself in Connections";
     parents[child].push_back(parent);
   }
