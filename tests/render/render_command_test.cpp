@@ -14,8 +14,8 @@
 #include <sstream>
 #include <vector>
 
-#include "render/assets.hpp"
-#include "render/texture.hpp"
+#include "asset_io/asset_paths.hpp"
+#include "asset_io/image.hpp"
 #include "render_test_support.hpp"
 #include "skip_or_fail.hpp"
 
@@ -75,7 +75,7 @@ CommandRun run_program(const std::vector<std::string>& argv) {
 // A picture of the scene from the default camera, not one flat colour: sky (blue over red) along
 // the top row, lawn (green over red and blue) along the bottom row, and the canopy's saturated
 // colours in between in many hues.
-void expect_a_picture_of_the_scene(const lahaut::render::Image& img, const std::string& what) {
+void expect_a_picture_of_the_scene(const lahaut::assets::Image& img, const std::string& what) {
   using lahaut::render::testing::hue;
   using lahaut::render::testing::saturation;
   ASSERT_GT(img.width, 0) << what << ": not a PNG";
@@ -126,7 +126,7 @@ TEST_F(RenderCommand, WritesA1280x720PngOfTheUpScene) {
   const CommandRun r = run("--scene up --seconds 2 --out " + png.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("wrote " + png.string()), std::string::npos) << r.out;
-  const lahaut::render::Image img = lahaut::render::load_image(png);
+  const lahaut::assets::Image img = lahaut::assets::load_image(png);
   EXPECT_EQ(img.width, 1280);
   EXPECT_EQ(img.height, 720);
   expect_a_picture_of_the_scene(img, png.string());
@@ -149,7 +149,7 @@ TEST_F(RenderCommand, JsonCarriesFramesTimingsDrawCallsAndTheStepSummary) {
   EXPECT_TRUE(j.contains("house_altitude"));
   // 0.5 s stepped, then two more frames' worth at 30 fps.
   EXPECT_NEAR(j["sim_seconds"].get<double>(), 0.5 + 2.0 / 30.0, 0.02);
-  const lahaut::render::Image img = lahaut::render::load_image(png);  // the last of the 3 frames
+  const lahaut::assets::Image img = lahaut::assets::load_image(png);  // the last of the 3 frames
   EXPECT_EQ(img.width, 320);
   EXPECT_EQ(img.height, 180);
   expect_a_picture_of_the_scene(img, png.string());
@@ -164,7 +164,7 @@ TEST_F(RenderCommand, ADirectoryGetsANumberedSequence) {
   for (const auto& e : fs::directory_iterator(frames)) names.insert(e.path().filename().string());
   EXPECT_EQ(names, (std::set<std::string>{"frame_00000.png", "frame_00001.png", "frame_00002.png"}));
   for (const std::string& name : names) {
-    const lahaut::render::Image img = lahaut::render::load_image(frames / name);
+    const lahaut::assets::Image img = lahaut::assets::load_image(frames / name);
     EXPECT_EQ(img.width, 160) << name;
     EXPECT_EQ(img.height, 90) << name;
     expect_a_picture_of_the_scene(img, name);
@@ -223,8 +223,8 @@ TEST_F(RenderCommand, BadInputIsOneLineAndExitCode2) {
 TEST_F(RenderCommand, UserBirdMeshesDrawOrMismatchedOnesAreOneLineExit2) {
   // A user's pair that loads: copies of the generated bird, elsewhere.
   const fs::path up = dir_ / "my_up.obj", down = dir_ / "my_down.obj", tri = dir_ / "tri.obj";
-  fs::copy_file(lahaut::render::asset_path("meshes/bird_up.obj"), up);
-  fs::copy_file(lahaut::render::asset_path("meshes/bird_down.obj"), down);
+  fs::copy_file(lahaut::assets::asset_path("meshes/bird_up.obj"), up);
+  fs::copy_file(lahaut::assets::asset_path("meshes/bird_down.obj"), down);
   const fs::path png = dir_ / "birds.png";
   CommandRun r = run("--seconds 0.5 --json --width 320 --height 180 --bird-meshes " + up.string() + "," +
                      down.string() + " --out " + png.string());
@@ -262,7 +262,7 @@ TEST_F(RenderCommand, AScenesMeshesResolveFromItsDirectoryAndTheOptionsOverrideT
 
   // --house-mesh overrides the scene's key.
   const fs::path house = dir_ / "house.obj";
-  fs::copy_file(lahaut::render::asset_path("meshes/house.obj"), house);
+  fs::copy_file(lahaut::assets::asset_path("meshes/house.obj"), house);
   r = run("--scene " + scene.string() + " --seconds 0.1 --width 320 --height 180 --house-mesh " + house.string() +
           " --out " + (dir_ / "x.png").string());
   EXPECT_EQ(r.exit_code, 0) << r.err;

@@ -13,11 +13,11 @@
 #include <sstream>
 
 #include "physics/snapshot.hpp"
+#include "asset_io/asset_paths.hpp"
 #include "skip_or_fail.hpp"
-#include "render/assets.hpp"
 #include "render/camera.hpp"
 #include "render/gl_context.hpp"
-#include "render/image_io.hpp"
+#include "asset_io/image.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/scene_renderer.hpp"
 
@@ -70,7 +70,7 @@ inline Picture draw(SceneRenderer& r, const WorldSnapshot& s, const Camera& cam,
     static int n = 0;
     char name[32];
     std::snprintf(name, sizeof name, "/test_%03d.png", n++);
-    write_png(std::string(dir) + name, w, h, pic.rgb);
+    assets::write_png(std::string(dir) + name, w, h, pic.rgb);
   }
   return pic;
 }

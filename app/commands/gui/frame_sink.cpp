@@ -8,9 +8,10 @@
 #include <filesystem>
 #include <optional>
 
+#include "asset_io/asset_error.hpp"
+#include "asset_io/image.hpp"
 #include "commands/child_process.hpp"
 #include "commands/pending_file.hpp"
-#include "render/image_io.hpp"
 #include "render/render_error.hpp"
 
 namespace lahaut::cli {
@@ -54,8 +55,8 @@ class PngFile final : public FrameSink {
   void close() override {
     if (last_.empty()) return;
     try {
-      render::write_png(file_.temp_path(), w_, h_, last_);
-    } catch (const RenderError&) {
+      assets::write_png(file_.temp_path(), w_, h_, last_);
+    } catch (const assets::AssetError&) {
       throw RenderError("cannot write " + out_ + " (disk full or not writable); no file written");
     }
     commit(file_);
@@ -105,8 +106,8 @@ class PngSequence final : public FrameSink {
   }
   void write(const std::vector<uint8_t>& rgb) override {
     try {
-      render::write_png(hidden_ / frame_name(index_), w_, h_, rgb);
-    } catch (const RenderError&) {
+      assets::write_png(hidden_ / frame_name(index_), w_, h_, rgb);
+    } catch (const assets::AssetError&) {
       throw RenderError("cannot write frame " + std::to_string(index_) + " into " + dir_.string() +
                         " (disk full or not writable); no frames written");
     }

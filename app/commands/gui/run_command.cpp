@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "asset_io/asset_error.hpp"
 #include "commands/commands.hpp"
 #include "commands/gui/gui_commands.hpp"
 #include "commands/gui/scene_meshes.hpp"
@@ -105,6 +106,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
       exit_code = sandbox::run_sandbox(o);
     } catch (const render::RenderError& e) {
       std::cerr << "lahaut run: " << meshes.explain(e.what()) << "\n";
+      exit_code = kBadInput;
+    } catch (const assets::AssetError& e) {  // a mesh or texture the scene or the command line names
+      std::cerr << "lahaut run: " << e.what() << "\n";
       exit_code = kBadInput;
     }
   });
