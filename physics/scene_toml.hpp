@@ -28,6 +28,8 @@ double estimate_scene_bytes(const SceneSpec& spec, std::string_view backend = ""
 // The memory a scene may need before validate_scene refuses it: the machine's physical memory,
 // capped at 16 GiB.
 double scene_memory_limit_bytes();
+// A byte count for messages: "4.0 GiB", "155 GiB".
+std::string bytes_text(double bytes);
 // The whole spec as TOML, every key given, loadable again with load_scene_string.
 std::string scene_to_toml(const SceneSpec& spec);
 // Field by field over every key of the format (NaN equals NaN). On a difference, names the first

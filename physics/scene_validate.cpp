@@ -47,17 +47,6 @@ std::string vec_text(const Vec3& v) {
   return out += "]";
 }
 
-std::string bytes_text(double b) {
-  static const char* const kUnits[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
-  int u = 0;
-  while (b >= 1024.0 && u < 6) {
-    b /= 1024.0;
-    ++u;
-  }
-  char buf[32];
-  std::snprintf(buf, sizeof buf, b < 10.0 ? "%.1f %s" : "%.0f %s", b, kUnits[u]);
-  return buf;
-}
 
 [[noreturn]] void fail(const std::string& where, const std::string& what) {
   throw SceneError(where + ": " + what);
@@ -112,6 +101,18 @@ double scene_memory_limit_bytes() {
   const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
   if (pages <= 0 || page <= 0) return kMemoryCap;
   return std::min(kMemoryCap, static_cast<double>(pages) * static_cast<double>(page));
+}
+
+std::string bytes_text(double b) {
+  static const char* const kUnits[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+  int u = 0;
+  while (b >= 1024.0 && u < 6) {
+    b /= 1024.0;
+    ++u;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, b < 10.0 ? "%.1f %s" : "%.0f %s", b, kUnits[u]);
+  return buf;
 }
 
 double estimate_scene_bytes(const SceneSpec& s, std::string_view backend) {

@@ -108,18 +108,6 @@ constexpr bool kUnderAsan = false;
 
 }  // namespace
 
-std::string memory_text(double b) {
-  static const char* const kUnits[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
-  int u = 0;
-  while (b >= 1024.0 && u < 6) {
-    b /= 1024.0;
-    ++u;
-  }
-  char buf[32];
-  std::snprintf(buf, sizeof buf, b < 10.0 ? "%.1f %s" : "%.0f %s", b, kUnits[u]);
-  return buf;
-}
-
 double memory_cap(const SceneOptions& o) {
   if (o.max_memory) return *o.max_memory;
   const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
@@ -197,11 +185,11 @@ SceneSpec load_scene(const SceneOptions& o) {
   const bool room = spec.balloons.capacity > spec.balloons.count;
   const std::string what = "scene " + spec.name + " with " + std::to_string(spec.balloons.count) + " balloons" +
                            (room ? " (room for " + std::to_string(spec.balloons.capacity) + ")" : "");
-  const std::string cap_text = "the --max-memory cap of " + memory_text(cap) +
+  const std::string cap_text = "the --max-memory cap of " + bytes_text(cap) +
                                (o.max_memory ? "" : " (half of this machine's memory)");
   if (need > cap)
-    throw SceneError(what + " needs about " + memory_text(need) + ", more than " + cap_text);
-  g_memory_context = what + " (estimated at " + memory_text(need) + ") under " + cap_text;
+    throw SceneError(what + " needs about " + bytes_text(need) + ", more than " + cap_text);
+  g_memory_context = what + " (estimated at " + bytes_text(need) + ") under " + cap_text;
   return spec;
 }
 

@@ -41,8 +41,6 @@ SceneSpec load_scene(const SceneOptions& options);
 // out-of-memory kill of this or another process.
 inline constexpr double kDefaultMemoryShare = 0.5;
 double memory_cap(const SceneOptions& options);
-// "4.0 GiB", for messages.
-std::string memory_text(double bytes);
 // For headless runs: caps the address space (RLIMIT_AS) at what the process holds now plus the
 // cap, so that an allocation beyond it fails (std::bad_alloc, made one line and exit 2 by main)
 // instead of the kernel killing the process. Not under AddressSanitizer, which reserves

@@ -126,6 +126,21 @@ inline std::set<std::string> tree(const std::filesystem::path& dir) {
   return names;
 }
 
+// A temporary the pending-file mechanism left under dir, with bytes in it: a hidden
+// ".NAME.partial-PID..." file, or a file inside such a hidden folder (a PNG sequence's frames).
+inline bool partial_written(const std::filesystem::path& dir) {
+  std::error_code ec;
+  for (auto it = std::filesystem::recursive_directory_iterator(dir, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+    if (!it->is_regular_file(ec) || it->file_size(ec) == 0) continue;
+    for (const auto& part : it->path().lexically_relative(dir)) {
+      const std::string name = part.string();
+      if (name.rfind(".", 0) == 0 && name.find(".partial-") != std::string::npos) return true;
+    }
+  }
+  return false;
+}
+
 // A fresh, empty directory for one test, under the system's temporary directory.
 inline std::filesystem::path fresh_dir(const std::string& label) {
   const auto d = std::filesystem::temp_directory_path() / ("lahaut_" + label + "_" + std::to_string(::getpid()));

@@ -12,25 +12,13 @@
 
 namespace fs = std::filesystem;
 using lahaut::test::fresh_dir;
+using lahaut::test::partial_written;
 using lahaut::test::start_lahaut;
 using lahaut::test::tree;
 using lahaut::test::wait_lahaut;
 using lahaut::test::wait_until;
 
 namespace {
-
-// A file whose name starts with "." and holds ".partial-" somewhere under dir, with bytes in it.
-bool partial_written(const fs::path& dir) {
-  std::error_code ec;
-  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
-       it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (name.rfind(".", 0) == 0 && name.find(".partial-") != std::string::npos && it->is_regular_file(ec) &&
-        it->file_size(ec) > 0)
-      return true;
-  }
-  return false;
-}
 
 class Interrupted : public ::testing::TestWithParam<int> {
  protected:

@@ -98,7 +98,13 @@ TEST(CustomBackend, QuaternionOfAFallenBalloonStillMapsUpOntoItsAxis) {
   // out over the side first.
   const Vec3 anchor = b.balloons().anchor_world(0, b.house().p);
   b.balloons().p[0] = anchor + b.balloons().reach[0] * Vec3{-std::sin(1.0), std::cos(1.0), 0.0};
+  // Its string is laid anew from the anchor to the moved knot, as build() lays it: a string left
+  // where it was would hold the jump as stretch, and the soundness watch would rightly call the
+  // speed it gives energy from nowhere.
+  b.strings().reset(s.strings, b.balloons().capacity());
+  b.strings().add(anchor, b.balloons().knot(0), Vec3{0.0}, Vec3{0.0});
   test::run_for(b, 20.0, s.dt);
+  ASSERT_FALSE(b.stats().diverged) << b.stats().divergence;
   WorldSnapshot snap;
   b.snapshot(snap);
   const glm::vec3 axis = snap.balloons[0].orientation * glm::vec3(0.0f, 1.0f, 0.0f);

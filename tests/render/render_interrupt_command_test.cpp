@@ -13,6 +13,7 @@
 
 namespace fs = std::filesystem;
 using lahaut::test::fresh_dir;
+using lahaut::test::partial_written;
 using lahaut::test::start_lahaut;
 using lahaut::test::tree;
 using lahaut::test::wait_lahaut;
@@ -23,20 +24,6 @@ namespace {
 bool have_display() {
   const char* d = std::getenv("DISPLAY");
   return d != nullptr && *d != '\0';
-}
-
-// Something hidden (".NAME.partial-PID...") under dir that holds bytes: a frame in the hidden
-// folder, or ffmpeg's output.
-bool partial_written(const fs::path& dir) {
-  std::error_code ec;
-  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
-       it.increment(ec)) {
-    const std::string rel = it->path().lexically_relative(dir).string();
-    if (rel.rfind(".", 0) == 0 && rel.find(".partial-") != std::string::npos && it->is_regular_file(ec) &&
-        it->file_size(ec) > 0)
-      return true;
-  }
-  return false;
 }
 
 class RenderInterrupted : public ::testing::TestWithParam<int> {

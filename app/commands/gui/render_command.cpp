@@ -141,6 +141,8 @@ int run_render(const RenderOptions& o) {
     made.emplace(o, spec, meshes);
   } catch (const render::RenderError& e) {
     throw render::RenderError(meshes.explain(e.what()));
+  } catch (const assets::AssetError& e) {
+    throw assets::AssetError(meshes.explain(e.what()));
   }
   Renderer& renderer = *made;
   Simulation sim(spec, o.scene.backend);

@@ -108,7 +108,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       std::cerr << "lahaut run: " << meshes.explain(e.what()) << "\n";
       exit_code = kBadInput;
     } catch (const assets::AssetError& e) {  // a mesh or texture the scene or the command line names
-      std::cerr << "lahaut run: " << e.what() << "\n";
+      std::cerr << "lahaut run: " << meshes.explain(e.what()) << "\n";
       exit_code = kBadInput;
     }
   });
