@@ -64,6 +64,12 @@ TEST(MemoryCli, TwentyThousandBalloonsAreSoundOrRefusedClearly) {
 }
 
 TEST(MemoryCli, AnAllocationThatFailsLaterIsOneLineAndExitTwo) {
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer reserves terabytes of address space for its shadow at start-up, so under
+  // `ulimit -v` the asan build of lahaut cannot start at all (and limit_memory skips RLIMIT_AS
+  // there for the same reason). The release suite runs this case.
+  GTEST_SKIP() << "an address-space limit cannot be tested under AddressSanitizer";
+#endif
   // The address space capped by the shell below what the run needs, the estimate under the cap:
   // the build's allocations fail, and main turns std::bad_alloc into one line.
   const std::string cmd = std::string("bash -c 'ulimit -v 200000; exec ") + LAHAUT_EXE +
