@@ -31,6 +31,10 @@ struct StepStats;
 // past what a sound run reaches (docs/robustness.md: overlaps stay under 5% of a radius, stretch
 // under 2%), and a bound must be broken for kGarbageSteps steps in a row, so that one bad
 // contact or a string snapping taut is not called garbage.
+// The accuracy bounds a sound run stays within. A run past them that is not garbage is still
+// reported: its summary says "within_bounds": false and which bound it broke (run_summary.cpp).
+inline constexpr double kAccuracyOverlap = 0.05;  // deepest overlap, in the smaller sphere's radius
+inline constexpr double kAccuracyStretch = 0.02;  // attached string longer than 1.02 times its length
 inline constexpr double kGarbageOverlap = 0.5;   // deepest overlap, in the smaller sphere's radius
 inline constexpr double kGarbageStretch = 0.5;   // attached string longer than 1.5 times its length
 inline constexpr int kGarbageSteps = 10;         // steps in a row past a bound

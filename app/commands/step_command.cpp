@@ -73,6 +73,9 @@ void print_summary(const nlohmann::json& j) {
             << j["max_penetration"].get<double>() << " (" << 100.0 * j["max_penetration_ratio"].get<double>()
             << " % of the radius)\n"
             << "  state hash " << j["state_hash"].get<std::string>() << "\n";
+  if (!j["diverged"].get<bool>() && !j["within_bounds"].get<bool>())
+    std::cout << "  OUTSIDE THE ACCURACY BOUNDS: " << j["bounds_exceeded"].get<std::string>()
+              << " (overlap 5% of a radius, stretch 2%)\n";
   if (j["diverged"].get<bool>()) std::cout << "  DIVERGED: " << j["divergence"].get<std::string>() << "\n";
 }
 

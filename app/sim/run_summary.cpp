@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
+
+#include "physics/divergence.hpp"
 
 namespace lahaut {
 
@@ -37,6 +40,12 @@ nlohmann::json RunSummary::to_json(const Simulation& sim) const {
   j["strings_awake"] = st.strings_awake;
   j["kinetic_energy"] = st.kinetic_energy;
   j["diverged"] = st.diverged;
+  // Sound or said: a run past the accuracy bounds says so even where it is not garbage.
+  std::string exceeded;
+  if (sim.maxima().penetration_ratio > kAccuracyOverlap) exceeded = "overlap";
+  if (sim.maxima().string_stretch > kAccuracyStretch) exceeded += exceeded.empty() ? "stretch" : ", stretch";
+  j["within_bounds"] = exceeded.empty() && !st.diverged;
+  j["bounds_exceeded"] = exceeded;
   j["divergence"] = st.divergence;
   j["state_hash"] = hex64(sim.state_hash());  // the physics, and the flock's and exhaust's parameters
   j["physics_hash"] = hex64(sim.backend().state_hash());  // the physics alone

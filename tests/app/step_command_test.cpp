@@ -81,6 +81,21 @@ TEST(StepCommand, JsonHasTheDocumentedKeys) {
   EXPECT_EQ(j["state_hash"].get<std::string>().size(), 16u);
 }
 
+// Sound or said: a run that stays finite but leaves the accuracy bounds (overlap 5% of a
+// radius, stretch 2%) says so. up at 1,000 balloons on custom overlaps about 15% in flight; up at
+// its own count stays under 1%.
+TEST(StepCommand, ARunPastTheAccuracyBoundsSaysSo) {
+  const auto past = step_json("--scene up --backend custom --balloons 1000 --seconds 3");
+  ASSERT_FALSE(past["diverged"].get<bool>());
+  EXPECT_GT(past["max_penetration_ratio"].get<double>(), 0.05);
+  EXPECT_FALSE(past["within_bounds"].get<bool>());
+  EXPECT_EQ(past["bounds_exceeded"], "overlap");
+  const auto sound = step_json("--scene up --backend custom --seconds 3");
+  EXPECT_LT(sound["max_penetration_ratio"].get<double>(), 0.05);
+  EXPECT_TRUE(sound["within_bounds"].get<bool>());
+  EXPECT_EQ(sound["bounds_exceeded"], "");
+}
+
 // The original's equilibrium: the house settles where n e^(-y/10) = 4, y = 10 ln(n/4).
 class SeedEquilibrium : public ::testing::TestWithParam<std::string> {};
 
