@@ -13,30 +13,17 @@ namespace lahaut {
 
 namespace {
 
-std::string float_text(double v) {
-  std::string t = scene_keys::format_double(v);
-  // TOML tells floats from integers by a '.' or an exponent; nan and inf are floats already.
+// TOML tells floats from integers by a '.' or an exponent; nan and inf are floats already.
+std::string as_toml_float(std::string t) {
   if (t.find_first_of(".eEni") == std::string::npos) t += ".0";
   return t;
 }
+std::string float_text(double v) { return as_toml_float(scene_keys::format_double(v)); }
+std::string float_text(float v) { return as_toml_float(scene_keys::format_float(v)); }
 
-std::string vec_text(const Vec3& v) {
-  std::string out = "[";
-  out += float_text(v.x);
-  out += ", ";
-  out += float_text(v.y);
-  out += ", ";
-  out += float_text(v.z);
-  return out += "]";
-}
-
-std::string float_text(float v) {
-  std::string t = scene_keys::format_float(v);
-  if (t.find_first_of(".eEni") == std::string::npos) t += ".0";
-  return t;
-}
-
-std::string vec_text(const glm::vec3& v) {
+// Vec3 (double) and glm::vec3 (the [flock] and [exhaust] keys, float) alike.
+template <class V>
+std::string vec_text(const V& v) {
   std::string out = "[";
   out += float_text(v.x);
   out += ", ";
