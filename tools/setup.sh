@@ -1,5 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages Lahaut needs. Idempotent; silent when everything is there.
+#   tools/setup.sh        what building and running needs
+#   tools/setup.sh test   that, plus the real clients the tests load our output in
+#                         (Blender, node for the glTF validator and three.js, pytest, Dask)
 set -euo pipefail
 
 packages=(
@@ -9,7 +12,13 @@ packages=(
   libglfw3-dev libassimp-dev libimgui-dev libepoxy-dev libstb-dev
   xvfb xauth xdotool ffmpeg mesa-utils libgl1-mesa-dri
   python3-matplotlib clang libclang-rt-14-dev
+  libtinygltf-dev pybind11-dev python3-dev python3-numpy
 )
+if [ "${1:-}" = test ]; then
+  packages+=(blender python3-pytest python3-distributed nodejs)
+  # npm comes with some node builds (NodeSource's); Debian ships it apart.
+  command -v npm >/dev/null 2>&1 || packages+=(npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -12,7 +12,7 @@ case "$choice" in
   all) presets=(release asan) ;;
   *) echo "test.sh: unknown preset '$choice' (release, debug, asan or all)" >&2; exit 2 ;;
 esac
-bash tools/setup.sh
+bash tools/setup.sh test
 for preset in "${presets[@]}"; do
   echo "test.sh: $preset"
   bash tools/build.sh "$preset"
