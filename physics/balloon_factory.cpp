@@ -267,15 +267,56 @@ std::vector<BalloonInit> BalloonFactory::initial() {
     f *= got > 0 ? 1.05 * std::cbrt(static_cast<double>(n) / got) : 2.0;
   }
   growth_ = f;
-  // Whatever still found no free spot goes straight above its anchor as far as its string
-  // allows; contacts sort them out (not reached in practice: the tests lay out up to 100,000).
-  const Vec3 house = spec_.house.position;
-  for (int i = 0; i < n; ++i)
-    if (!placed[i]) {
-      out[i].position = house + out[i].anchor + Vec3{0.0, out[i].reach(), 0.0};
-      out[i].velocity = Vec3{0.0};
-    }
+  place_above(out, placed);
   return out;
+}
+
+// The growth aims at the count from how many fitted, and each try fits a smaller share of what is
+// left (the lattice's spots and the drawn lengths match less well as the canopy grows): at 100,000
+// balloons on the uniform profile, kMaxGrowths tries leave 2 to 3% unplaced. Those go on a
+// hexagonal lattice layer above the canopy, nearest the axis first, each spot a diameter and an
+// offset (a small sphere leaning toward its anchor comes no closer than that) and a bit from the
+// next, the layer's small spheres above the highest sphere, so that neither sphere of a balloon
+// touches anything; their strings lengthen to reach (taut), as a grown canopy's
+// do. Free by construction, in one pass.
+void BalloonFactory::place_above(std::vector<BalloonInit>& out, const std::vector<uint8_t>& placed) {
+  int left = 0;
+  double top = spec_.house.position.y + spec_.house.size.y, r_max = 0.0, drop = 0.0, lean = 0.0;
+  for (size_t i = 0; i < out.size(); ++i) {
+    r_max = std::max(r_max, out[i].radius);
+    drop = std::max(drop, out[i].offset + out[i].small_radius);
+    lean = std::max(lean, out[i].offset);
+    if (placed[i]) top = std::max(top, out[i].position.y + out[i].radius);
+    else ++left;
+  }
+  above_ = left;
+  if (left == 0) return;
+  const double a = 2.0 * r_max + lean + 0.02 * r_max;
+  const double y = top + drop + 0.02 * r_max;     // the small spheres clear the highest sphere
+  const Vec3 centre = spec_.house.position;
+  struct Spot {
+    double x, z, d2;
+  };
+  std::vector<Spot> spots;
+  const int half = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(left)))) + 2;
+  const double row = a * std::sqrt(3.0) * 0.5;
+  for (int j = -half; j <= half; ++j)
+    for (int i = -half; i <= half; ++i) {
+      const double x = i * a + (j & 1) * 0.5 * a, z = j * row;
+      spots.push_back({x, z, x * x + z * z});
+    }
+  std::stable_sort(spots.begin(), spots.end(), [](const Spot& p, const Spot& q) { return p.d2 < q.d2; });
+  size_t next = 0;
+  const Vec3 house = spec_.house.position;
+  for (size_t i = 0; i < out.size(); ++i) {
+    if (placed[i]) continue;
+    BalloonInit& b = out[i];
+    const Spot& s = spots[next++];
+    b.position = Vec3{centre.x + s.x, y + r_max, centre.z + s.z};
+    b.velocity = Vec3{0.0};
+    const Vec3 d = b.position - (house + b.anchor);
+    b.string_length = std::max(b.string_length, std::sqrt(dot(d, d)) - b.offset - b.small_radius);
+  }
 }
 
 // The spot nearest the usual spawn point (on a lattice of a radius, in growing cubic

@@ -39,6 +39,9 @@ class BalloonFactory {
   std::vector<BalloonInit> initial();
   // How much the last initial() grew the canopy's outer size (1: the scene's own canopy).
   double growth() const { return growth_; }
+  // How many of the last initial()'s balloons the grown canopy still had no room for, and went on
+  // a layer above it (place_above).
+  int placed_above() const { return above_; }
   // One balloon for "add": spawn_height above the chimney, thrown up and out, when that spot is
   // clear of `occupied` (the balloons' spheres now, world frame). Otherwise it appears at rest,
   // moving with the house, at the free spot nearest to it (its string lengthened when that spot
@@ -63,9 +66,12 @@ class BalloonFactory {
   double ball_length_offset(double jitter);
   // Places what it can of `out` (fills .position/.velocity); returns how many it placed.
   int lay_out(std::vector<BalloonInit>& out, std::vector<uint8_t>& placed) const;
+  // The balloons lay_out found no room for, above the canopy (free by construction).
+  void place_above(std::vector<BalloonInit>& out, const std::vector<uint8_t>& placed);
   const SceneSpec& spec_;
   Rng rng_;
   double growth_ = 1.0;
+  int above_ = 0;
 };
 
 }  // namespace lahaut

@@ -24,6 +24,7 @@ std::string divergence_parameters(const SceneSpec& spec, double dt, int substeps
 #include <limits>
 
 #include "backend.hpp"
+#include "forces.hpp"
 
 namespace lahaut {
 
@@ -46,13 +47,26 @@ double kinetic_energy_bound(const SceneSpec& s, int balloons, double house_speed
   return kEnergyMargin * (0.5 * mass * v * v + work);
 }
 
+double balloon_rise_speed(const SceneSpec& s, double y) {
+  const BalloonSpec& b = s.balloons;
+  if (!(b.drag > 0.0)) return std::numeric_limits<double>::infinity();
+  return std::max(0.0, (forces::balloon_buoyancy(s, y).y + b.mass * s.gravity.y) / b.drag);
+}
+
 SoundnessWatch::Finding SoundnessWatch::check(const SceneSpec& spec, const StepStats& st, int balloons,
-                                              double house_speed, double max_reach) {
+                                              const Vec3& house_position, const Vec3& house_velocity,
+                                              double max_reach) {
+  const double house_speed = std::sqrt(house_velocity.x * house_velocity.x + house_velocity.y * house_velocity.y +
+                                       house_velocity.z * house_velocity.z);
   const double bound = kinetic_energy_bound(spec, balloons, house_speed, max_reach);
+  const double rise = house_velocity.y - spec.air.wind.y;
+  const double canopy_rise = balloon_rise_speed(spec, house_position.y);
   overlap_steps = st.max_penetration_ratio > kGarbageOverlap ? overlap_steps + 1 : 0;
   stretch_steps = st.max_string_stretch > kGarbageStretch ? stretch_steps + 1 : 0;
   energy_steps = st.kinetic_energy > bound ? energy_steps + 1 : 0;
-  char buf[160];
+  const bool lifted = !spec.house.fixed && st.balloons_attached > 0;
+  outrun_lag = lifted ? std::max(0.0, outrun_lag + (rise - canopy_rise) * spec.dt) : 0.0;
+  char buf[200];
   if (overlap_steps > kGarbageSteps) {
     std::snprintf(buf, sizeof buf, "overlap %.0f%% of a radius, past the %.0f%% bound for %d steps",
                   100.0 * st.max_penetration_ratio, 100.0 * kGarbageOverlap, overlap_steps);
@@ -68,6 +82,13 @@ SoundnessWatch::Finding SoundnessWatch::check(const SceneSpec& spec, const StepS
                   "kinetic energy %.4g, past the %.4g the scene's forces can give, for %d steps",
                   st.kinetic_energy, bound, energy_steps);
     return {"world", buf};
+  }
+  if (outrun_lag > kOutrunLag * max_reach) {
+    std::snprintf(buf, sizeof buf,
+                  "rises at %.3g, faster than its balloons can (%.3g at its altitude), and has left them "
+                  "%.3g behind (past %.0f%% of their reach): the lift of %d balloons outruns the canopy it comes from",
+                  rise, canopy_rise, outrun_lag, 100.0 * kOutrunLag, st.balloons_attached);
+    return {"house", buf};
   }
   return {};
 }

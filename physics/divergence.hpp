@@ -45,6 +45,18 @@ inline constexpr int kGarbageSteps = 10;         // steps in a row past a bound
 // plus the work those forces do over the widest swing a tethered part can make relative to the
 // house (twice the longest reach: a balloon tipped over falls, a curtain swings).
 inline constexpr double kEnergyMargin = 2.0;
+// The seed's lift model puts the balloons' lift on the house and lets the tethers carry the
+// balloons along: it holds while the tethers are taut, that is while the balloons can rise as fast
+// as the house. While the house rises faster than a balloon's terminal rise speed ((buoyancy -
+// weight) / drag, relative to the air, at the house's altitude: its canopy is higher, in thinner
+// air, and slower), the canopy falls behind by the difference; once it is behind by this fraction
+// of the longest reach, the house is ramming balloons that cannot keep up (lift far past the
+// house's weight, such as seed at 100 balloons), and the run is reported. The lag shrinks again
+// at the rate the balloons are faster than the house.
+inline constexpr double kOutrunLag = 0.25;
+// A balloon's terminal rise speed relative to the air at altitude y (infinity without drag, 0 for
+// a balloon that does not rise).
+double balloon_rise_speed(const SceneSpec& spec, double y);
 
 // The kinetic energy no sound run of this scene with `balloons` balloons, the longest reaching
 // max_reach from its anchor, exceeds while its house moves at house_speed (infinity when the
@@ -59,10 +71,11 @@ class SoundnessWatch {
   };
   // After each step: counts the steps in a row past each bound; a finding once one has lasted
   // more than kGarbageSteps.
-  Finding check(const SceneSpec& spec, const StepStats& stats, int balloons, double house_speed,
-                double max_reach);
+  Finding check(const SceneSpec& spec, const StepStats& stats, int balloons, const Vec3& house_position,
+                const Vec3& house_velocity, double max_reach);
   // The counters, for a backend's saved state.
   int overlap_steps = 0, stretch_steps = 0, energy_steps = 0;
+  double outrun_lag = 0.0;  // how far the canopy has fallen behind its rising house
 };
 
 }  // namespace lahaut

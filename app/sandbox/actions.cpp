@@ -1,6 +1,8 @@
 // What each sandbox action does to the state: balloons, pause and step, reset, backend switch,
 // camera and panel toggles, scene loading.
+#include <algorithm>
 #include <exception>
+#include <string>
 
 #include "physics/backend.hpp"
 #include "physics/scene_toml.hpp"
@@ -48,17 +50,33 @@ void switch_backend(SandboxState& s, const std::string& name) {
   after_rebuild(s);
 }
 
+namespace {
+
+// Adds n balloons, or as many as the scene's capacity still holds, and says so when it is full
+// (a backend's add does nothing at capacity: its buffers are sized when the world is built).
+void add_balloons(SandboxState& s, int n) {
+  Simulation& sim = *s.sim;
+  const int alive = static_cast<int>(sim.snapshot().balloons.size()) + sim.controls().add_balloons;
+  const int room = std::max(0, sim.spec().balloon_capacity() - alive);
+  sim.add_balloons(std::min(n, room));
+  if (room < n)
+    s.status = "the canopy is full: " + std::to_string(sim.spec().balloon_capacity()) +
+               " balloons is this scene's capacity (balloons.capacity in the scene file)";
+}
+
+}  // namespace
+
 void perform(SandboxState& s, Action a) {
   Simulation& sim = *s.sim;
   switch (a) {
     case Action::kAddBalloon:
-      sim.add_balloons(1);
+      add_balloons(s, 1);
       break;
     case Action::kReleaseBalloon:
       sim.release_balloons(1);
       break;
     case Action::kAddTen:
-      sim.add_balloons(10);
+      add_balloons(s, 10);
       break;
     case Action::kReleaseTen:
       sim.release_balloons(10);

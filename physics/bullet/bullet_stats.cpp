@@ -85,11 +85,11 @@ bool check_divergence(Scene& s) {
 
 void watch_soundness(Scene& s) {
   if (s.stats.diverged) return;
-  const double speed = s.house->getLinearVelocity().length();
+  const btVector3 v = s.house->getLinearVelocity();
   double reach = 0.0;
   for (const auto& b : s.balloons) reach = std::max(reach, b->init.reach());
   const SoundnessWatch::Finding f =
-      s.watch.check(s.spec, s.stats, static_cast<int>(s.balloons.size()), speed, reach);
+      s.watch.check(s.spec, s.stats, static_cast<int>(s.balloons.size()), house_base(s), Vec3{v.x(), v.y(), v.z()}, reach);
   if (!f.part.empty()) diverge(s, f.part, f.why);
 }
 

@@ -62,7 +62,7 @@ void CustomBackend::watch() {
   double reach = 0.0;
   for (int i = 0; i < balloons_.size(); ++i) reach = std::max(reach, balloons_.reach[i]);
   const SoundnessWatch::Finding f =
-      watch_.check(spec_, stats_, balloons_.size(), std::sqrt(glm::dot(house_.v, house_.v)), reach);
+      watch_.check(spec_, stats_, balloons_.size(), house_.p, house_.v, reach);
   if (f.part.empty()) return;
   watch_finding_ = divergence_report(f.part.c_str(), -1, f.why.c_str());
   stats_.diverged = true;
@@ -124,7 +124,6 @@ int CustomBackend::substeps(double dt) const {
 
 int CustomBackend::crossing_split(double h) const {
   const custom::BalloonSet& b = balloons_;
-  if (b.size() == n_attached_) return 1;
   double reach = 0.0, r_min = std::numeric_limits<double>::infinity();
   for (int i = 0; i < b.size(); ++i) {
     r_min = std::min(r_min, b.small_radius[i]);
@@ -133,9 +132,8 @@ int CustomBackend::crossing_split(double h) const {
   const Vec3 chimney = house_.p + spec_.house.chimney;
   double v2_max = 0.0;
   for (int i = 0; i < b.size(); ++i) {
-    if (b.attached[i]) continue;
     const Vec3 d = b.p[i] - chimney, dv = b.v[i] - house_.v;
-    if (glm::dot(d, d) <= reach * reach) v2_max = std::max(v2_max, glm::dot(dv, dv));
+    if (b.attached[i] || glm::dot(d, d) <= reach * reach) v2_max = std::max(v2_max, glm::dot(dv, dv));
   }
   const double stride = std::sqrt(v2_max) * h / (kCrossingStride * r_min);
   return std::clamp(static_cast<int>(std::ceil(stride)), 1, kMaxCrossingSplit);

@@ -69,11 +69,13 @@ class CustomBackend : public Backend {
   // Substeps per step of dt for this scene.
   int substeps(double dt) const;
   // A released balloon rises through the canopy while the canopy around it is at rest: substeps
-  // of h are split so that no free balloon within the canopy's reach moves more than this many
+  // of h are split so that no free balloon within the canopy's reach (and no attached one) moves more than this many
   // of the smallest radius per substep relative to the house (at most kMaxCrossingSplit times),
   // and the projection sweeps resolve what it runs into as they do for a canopy at rest. In
   // `lahaut compare --scene up` the second after the release went from 6.5% overlaps at one
-  // substep to 3.3% (0.035 gives 2.1%, 0.02 gives 2.9% overall, the boost's).
+  // substep to 3.3% (0.035 gives 2.1%, 0.02 gives 2.9% overall, the boost's). Attached balloons
+  // count too (every one, relative to the house): a canopy swung hard or dragged fast packs into
+  // itself the same way (`up` at 1,000 balloons: 15% overlaps at one substep, 2.9% split).
   static constexpr double kCrossingStride = 0.05;
   static constexpr int kMaxCrossingSplit = 8;
   int crossing_split(double h) const;

@@ -68,6 +68,8 @@ std::vector<uint8_t> CustomBackend::save_state() const {
   w.tag("SNDW");
   w.put<int32_t>(watch_.overlap_steps), w.put<int32_t>(watch_.stretch_steps), w.put<int32_t>(watch_.energy_steps);
   w.put(watch_finding_);
+  w.tag("SNDO");  // the outrun lag, added later (older states lack it: read as 0)
+  w.put<double>(watch_.outrun_lag);
   return std::move(w.bytes());
 }
 
@@ -113,6 +115,10 @@ void CustomBackend::restore_state(const std::vector<uint8_t>& bytes) {
     watch.overlap_steps = r.get<int32_t>(), watch.stretch_steps = r.get<int32_t>();
     watch.energy_steps = r.get<int32_t>();
     r.get(watch_finding);
+  }
+  if (!r.done()) {
+    r.expect("SNDO");
+    watch.outrun_lag = r.get<double>();
   }
   if (!r.done()) throw StateError("state malformed: bytes left over at the end");
 

@@ -35,3 +35,15 @@ foreach(src ${test_sources})
     gtest_discover_tests(${stem} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app)
   endif()
 endforeach()
+
+# The balloon-count sweep (docs/robustness.md): every registered scene on both backends at 1, 10,
+# 100 and 1,000 balloons, each run sound within the accuracy bounds, reported diverged or refused,
+# and the backends' house altitudes within 5% where both fly. Under the sanitizers (about ten times
+# slower) the 1,000s are left to the release suite. Debian's python3 (the setup's), no shell.
+set(sweep_counts 1,10,100,1000)
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  set(sweep_counts 1,10,100)
+endif()
+add_test(NAME count_sweep COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/count_sweep.py
+                                  --lahaut $<TARGET_FILE:lahaut> --counts ${sweep_counts} --seconds 3 --jobs 1)
+set_tests_properties(count_sweep PROPERTIES LABELS app TIMEOUT 900)

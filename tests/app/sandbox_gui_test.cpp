@@ -88,7 +88,9 @@ class SandboxGui : public ::testing::Test {
 };
 
 TEST_F(SandboxGui, TenKeyPressesAddTenBalloonsAndTheScreenshotShowsTheScene) {
-  const CliResult initial = run_lahaut("step --scene seed --seconds 0 --json");
+  // One balloon to start, eleven after the presses: seed's lift model holds up to eleven (from
+  // twelve its house outruns its canopy and the soundness watch reports it: docs/robustness.md).
+  const CliResult initial = run_lahaut("step --scene seed --balloons 1 --seconds 0 --json");
   ASSERT_EQ(initial.exit_code, 0) << initial.err;
   const int before = nlohmann::json::parse(initial.out)["balloons_attached"].get<int>();
 
@@ -96,7 +98,7 @@ TEST_F(SandboxGui, TenKeyPressesAddTenBalloonsAndTheScreenshotShowsTheScene) {
   // --quit-after counts simulated seconds, so a slow software renderer only makes it longer.
   const int rc =
       xvfb(std::string("'") + LAHAUT_EXE +
-           "' run --scene seed --quit-after 8 --stats-on-exit S.json --screenshot-on-exit P.png"
+           "' run --scene seed --balloons 1 --quit-after 8 --stats-on-exit S.json --screenshot-on-exit P.png"
            " >run.out 2>run.err & pid=$!\n"
            "wid=$(timeout 120 xdotool search --sync --onlyvisible --name Lahaut | head -1)\n"
            "xdotool windowfocus --sync \"$wid\"\n"

@@ -4,6 +4,7 @@
 // param_error), and the running scene must go on stepping with finite values.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -11,6 +12,7 @@
 
 #include "physics/scene_keys.hpp"
 #include "physics/scene_toml.hpp"
+#include "physics/divergence.hpp"
 #include "sandbox/param_edit.hpp"
 #include "sandbox/sandbox_state.hpp"
 
@@ -115,6 +117,41 @@ TEST_F(SandboxBadInput, TypedAnimationValuesAreCheckedToo) {
   EXPECT_FALSE(s_.sim->anim_spec().flock.steer_to_avoid);
   EXPECT_FALSE(s_.sim->anim().flock().spec().steer_to_avoid);
   expect_still_stepping(10);
+}
+
+// Shift+A a hundred times on up (ten balloons a press, a few steps between presses): every added
+// balloon finds room (no overlap past the bound) and the flight is sound or reported, never
+// garbage. Past the scene's capacity (balloon, a fixed house: 65) the status bar says the canopy
+// is full.
+TEST(SandboxAddBalloons, AHundredPressesAreSoundOrSaidAndAFullCanopySaysSo) {
+  SandboxState s;
+  init_state(s, resolve_scene("up"), "custom", "up");
+  const int before = static_cast<int>(s.sim->snapshot().balloons.size());
+  double worst = 0.0;
+  for (int press = 0; press < 100; ++press) {
+    perform(s, Action::kAddTen);
+    for (int k = 0; k < 5; ++k) {
+      s.sim->step();
+      worst = std::max(worst, s.sim->stats().max_penetration_ratio);
+    }
+  }
+  if (s.sim->diverged()) {
+    EXPECT_FALSE(s.sim->stats().divergence.empty());
+  } else {
+    EXPECT_EQ(static_cast<int>(s.sim->snapshot().balloons.size()), before + 1000);
+    EXPECT_LT(worst, kAccuracyOverlap);
+  }
+
+  init_state(s, resolve_scene("balloon"), "custom", "balloon");
+  const int capacity = s.sim->spec().balloon_capacity();
+  for (int press = 0; press < capacity / 10 + 2; ++press) {
+    perform(s, Action::kAddTen);
+    s.sim->step();
+    ASSERT_LE(static_cast<int>(s.sim->snapshot().balloons.size()), capacity);
+  }
+  EXPECT_EQ(static_cast<int>(s.sim->snapshot().balloons.size()), capacity);
+  EXPECT_NE(s.status.find("the canopy is full: " + std::to_string(capacity)), std::string::npos) << s.status;
+  EXPECT_FALSE(s.sim->diverged()) << s.sim->stats().divergence;
 }
 
 }  // namespace

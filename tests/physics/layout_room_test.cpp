@@ -86,6 +86,26 @@ TEST(LayoutRoom, AnyCountStartsWithoutOverlapsOnBothProfiles) {
   }
 }
 
+// The balloon scene (one anchor, a fixed house) at 100,000: the grown canopy still has no room
+// for a few per cent (no count up to 20,000 leaves any), which go on a layer above it, their
+// strings lengthened; none overlaps.
+TEST(LayoutRoom, WhatTheGrownCanopyCannotHoldGoesAboveIt) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "25 s in a release build, minutes under AddressSanitizer: the release suite runs it";
+#endif
+  const int n = 100000;
+  const SceneSpec s = with_count(balloon_scene(), n);
+  BalloonFactory f(s);
+  const std::vector<BalloonInit> b = f.initial();
+  ASSERT_EQ(static_cast<int>(b.size()), n);
+  EXPECT_GT(f.placed_above(), 0);
+  EXPECT_LT(f.placed_above(), n / 10);
+  double excess = 0.0;
+  const Spheres sp = layout_spheres(s, b, &excess);
+  EXPECT_LE(worst_overlap(sp), 0.0);
+  EXPECT_LE(excess, 1e-6) << "every string reaches its balloon";
+}
+
 TEST(LayoutRoom, EachRegisteredSceneAtItsOwnCountKeepsItsDesignedCanopy) {
   for (const SceneEntry& e : scene_registry()) {
     SCOPED_TRACE(e.name);

@@ -26,7 +26,12 @@ struct Pinned {
   uint64_t hash;
 };
 
-// Last updated (issue 17): all six re-pinned when added balloons began to appear where there is
+// Last updated (issue 17, the count sweep): custom's three re-pinned when the split substeps of
+// CustomBackend::crossing_split began to count attached balloons as well as free ones (no balloon
+// moves more than 5% of the smallest radius per substep relative to the house): the scripts' motor
+// swings the canopy past that. `up` at 1,000 balloons went from 15% overlaps to 2.9%; film's hash
+// does not move (its canopy never moves that fast), Bullet's three do not either.
+// Before (issue 17): all six re-pinned when added balloons began to appear where there is
 // room (BalloonFactory::spawn): the scripts add 3 balloons in one step, which used to appear at
 // one spot, inside each other (LayoutRoom.BalloonsAddedInOneStepDoNotAppearInsideEachOther); now
 // the second and third go to the nearest free spot. Without adds nothing moved: `lahaut step`
@@ -35,9 +40,9 @@ struct Pinned {
 // (CustomBackend::crossing_split) and released strings became inextensible hanging chains
 // (StringSet::step_hanging): both act on the scripts' releases. Bullet as first pinned (issue 6).
 constexpr Pinned kPinned[] = {
-    {"custom", "seed", 300, 0xa506c67bd2a9295full},
-    {"custom", "up", 120, 0x4b29a664dcbb8a1cull},
-    {"custom", "curtain", 120, 0x849615258672b6e0ull},
+    {"custom", "seed", 300, 0x2cbc8cfff064a839ull},
+    {"custom", "up", 120, 0xd3d084e4e5e02cd8ull},
+    {"custom", "curtain", 120, 0xf818a6a0a2b9d1abull},
     {"bullet", "seed", 300, 0x177a3212e0752c1cull},
     {"bullet", "up", 120, 0x42bbd4c1d1e0b6c3ull},
     {"bullet", "curtain", 120, 0xe7b0eeae1192a121ull},

@@ -29,8 +29,8 @@ TEST(SoundnessWatch, APersistentOverlapPastTheBoundFiresAfterKGarbageSteps) {
   SoundnessWatch w;
   StepStats st = sound_stats();
   st.max_penetration_ratio = 2.3;
-  for (int i = 0; i < kGarbageSteps; ++i) EXPECT_TRUE(w.check(s, st, 400, 0.0, 7.0).part.empty()) << i;
-  const SoundnessWatch::Finding f = w.check(s, st, 400, 0.0, 7.0);
+  for (int i = 0; i < kGarbageSteps; ++i) EXPECT_TRUE(w.check(s, st, 400, Vec3{0.0}, Vec3{0.0}, 7.0).part.empty()) << i;
+  const SoundnessWatch::Finding f = w.check(s, st, 400, Vec3{0.0}, Vec3{0.0}, 7.0);
   EXPECT_EQ(f.part, "balloons");
   EXPECT_NE(f.why.find("overlap 230% of a radius"), std::string::npos) << f.why;
 }
@@ -43,8 +43,8 @@ TEST(SoundnessWatch, ABriefExcursionDoesNotFire) {
   bad.max_string_stretch = 0.9;
   bad.kinetic_energy = 1e12;
   for (int round = 0; round < 5; ++round) {
-    for (int i = 0; i < kGarbageSteps; ++i) EXPECT_TRUE(w.check(s, bad, 400, 0.0, 7.0).part.empty());
-    EXPECT_TRUE(w.check(s, sound_stats(), 400, 0.0, 7.0).part.empty());  // a sound step resets
+    for (int i = 0; i < kGarbageSteps; ++i) EXPECT_TRUE(w.check(s, bad, 400, Vec3{0.0}, Vec3{0.0}, 7.0).part.empty());
+    EXPECT_TRUE(w.check(s, sound_stats(), 400, Vec3{0.0}, Vec3{0.0}, 7.0).part.empty());  // a sound step resets
   }
 }
 
@@ -55,7 +55,7 @@ TEST(SoundnessWatch, StretchAndEnergyPastTheirBoundsFire) {
     StepStats st = sound_stats();
     st.max_string_stretch = 1.0;
     SoundnessWatch::Finding f;
-    for (int i = 0; i <= kGarbageSteps; ++i) f = w.check(s, st, 400, 0.0, 7.0);
+    for (int i = 0; i <= kGarbageSteps; ++i) f = w.check(s, st, 400, Vec3{0.0}, Vec3{0.0}, 7.0);
     EXPECT_EQ(f.part, "strings");
   }
   {
@@ -63,11 +63,54 @@ TEST(SoundnessWatch, StretchAndEnergyPastTheirBoundsFire) {
     StepStats st = sound_stats();
     st.kinetic_energy = 2.0 * kinetic_energy_bound(s, 400, 3.0, 7.0);
     SoundnessWatch::Finding f;
-    for (int i = 0; i <= kGarbageSteps; ++i) f = w.check(s, st, 400, 3.0, 7.0);
+    for (int i = 0; i <= kGarbageSteps; ++i) f = w.check(s, st, 400, Vec3{0.0}, Vec3{3.0, 0.0, 0.0}, 7.0);
     EXPECT_EQ(f.part, "world");
     EXPECT_NE(f.why.find("kinetic energy"), std::string::npos);
   }
 }
+
+// The seed's lift model holds while the balloons can keep up with the house: a house rising faster
+// than their terminal rise speed ((buoyancy - weight) / drag at its altitude) leaves them behind by
+// the difference, and once that is kOutrunLag of the reach the run is reported. A house rising just
+// under it (or as fast sideways, where the tethers stay taut) is never reported.
+TEST(SoundnessWatch, AHouseThatOutrunsItsBalloonsIsReported) {
+  SceneSpec s = seed_scene();
+  s.house.fixed = false;
+  // At the ground, and at one scale height up, where the buoyancy is 1/e of it.
+  const double rise = (s.balloons.buoyancy + s.balloons.mass * s.gravity.y) / s.balloons.drag;
+  ASSERT_GT(rise, 0.0);
+  EXPECT_DOUBLE_EQ(balloon_rise_speed(s, s.ground.height), rise);
+  const double high = s.ground.height + s.air.scale_height;
+  EXPECT_NEAR(balloon_rise_speed(s, high),
+              (s.balloons.buoyancy / std::exp(1.0) + s.balloons.mass * s.gravity.y) / s.balloons.drag, 1e-12);
+
+  const Vec3 at{0.0, s.ground.height, 0.0};
+  const double reach = 4.5;
+  StepStats st = sound_stats();
+  st.balloons_attached = 100;
+  SoundnessWatch under, sideways, over;
+  for (int i = 0; i < 1000; ++i) {
+    EXPECT_TRUE(under.check(s, st, 100, at, Vec3{0.0, 0.99 * rise, 0.0}, reach).part.empty());
+    EXPECT_TRUE(sideways.check(s, st, 100, at, Vec3{2.0 * rise, 0.0, 0.0}, reach).part.empty());
+  }
+  // 1 unit/s faster than the balloons: the lag passes a quarter of the reach after reach / 4 / dt
+  // steps, not before.
+  const int steps = static_cast<int>(std::ceil(kOutrunLag * reach / s.dt));
+  SoundnessWatch::Finding f;
+  int fired = -1;
+  for (int i = 1; i <= steps + 2 && fired < 0; ++i) {
+    f = over.check(s, st, 100, at, Vec3{0.0, rise + 1.0, 0.0}, reach);
+    if (!f.part.empty()) fired = i;
+  }
+  EXPECT_NEAR(fired, steps, 1);
+  EXPECT_EQ(f.part, "house");
+  EXPECT_NE(f.why.find("outruns"), std::string::npos) << f.why;
+  // A fixed house, or one with no balloon on it, rises by other means.
+  s.house.fixed = true;
+  SoundnessWatch fixed;
+  for (int i = 0; i < 1000; ++i) EXPECT_TRUE(fixed.check(s, st, 100, at, Vec3{0.0, 2.0 * rise, 0.0}, reach).part.empty());
+}
+
 
 TEST(SoundnessWatch, TheEnergyBoundIsTheMovingMassAtTerminalSpeedAndTheSwingsWork) {
   SceneSpec s = seed_scene();
