@@ -16,6 +16,7 @@
 #include <optional>
 #include <type_traits>
 
+#include "scene_key_set.hpp"
 #include "scene_keys.hpp"
 #include "scenes/scene_registry.hpp"
 
@@ -125,6 +126,13 @@ std::optional<std::string> suggest_key(std::string_view table, std::string_view 
   for (const auto& k : scene_keys::table())
     if (k.name == name) return k.full_name();
   return std::nullopt;
+}
+
+// "unknown key 'balloons.cuont' (did you mean 'balloons.count'?)": a file's line and
+// set_scene_key say it alike.
+std::string unknown_key(std::string_view table, std::string_view name) {
+  const std::string full = table.empty() ? std::string(name) : std::string(table) + "." + std::string(name);
+  return "unknown key " + q(full) + did_you_mean(suggest_key(table, name));
 }
 
 std::string known_scenes() {
@@ -387,16 +395,14 @@ SceneSpec load_text(std::string_view text, const std::string& source, const fs::
         fail(where, "unknown table '[" + one_line(name) + "]'" +
                         (s ? " (did you mean '[" + *s + "]'?)" : ""));
       }
-      fail(where, "unknown key " + q(name) + did_you_mean(suggest_key("", name)));
+      fail(where, unknown_key("", name));
     }
     const toml::table* t = node->as_table();
     if (!t) fail(where, q(name) + " must be a table, got " + type_text(*node));
     for (const auto& [sub, value] : in_file_order(*t)) {
       const Key* key = scene_keys::find(name, sub->str());
       if (!key)
-        fail(at(source, sub->source()), "unknown key " +
-                                            q(std::string(name) + "." + std::string(sub->str())) +
-                                            did_you_mean(suggest_key(name, sub->str())));
+        fail(at(source, sub->source()), unknown_key(name, sub->str()));
       assigner.assign(*key, *value, spec);
       ctx.origin[key->full_name()] = at(source, value->source());
       if (name == "meshes") resolve_mesh_path(*key, spec, base_dir);
@@ -431,6 +437,24 @@ SceneSpec load_scene_string(std::string_view toml_text, const std::string& sourc
   SceneSpec spec = load_text(toml_text, source, base_dir, "", ctx);
   validate_loaded(spec, source, ctx);
   return spec;
+}
+
+const Key& find_scene_key(std::string_view full_key, const std::string& where) {
+  const size_t dot = full_key.find('.');
+  const std::string_view table = dot == std::string_view::npos ? std::string_view() : full_key.substr(0, dot);
+  const std::string_view name = dot == std::string_view::npos ? full_key : full_key.substr(dot + 1);
+  const Key* key = scene_keys::find(table, name);
+  if (!key) fail(where, unknown_key(table, name));
+  return *key;
+}
+
+void set_scene_key(SceneSpec& spec, std::string_view full_key, const toml::node& value,
+                   const std::string& where) {
+  const Key& key = find_scene_key(full_key, where);
+  SceneSpec next = spec;
+  Assigner(where).assign(key, value, next);
+  validate_scene(next, where);
+  spec = std::move(next);
 }
 
 SceneSpec resolve_scene(std::string_view name_or_path) {
