@@ -20,6 +20,7 @@ struct AnimBird {
   glm::quat orientation{1.0f, 0.0f, 0.0f, 0.0f};  // model +z forward (beak), +y up
   float flap = 0.0f;   // morph weight: 0 wings up, 1 wings down (overshoots by the extrapolation)
   float scale = 1.0f;  // the bird mesh's wingspan is about 1
+  glm::vec3 velocity{0.0f};  // for readers of the state (the Python module); not drawn
 };
 
 struct AnimPipe {

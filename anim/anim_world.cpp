@@ -68,9 +68,10 @@ void AnimWorld::snapshot(AnimSnapshot& out) const {
   const auto pos = flock_.positions();
   const auto rot = flock_.orientations();
   const auto flap = flock_.flap_weights();
+  const auto vel = flock_.velocities();
   const float scale = flock_.spec().draw_scale;
   out.birds.resize(pos.size());
-  for (size_t i = 0; i < pos.size(); ++i) out.birds[i] = {pos[i], rot[i], flap[i], scale};
+  for (size_t i = 0; i < pos.size(); ++i) out.birds[i] = {pos[i], rot[i], flap[i], scale, vel[i]};
   const int pipes = std::min(exhaust_.pipe_count(), static_cast<int>(exhaust_.spec().pipes.size()));
   out.pipes.resize(static_cast<size_t>(pipes));
   for (int k = 0; k < pipes; ++k) {

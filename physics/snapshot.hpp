@@ -18,6 +18,7 @@ struct BalloonView {
   float offset;
   glm::vec3 color;        // linear RGB
   bool attached;
+  glm::vec3 velocity;     // of the big sphere's centre; for readers of the state, not drawn
 };
 
 struct CurtainView {

@@ -53,6 +53,7 @@ void fill_snapshot(const Scene& s, WorldSnapshot& out) {
     v.offset = static_cast<float>(b.init.offset);
     v.color = safe(b.init.color);
     v.attached = b.attached;
+    v.velocity = safe(b.body->getLinearVelocity());
     out.balloons.push_back(v);
     for (int i = 0; i < b.rope->m_nodes.size(); ++i)
       out.string_points.push_back(safe(b.rope->m_nodes[i].m_x));

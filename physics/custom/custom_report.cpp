@@ -170,6 +170,7 @@ void CustomBackend::snapshot(WorldSnapshot& o) const {
     b.offset = static_cast<float>(balloons_.offset[i]);
     b.color = out(balloons_.color[i]);
     b.attached = balloons_.attached[i] != 0;
+    b.velocity = out(balloons_.v[i]);
     o.balloons.push_back(b);
   }
 
