@@ -89,6 +89,13 @@ void Simulation::apply_live_params(const SceneSpec& spec) {
   anim_.snapshot(anim_snapshot_);
 }
 
+void Simulation::hand_over_snapshots(WorldSnapshot& world, AnimSnapshot& anim) {
+  world = std::move(snapshot_);
+  anim = std::move(anim_snapshot_);
+  snapshot_ = world;  // a copy: the backend and the flock are not asked again
+  anim_snapshot_ = anim;
+}
+
 uint64_t Simulation::state_hash() const {
   StateHasher h;
   h.add(backend_->state_hash());

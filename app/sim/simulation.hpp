@@ -77,6 +77,11 @@ class Simulation {
   // (the motor boosts while the thrust is non-zero). Its time is not in step_ms().
   const anim::AnimWorld& anim() const { return anim_; }
   const AnimSnapshot& anim_snapshot() const { return anim_snapshot_; }  // refreshed after each step
+  // Moves both snapshots into `world` and `anim` and takes them afresh (same contents, new
+  // buffers). A moved vector keeps its buffer, so a reader that holds pointers into the
+  // snapshots (the Python module's numpy views) keeps them valid past the next step by handing
+  // them over first: a step, a restore or a new bird count may reallocate the ones in here.
+  void hand_over_snapshots(WorldSnapshot& world, AnimSnapshot& anim);
   const anim::AnimSpec& anim_spec() const { return anim_spec_; }
   // The backend's state hash together with the animation layer's parameters: what `lahaut
   // step` reports as the state hash (same scene and seed, same hash; a different flock, a
