@@ -6,6 +6,14 @@ option(LAHAUT_APP "Build the lahaut command" ON)
 option(LAHAUT_GUI "Build the renderer and the sandbox (GLFW, epoxy, imgui); OFF: a lahaut that links no GL" ON)
 option(LAHAUT_TESTS "Build the GoogleTest suite" ON)
 option(LAHAUT_BENCH "Build the Google Benchmark microbenchmarks" ON)
+# The Python module (python/): off in sanitizer builds, where an interpreter would need the
+# sanitizer runtime preloaded (python/CMakeLists.txt says why it is left out there).
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(lahaut_python_default OFF)
+else()
+  set(lahaut_python_default ON)
+endif()
+option(LAHAUT_PYTHON "Build the lahaut Python module (pybind11, numpy) and its pytest suite" ${lahaut_python_default})
 option(LAHAUT_FUZZ "Build the libFuzzer targets in fuzz/ (clang; tools/fuzz.sh)" OFF)
 option(LAHAUT_FUZZ_ASAN "With LAHAUT_FUZZ: AddressSanitizer too (OFF: UBSan only, for long mesh runs)" ON)
 
@@ -67,6 +75,10 @@ endif()
 if(LAHAUT_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# After tests/ (enable_testing): the module's pytest suite is registered with ctest there.
+if(LAHAUT_PYTHON AND LAHAUT_APP AND NOT LAHAUT_FUZZ)
+  add_subdirectory(python)  # over app/sim's Simulation; needs lahaut_sim
 endif()
 if(LAHAUT_BENCH)
   add_subdirectory(bench)

@@ -3,6 +3,7 @@
 #   physics   physics/ only (and its bullet/, custom/, scenes/)                asset_io  asset_io/ only
 #   anim      anim/, physics/               render    render/, anim/, asset_io/, physics/
 #   app/sim, app/commands (not gui/): no render/, sandbox/, commands/gui/ (they link no GL)
+#   python    sim/, physics/, anim/ (the module links no GL)
 # The fixed test below (a line this script must refuse) keeps the check from passing by matching nothing.
 #   cmake -DSOURCE_DIR=path -P layers.cmake
 set(kGlHeaders "#include *<(GL/|GLES|EGL/|epoxy/|GLFW/|imgui)")
@@ -46,6 +47,8 @@ check_folder(render "" "render|anim|asset_io|physics" OFF)
 # "sim/..." and "commands/..." are theirs).
 check_folder(app/sim "" "sim|physics|anim|asset_io" ON)
 check_folder(app/commands "/commands/gui/" "commands|sim|physics|anim|asset_io" ON)
+# The Python module (python/src): over app/sim, GL-free.
+check_folder(python "" "sim|physics|anim" ON)
 
 if(failures)
   string(REPLACE ";" "\n" text "${failures}")
