@@ -192,3 +192,22 @@ def test_motor_is_capped_at_thrust_max():
     cap = sim.scene["thrust.max"]
     sim.motor = (10 * cap, 0, 0)
     assert sim.motor[0] == pytest.approx(cap)
+
+
+def test_step_releases_the_gil_and_a_second_caller_is_refused():
+    import threading
+
+    sim = lahaut.Simulation(seed_scene(), backend="custom")
+    t = threading.Thread(target=sim.step, args=(3600,))
+    refused, spins = 0, 0
+    t.start()
+    while t.is_alive():  # this thread runs while the other steps: the GIL is released
+        spins += 1
+        try:
+            sim.summary()
+        except lahaut.Error as e:
+            assert str(e) == "summary: the simulation is stepping in another thread"
+            refused += 1
+    t.join()
+    assert spins > 1 and refused > 0
+    assert sim.steps == 3600
