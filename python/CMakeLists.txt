@@ -54,3 +54,15 @@ if(LAHAUT_TESTS)
                    -P ${CMAKE_SOURCE_DIR}/tests/checks/links_no_gl.cmake)
   set_tests_properties(python_module_links_no_gl PROPERTIES LABELS "layers;python")
 endif()
+
+# _lahaut_render: lahaut.render's drawing, a module apart so that `lahaut` links no GL; only
+# where the renderer is built (LAHAUT_GUI).
+if(TARGET lahaut_render)
+  set_target_properties(lahaut_render lahaut_assets PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  pybind11_add_module(lahaut_python_render MODULE NO_EXTRAS ${CMAKE_CURRENT_SOURCE_DIR}/render/render_binding.cpp
+                      ${CMAKE_CURRENT_SOURCE_DIR}/src/arguments.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/errors.cpp)
+  set_target_properties(lahaut_python_render PROPERTIES OUTPUT_NAME _lahaut_render
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+  target_link_libraries(lahaut_python_render PRIVATE lahaut_render lahaut_sim)
+  add_dependencies(lahaut_python lahaut_python_render)
+endif()

@@ -38,6 +38,10 @@ def read_state_file(path: _Path) -> bytes:
 def write_state_file(path: _Path, data: bytes) -> None:
     """Writes save_state() bytes as `lahaut step --load-state` reads them."""
 
+def render(sim: Simulation, width: int = 640, height: int = 360,
+           camera: str = "default") -> npt.NDArray[np.uint8]:
+    """(height, width, 3) uint8: the state drawn as `lahaut render` draws it; Error without GL."""
+
 class Scene:
     """Every parameter of a run, keyed as in a scene file."""
 

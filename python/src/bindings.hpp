@@ -29,6 +29,10 @@ struct PyScene {
 struct HeldSnapshots {
   WorldSnapshot world;
   AnimSnapshot anim;
+  // The house's vectors live inside the snapshot object, not in a buffer a move keeps, so its
+  // views read them from here: copied from the simulation once per step, on the first read.
+  bool house_copied = false;
+  glm::vec3 house[4]{};  // position, velocity, size, thrust
 };
 
 // lahaut.Simulation. `held` is shared by every view of the current state (through each
@@ -41,7 +45,7 @@ struct PySimulation {
   std::atomic<bool> stepping{false};  // a step runs without the GIL: other calls must wait it out
 
   void release_views();
-  void check_idle(const char* what) const;    // lahaut.Error while another thread steps it
+  void check_idle(const char* what) const;    // lahaut.Error while another thread steps it (below)
   void check_live(const char* what) const;    // check_idle, and DivergedError once diverged
 };
 
@@ -53,7 +57,13 @@ PyObject* scene_error_type();
 PyObject* state_error_type();
 PyObject* diverged_error_type();
 
+inline void PySimulation::check_idle(const char* what) const {
+  if (stepping) raise(error_type(), std::string(what) + ": the simulation is stepping in another thread");
+}
+
 void register_errors(py::module_& m);
+// For a second extension module (_lahaut_render): the exception types of the imported lahaut.
+void adopt_errors(const py::module_& lahaut);
 void register_scene(py::module_& m);
 void register_views(py::module_& m);
 void register_simulation(py::module_& m);

@@ -34,6 +34,13 @@ PyObject* scene_error_type() { return g_scene_error; }
 PyObject* state_error_type() { return g_state_error; }
 PyObject* diverged_error_type() { return g_diverged_error; }
 
+void adopt_errors(const py::module_& lahaut) {
+  g_error = lahaut.attr("Error").ptr();  // the module keeps them alive
+  g_scene_error = lahaut.attr("SceneError").ptr();
+  g_state_error = lahaut.attr("StateError").ptr();
+  g_diverged_error = lahaut.attr("DivergedError").ptr();
+}
+
 void register_errors(py::module_& m) {
   g_error = make_type(m, "Error", PyExc_Exception, "Base of every error lahaut raises.");
   py::tuple value_bases = py::make_tuple(py::handle(g_error), py::handle(PyExc_ValueError));

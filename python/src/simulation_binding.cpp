@@ -121,10 +121,7 @@ void PySimulation::release_views() {
     sim->hand_over_snapshots(held->world, held->anim);
     held = std::make_shared<HeldSnapshots>();
   }
-}
-
-void PySimulation::check_idle(const char* what) const {
-  if (stepping) raise(error_type(), std::string(what) + ": the simulation is stepping in another thread");
+  held->house_copied = false;  // the next read copies the house of the new state
 }
 
 void PySimulation::check_live(const char* what) const {
@@ -134,6 +131,25 @@ void PySimulation::check_live(const char* what) const {
 
 void register_simulation(py::module_& m) {
   m.def("backend_names", &backend_names, "The backends a Simulation takes (\"custom\", \"bullet\").");
+  m.def(
+      "render",
+      [](py::object sim, py::handle width, py::handle height, py::handle camera) -> py::object {
+        if (!py::isinstance<PySimulation>(sim))
+          raise(PyExc_TypeError, "render: sim must be a lahaut.Simulation, got " + type_name(sim));
+        if (!PyUnicode_Check(camera.ptr())) raise(PyExc_TypeError, "render: camera must be a str, got " + type_name(camera));
+        py::object drawing;
+        try {
+          drawing = py::module_::import("_lahaut_render");  // links GL: apart, imported on first use
+        } catch (const py::error_already_set& e) {
+          if (!e.matches(PyExc_ImportError)) throw;
+          raise(error_type(), "render: this build has no renderer (_lahaut_render: built with LAHAUT_GUI=ON)");
+        }
+        return drawing.attr("render")(sim, width, height, camera);
+      },
+      py::arg("sim"), py::arg("width") = 640, py::arg("height") = 360, py::arg("camera") = "default",
+      "The simulation's current state drawn as `lahaut render` draws it: an (height, width, 3) uint8 "
+      "array. Needs an OpenGL 3.3 context (a display; under xvfb-run without one): lahaut.Error, "
+      "one line, where none can be made. camera: a preset of `lahaut render --camera`.");
   m.def(
       "read_state_file",
       [](py::handle path) {

@@ -53,8 +53,16 @@ py::array bird_field(const py::object& sim, size_t offset, int width) {
   return rows(sim, b.data(), b.size(), sizeof(AnimBird), offset, width);
 }
 
-py::array vec3(const py::object& sim, const glm::vec3& v) {
-  return view(sim, py::dtype::of<float>(), {3}, {4}, &v.x);
+// The house's vector `which` (0 position, 1 velocity, 2 size, 3 thrust) from the held copy.
+py::array house(const py::object& sim, int which) {
+  PySimulation& s = of(sim);
+  HeldSnapshots& h = *s.held;
+  if (!h.house_copied) {
+    const WorldSnapshot& w = s.sim->snapshot();
+    h.house[0] = w.house_position, h.house[1] = w.house_velocity, h.house[2] = w.house_size, h.house[3] = w.thrust;
+    h.house_copied = true;
+  }
+  return view(sim, py::dtype::of<float>(), {3}, {4}, &h.house[which].x);
 }
 
 py::array points(const py::object& sim, const glm::vec3* first, std::vector<py::ssize_t> shape) {
@@ -70,10 +78,11 @@ void register_views(py::module_& m) {
   static_assert(sizeof(glm::vec3) == 3 * sizeof(float) && sizeof(glm::quat) == 4 * sizeof(float));
   static_assert(sizeof(bool) == 1);
 
-  py::class_<HouseState>(m, "HouseState", "sim.house: the house's state (float32 views, read-only).")
-      .def_property_readonly("position", [](const HouseState& h) { return vec3(h.sim, world(h.sim).house_position); },
+  py::class_<HouseState>(m, "HouseState",
+                         "sim.house: the house's state (float32 read-only views of a copy taken once per step).")
+      .def_property_readonly("position", [](const HouseState& h) { return house(h.sim, 0); },
                              "(3,) the centre of the house's base.")
-      .def_property_readonly("velocity", [](const HouseState& h) { return vec3(h.sim, world(h.sim).house_velocity); },
+      .def_property_readonly("velocity", [](const HouseState& h) { return house(h.sim, 1); },
                              "(3,) its velocity.")
       .def_property_readonly(
           "orientation",
@@ -86,9 +95,9 @@ void register_views(py::module_& m) {
           },
           "(4,) (x, y, z, w): always the identity, since the house only translates on both backends "
           "(a new array, not a view).")
-      .def_property_readonly("size", [](const HouseState& h) { return vec3(h.sim, world(h.sim).house_size); },
+      .def_property_readonly("size", [](const HouseState& h) { return house(h.sim, 2); },
                              "(3,) the house box's size.")
-      .def_property_readonly("thrust", [](const HouseState& h) { return vec3(h.sim, world(h.sim).thrust); },
+      .def_property_readonly("thrust", [](const HouseState& h) { return house(h.sim, 3); },
                              "(3,) the thrust acting on it (the motor, capped).");
 
   py::class_<BalloonsState>(m, "BalloonsState",

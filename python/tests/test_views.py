@@ -101,7 +101,12 @@ def test_a_view_held_past_a_step_keeps_its_state(sim):
     before = sim.balloons.positions
     copy = before.copy()
     curtain, curtain_copy = sim.curtains[0], sim.curtains[0].copy()
+    house, house_copy = sim.house.position, sim.house.position.copy()
+    birds, birds_copy = sim.birds.positions, sim.birds.positions.copy()
     sim.step(10)
+    np.testing.assert_array_equal(house, house_copy)
+    np.testing.assert_array_equal(birds, birds_copy)
+    assert not np.array_equal(sim.house.position, house_copy)
     after = sim.balloons.positions
     np.testing.assert_array_equal(before, copy)  # still readable, still the old step
     np.testing.assert_array_equal(curtain, curtain_copy)

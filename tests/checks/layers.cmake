@@ -3,7 +3,7 @@
 #   physics   physics/ only (and its bullet/, custom/, scenes/)                asset_io  asset_io/ only
 #   anim      anim/, physics/               render    render/, anim/, asset_io/, physics/
 #   app/sim, app/commands (not gui/): no render/, sandbox/, commands/gui/ (they link no GL)
-#   python    sim/, physics/, anim/ (the module links no GL)
+#   python    sim/, physics/, anim/ (the module links no GL); python/render also render/
 # The fixed test below (a line this script must refuse) keeps the check from passing by matching nothing.
 #   cmake -DSOURCE_DIR=path -P layers.cmake
 set(kGlHeaders "#include *<(GL/|GLES|EGL/|epoxy/|GLFW/|imgui)")
@@ -47,8 +47,10 @@ check_folder(render "" "render|anim|asset_io|physics" OFF)
 # "sim/..." and "commands/..." are theirs).
 check_folder(app/sim "" "sim|physics|anim|asset_io" ON)
 check_folder(app/commands "/commands/gui/" "commands|sim|physics|anim|asset_io" ON)
-# The Python module (python/src): over app/sim, GL-free.
-check_folder(python "" "sim|physics|anim" ON)
+# The Python module (python/, but render/): over app/sim, GL-free; python/render (the optional
+# _lahaut_render) draws.
+check_folder(python "/python/render/" "sim|physics|anim" ON)
+check_folder(python/render "" "render|sim|physics|anim" OFF)
 
 if(failures)
   string(REPLACE ";" "\n" text "${failures}")
