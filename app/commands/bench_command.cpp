@@ -1,6 +1,7 @@
 // `lahaut bench`: headless timing of one scene on one or both backends: median and p95 ms per
 // step after a warm-up, steps per second, resident memory, accuracy and the state hash.
 #include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -45,10 +46,12 @@ nlohmann::json bench_one(const SceneSpec& spec, const std::string& backend, cons
   const_cast<Backend&>(sim.backend()).set_threads(o.threads);
   for (int i = 0; i < o.warmup && !sim.diverged(); ++i) sim.step();
   RunSummary summary;
-  std::vector<double> ms, cpu;
-  ms.reserve(o.steps), cpu.reserve(o.steps);
+  std::vector<double> ms, cpu, whole;
+  ms.reserve(o.steps), cpu.reserve(o.steps), whole.reserve(o.steps);
   for (int i = 0; i < o.steps && !sim.diverged(); ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
     sim.step();
+    whole.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     const StepStats s = sim.stats();
     cpu.push_back(s.step_cpu_ms);
     ms.push_back(s.step_ms);
@@ -63,6 +66,9 @@ nlohmann::json bench_one(const SceneSpec& spec, const std::string& backend, cons
   // The backend's step in CPU time of the stepping thread (a loaded machine inflates it less).
   j["cpu_median_ms"] = median(cpu);
   j["steps_per_second"] = med > 0.0 ? 1000.0 / med : 0.0;
+  // The whole Simulation::step: the backend's step, its snapshot, the flock and the exhaust (what
+  // one step costs a caller such as the Python module; median_ms is the backend's step alone).
+  j["sim_step_median_ms"] = median(whole);
   j["resident_mb"] = resident_bytes() / 1048576.0;
   j["world_mb"] = (resident_bytes() > rss_before ? resident_bytes() - rss_before : 0) / 1048576.0;
   j["peak_resident_mb"] = peak_resident_bytes() / 1048576.0;
