@@ -60,8 +60,12 @@ def main():
           f"  ({100 * (b / c - 1):+.1f}%)")
     n = len(sim.balloons)
     reads = timeit.repeat(lambda: sim.balloons.positions, number=1000, repeat=7)
-    print(f"  reading {n} balloon positions (sim.balloons.positions): "
+    print(f"  reading {n} balloon positions (sim.balloons.positions, the view): "
           f"{statistics.median(reads) / 1000 * 1e3:.4f} ms (median of 7 x 1000)")
+    import numpy as np
+
+    copies = timeit.repeat(lambda: np.ascontiguousarray(sim.balloons.positions), number=100, repeat=7)
+    print(f"  and copying them into a contiguous (N, 3) array: {statistics.median(copies) / 100 * 1e3:.4f} ms")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Steps `film` and reads every balloon's position each step, as a script that records or
-analyses a flight would: the positions are a numpy view, read without a copy. Prints what
-stepping and reading cost (medians), and the canopy's centre and spread at the end.
+analyses a flight would: the positions are a numpy view, read without a copy, dropped before the
+next step. Prints what stepping and reading cost (medians), and the canopy's centre and spread.
 
     PYTHONPATH=build/release/python python3 python/examples/film_positions.py --steps 600
 """
@@ -29,6 +29,9 @@ def main():
         positions = sim.balloons.positions  # (N, 3) float32, a view: no copy
         t2 = time.perf_counter()
         highest.append(float(positions[:, 1].max()))
+        # Dropped before the next step: a view still held then makes the step hand the
+        # snapshots over to it and copy them anew (docs/python.md, "View lifetime").
+        del positions
         step_ms.append((t1 - t0) * 1e3)
         read_ms.append((t2 - t1) * 1e3)
     positions = sim.balloons.positions
