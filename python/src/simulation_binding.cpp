@@ -189,16 +189,22 @@ read it again (docs/python.md, "View lifetime").)")
       .def_property_readonly("time", [](const PySimulation& s) { return s.sim->time(); }, "Simulated seconds.")
       .def_property_readonly("dt", [](const PySimulation& s) { return s.sim->spec().dt; }, "The fixed step, seconds.")
       .def_property_readonly("steps", [](const PySimulation& s) { return s.sim->steps(); }, "Steps taken.")
-      .def_property_readonly("backend", [](const PySimulation& s) { return s.sim->backend_name(); })
+      .def_property_readonly("backend", [](const PySimulation& s) { return s.sim->backend_name(); },
+                             "The backend it runs on (a state loaded from another switches it).")
       .def_property_readonly("scene", [](const PySimulation& s) { return PyScene{s.sim->spec()}; },
                              "A copy of the running scene (live keys as set()).")
-      .def_property_readonly("diverged", [](const PySimulation& s) { return s.sim->diverged(); })
+      .def_property_readonly("diverged", [](const PySimulation& s) { return s.sim->diverged(); },
+                             "Whether a step diverged (steps and controls then raise DivergedError).")
       .def_property_readonly("divergence", [](const PySimulation& s) { return s.sim->stats().divergence; },
                              "Which part diverged and why; \"\" while it has not.")
-      .def_property_readonly("house", [](py::object self) { return state_object(self, "house"); })
-      .def_property_readonly("balloons", [](py::object self) { return state_object(self, "balloons"); })
-      .def_property_readonly("strings", [](py::object self) { return state_object(self, "strings"); })
-      .def_property_readonly("birds", [](py::object self) { return state_object(self, "birds"); })
+      .def_property_readonly("house", [](py::object self) { return state_object(self, "house"); },
+                             "The house: position, velocity, orientation, size, thrust.")
+      .def_property_readonly("balloons", [](py::object self) { return state_object(self, "balloons"); },
+                             "Every balloon: positions, orientations, velocities, radii, colors, attached.")
+      .def_property_readonly("strings", [](py::object self) { return state_object(self, "strings"); },
+                             "The strings: points (N, P, 3), or packed and offsets; strings[i].")
+      .def_property_readonly("birds", [](py::object self) { return state_object(self, "birds"); },
+                             "The flock: positions, velocities, orientations, flaps.")
       .def_property_readonly("curtains", [](py::object self) { return state_object(self, "curtains"); },
                              "A list of (rows, cols, 3) views, one per curtain, row 0 on the rod.")
       .def(
