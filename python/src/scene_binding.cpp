@@ -94,6 +94,11 @@ A Simulation copies the scene: changing it afterwards does not change a running 
            [](const PyScene& a, py::handle b) {
              return py::isinstance<PyScene>(b) && scene_equal(a.spec, b.cast<const PyScene&>().spec);
            })
+      // Pickled as its TOML (every key), so a Scene travels to a process pool or a Dask worker.
+      .def(py::pickle([](const PyScene& s) { return scene_to_toml(s.spec); },
+                      [](const std::string& text) {
+                        return PyScene{load_scene_string(text, "<pickled scene>", std::filesystem::current_path())};
+                      }))
       .def("__repr__", [](const PyScene& s) { return "<lahaut.Scene '" + s.spec.name + "'>"; });
 }
 

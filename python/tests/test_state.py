@@ -75,3 +75,17 @@ def test_a_file_that_is_no_state(tmp_path):
         lahaut.read_state_file(path)
     _, _, err = run_cli("step", "--load-state", path)
     assert err.strip() == "lahaut: " + str(e.value)
+
+
+def test_a_scene_pickles_whole():
+    import pickle
+
+    scene = lahaut.Scene("film")
+    scene["balloons.count"] = 40
+    scene["air.wind"] = (0.5, 0.0, -0.25)
+    back = pickle.loads(pickle.dumps(scene))
+    assert back == scene and back.name == "film" and back.to_toml() == scene.to_toml()
+    a, b = lahaut.Simulation(scene), lahaut.Simulation(back)
+    a.step(5)
+    b.step(5)
+    assert a.state_hash == b.state_hash
