@@ -96,7 +96,8 @@ def markdown(rows, agree, seconds):
             result = r["class"] if r["class"] == "sound" else "**outside the bounds**"
         else:
             cells = ["", "", "", "", ""]
-            result = f"{r['class']}: {r['line']}".replace("|", "/")
+            # The report without the parameters' tail (after the ';'): the part, what, when.
+            result = f"{r['class']}: {r['line'].split(';')[0]}".replace("|", "/")
         lines.append(f"| {r['scene']} | {r['balloons']:,} | {r['backend']} | {result} | " + " | ".join(cells) + f" | {ag} |")
     return "\n".join(lines) + "\n"
 

@@ -26,8 +26,12 @@ void after_rebuild(SandboxState& s) {
 
 void init_state(SandboxState& s, SceneSpec spec, const std::string& backend,
                 const std::string& source) {
-  s.sim = std::make_unique<Simulation>(spec, backend);
-  s.tunables.scene = spec;
+  init_state(s, std::make_unique<Simulation>(spec, backend), source);
+}
+
+void init_state(SandboxState& s, std::unique_ptr<Simulation> sim, const std::string& source) {
+  s.sim = std::move(sim);
+  s.tunables.scene = s.sim->spec();
   s.defaults = s.tunables;
   s.defaults.time_scale = 1.0;
   s.scene_source = source;

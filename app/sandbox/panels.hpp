@@ -24,6 +24,8 @@ void draw_param_panels(SandboxState& state);  // House, ..., Flock, Exhaust, Tim
 void draw_key_help();
 void draw_stats(SandboxState& state);  // numbers and plots of the last ~10 s
 void draw_status_bar(SandboxState& state, const Layout& layout);
+// The line shown along the bottom while the world is being built (world_builder.hpp).
+void draw_progress_line(const std::string& line);
 void draw_divergence_dialog(SandboxState& state);  // what diverged; reset or undo the change
 void draw_checkpoint_panel(SandboxState& state);   // save / restore a checkpoint
 

@@ -30,6 +30,7 @@
 #include "sandbox/sandbox_state.hpp"
 #include "sandbox/scene_view.hpp"
 #include "sandbox/screenshot.hpp"
+#include "sandbox/world_builder.hpp"
 #include "sim/bounded_record.hpp"
 
 namespace lahaut::sandbox {
@@ -68,21 +69,21 @@ std::string window_title(const Simulation& sim) {
 
 class SandboxApp {
  public:
+  // The window opens first and the world is built beside it (build_world), so that a large one
+  // shows a progress line instead of no window at all.
   explicit SandboxApp(const SandboxOptions& o) : options_(o) {
-    init_state(state_, o.spec, o.backend, o.scene_source);
-    title_ = window_title(*state_.sim);
+    builder_.start(o.spec, o.backend);
+    title_ = "Lahaut - building " + o.spec.name;
     context_ = open_window(o, title_);
     renderer_ = make_renderer();
-    inputs_ = {&state_, &orbit_, o.height};
-    install_input(context_->window(), &inputs_);
     imgui_ = std::make_unique<ImGuiLayer>(context_->window());
-    max_steps_ = std::max(1, static_cast<int>(std::ceil(kMaxFrameSeconds / state_.sim->spec().dt)));
     state_.compare.mode = o.compare;
     state_.render_scale = o.render_scale;
     state_.auto_resolution = o.auto_resolution;
   }
 
   int run() {
+    build_world();
     GLFWwindow* window = context_->window();
     double last = glfwGetTime();
     for (;;) {
@@ -108,6 +109,35 @@ class SandboxApp {
   }
 
  private:
+  // Draws the progress line until the world is built, then takes it. The input callbacks are
+  // installed only then (they act on the world); closing the window meanwhile is kept, and the
+  // run's first frame is its last. A build that fails throws what it threw (main: one line).
+  void build_world() {
+    GLFWwindow* window = context_->window();
+    while (builder_.busy()) {
+      glfwWaitEventsTimeout(0.05);
+      draw_progress(builder_.progress_line());
+      glfwSwapBuffers(window);
+    }
+    init_state(state_, builder_.take(), options_.scene_source);
+    inputs_ = {&state_, &orbit_, options_.height};
+    install_input(window, &inputs_);
+    max_steps_ = std::max(1, static_cast<int>(std::ceil(kMaxFrameSeconds / state_.sim->spec().dt)));
+    if (g_stop_signal != 0) glfwSetWindowShouldClose(window, GLFW_TRUE);
+  }
+
+  void draw_progress(const std::string& line) {
+    int fb_w = 0, fb_h = 0;
+    glfwGetFramebufferSize(context_->window(), &fb_w, &fb_h);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fb_w, fb_h);
+    glClearColor(0.53f, 0.70f, 0.88f, 1.0f);  // the sky's colour, so the first frame is not black
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    imgui_->begin_frame();
+    draw_progress_line(line);
+    imgui_->end_frame();
+  }
+
   std::unique_ptr<render::SceneRenderer> make_renderer() const {
     render::RendererOptions r;
     r.house_mesh = options_.house_mesh;
@@ -327,6 +357,7 @@ class SandboxApp {
   }
 
   SandboxOptions options_;
+  WorldBuilder builder_;
   SandboxState state_;
   std::string title_;
   std::unique_ptr<render::GlContext> context_;

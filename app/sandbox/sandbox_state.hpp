@@ -75,6 +75,8 @@ struct SandboxState {
 // Builds the state around a scene already validated.
 void init_state(SandboxState& state, SceneSpec spec, const std::string& backend,
                 const std::string& source);
+// The same around a Simulation built already (by a WorldBuilder: world_builder.hpp).
+void init_state(SandboxState& state, std::unique_ptr<Simulation> sim, const std::string& source);
 void perform(SandboxState& state, Action action);
 void perform_pending(SandboxState& state);
 // After a slider moved: hands tunables.scene to the simulation (no rebuild).

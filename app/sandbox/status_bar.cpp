@@ -1,6 +1,8 @@
 // The status bar along the bottom (scene, backend, time, state, the last message: a saved
-// screenshot, a load error).
+// screenshot, a load error), and the progress line in its place while the world is built.
 #include <imgui.h>
+
+#include <string>
 
 #include "sandbox/panels.hpp"
 
@@ -35,6 +37,25 @@ void draw_status_bar(SandboxState& s, const Layout& l) {
       ImGui::SameLine();
       ImGui::TextUnformatted(s.status.c_str());
     }
+  }
+  ImGui::End();
+  ImGui::PopStyleVar(2);
+}
+
+void draw_progress_line(const std::string& line) {
+  // Where the status bar will be, and in its style: the world is not built yet, so this is all
+  // there is to draw.
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float height = ImGui::GetFrameHeight() + 6.0f;
+  ImGui::SetNextWindowPos({vp->Pos.x, vp->Pos.y + vp->Size.y - height}, ImGuiCond_Always);
+  ImGui::SetNextWindowSize({vp->Size.x, height}, ImGuiCond_Always);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {8.0f, 3.0f});
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoInputs;
+  if (ImGui::Begin("##building", nullptr, flags)) {
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted(line.c_str());
   }
   ImGui::End();
   ImGui::PopStyleVar(2);

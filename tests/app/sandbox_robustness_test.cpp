@@ -5,16 +5,19 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <string>
+#include <thread>
 
+#include "physics/divergence.hpp"
 #include "physics/scene_keys.hpp"
 #include "physics/scene_toml.hpp"
-#include "physics/divergence.hpp"
 #include "sandbox/param_edit.hpp"
 #include "sandbox/sandbox_state.hpp"
+#include "sandbox/world_builder.hpp"
 
 namespace {
 
@@ -152,6 +155,45 @@ TEST(SandboxAddBalloons, AHundredPressesAreSoundOrSaidAndAFullCanopySaysSo) {
   EXPECT_EQ(static_cast<int>(s.sim->snapshot().balloons.size()), capacity);
   EXPECT_NE(s.status.find("the canopy is full: " + std::to_string(capacity)), std::string::npos) << s.status;
   EXPECT_FALSE(s.sim->diverged()) << s.sim->stats().divergence;
+}
+
+// The sandbox builds its world beside the window (sandbox_app.cpp draws the progress line while
+// busy): the build runs on its own thread, the caller is free meanwhile, and what it built, or
+// what the build threw, comes back through take().
+TEST(WorldBuilder, BuildsBesideTheCallerAndHandsOverTheWorldOrItsError) {
+  SceneSpec spec = resolve_scene("up");
+  spec.balloons.count = 5000;
+  spec.balloons.capacity = 0;
+  WorldBuilder b;
+  b.start(spec, "custom");
+  EXPECT_TRUE(b.started());
+  EXPECT_EQ(b.what(), "up: 5,000 balloons on custom");
+  EXPECT_EQ(b.progress_line().rfind("building up: 5,000 balloons on custom, ", 0), 0u) << b.progress_line();
+  int polls = 0;
+  while (b.busy()) {
+    ++polls;  // the window's frames go here
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_GT(polls, 0) << "a 5,000-balloon world is not built in an instant";
+  SandboxState s;
+  init_state(s, b.take(), "up");
+  EXPECT_EQ(static_cast<int>(s.sim->snapshot().balloons.size()), 5000);
+  EXPECT_EQ(s.tunables.scene.balloons.count, 5000);
+  s.sim->step();
+  EXPECT_LT(s.sim->stats().max_penetration_ratio, kAccuracyOverlap);
+
+  WorldBuilder bad;
+  bad.start(resolve_scene("seed"), "no-such-backend");
+  EXPECT_THROW(
+      {
+        try {
+          bad.take();
+        } catch (const std::exception& e) {
+          EXPECT_NE(std::string(e.what()).find("no-such-backend"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      std::exception);
 }
 
 }  // namespace
