@@ -1,6 +1,7 @@
 # The `lahaut` command. Its headless part (sim/, commands/) needs no display and links no GL; the
 # sandbox and the render/run commands (commands/gui/) are added when LAHAUT_GUI is on.
-#   lahaut_commands  step, bench, compare (compiled once, shared by both executables below)
+#   lahaut_export    the glTF exporter (export/), GL-free
+#   lahaut_commands  step, bench, compare, export (compiled once, shared by both executables below)
 #   lahaut_headless  main.cpp without LAHAUT_WITH_GUI: what `-DLAHAUT_GUI=OFF` builds as `lahaut`,
 #                    built in every configuration so a test can check it links no GL (ldd)
 #   lahaut           the command users run (with the GUI when LAHAUT_GUI is on)
@@ -13,10 +14,18 @@ add_library(lahaut_sim STATIC ${SIM_SOURCES})
 target_include_directories(lahaut_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lahaut_sim PUBLIC lahaut_physics lahaut_anim nlohmann_json::nlohmann_json)
 
+# lahaut_export: the baked glTF 2.0 flight (export/), GL-free: a Simulation's snapshots and
+# lahaut_assets' meshes written with Debian's tinygltf (libtinygltf-dev).
+find_package(TinyGLTF REQUIRED)
+file(GLOB EXPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/export/*.cpp)
+add_library(lahaut_export STATIC ${EXPORT_SOURCES})
+target_link_libraries(lahaut_export PUBLIC lahaut_sim lahaut_assets TinyGLTF::TinyGLTF)
+
 file(GLOB COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 add_library(lahaut_commands STATIC ${COMMAND_SOURCES})
 # lahaut_assets: meshes and images without GL, for the headless commands (an exporter) to read.
-target_link_libraries(lahaut_commands PUBLIC lahaut_sim lahaut_assets CLI11::CLI11 Threads::Threads)
+target_link_libraries(lahaut_commands PUBLIC lahaut_sim lahaut_export lahaut_assets CLI11::CLI11 Threads::Threads)
+target_compile_definitions(lahaut_commands PRIVATE LAHAUT_VERSION="${PROJECT_VERSION}")
 
 add_executable(lahaut_headless main.cpp)
 target_link_libraries(lahaut_headless PRIVATE lahaut_commands)

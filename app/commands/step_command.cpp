@@ -22,6 +22,7 @@ struct StepOptions {
   double seconds = 10.0;
   std::string csv;
   bool json = false;
+  bool balloon_positions = false;  // --json: every balloon's centre too (what an export is checked against)
   std::string save_state;  // written after the run
   std::string load_state;  // the run starts from it instead of a new scene
 };
@@ -88,6 +89,8 @@ void add_step_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--seconds", opts->seconds, "simulated seconds")->check(in_range(0.0, 1e7))->capture_default_str();
   cmd->add_option("--csv", opts->csv, "write one row per step to this file");
   cmd->add_flag("--json", opts->json, "print one JSON object instead of the summary");
+  cmd->add_flag("--balloon-positions", opts->balloon_positions,
+                "with --json: add balloon_positions, every balloon's centre [x, y, z] in the snapshot's order");
   cmd->add_option("--save-state", opts->save_state,
                   "write the whole state to this file after the run (--load-state continues it)");
   cmd->add_option("--load-state", opts->load_state,
@@ -109,7 +112,12 @@ void add_step_command(CLI::App& app, int& exit_code) {
     }
     if (csv) csv->commit();
     if (!opts->save_state.empty()) write_state_file(opts->save_state, sim.save_state());
-    const nlohmann::json j = summary.to_json(sim);
+    nlohmann::json j = summary.to_json(sim);
+    if (opts->balloon_positions) {
+      nlohmann::json list = nlohmann::json::array();
+      for (const BalloonView& b : sim.snapshot().balloons) list.push_back({b.position.x, b.position.y, b.position.z});
+      j["balloon_positions"] = std::move(list);
+    }
     if (opts->json)
       std::cout << j.dump(2) << "\n";
     else

@@ -2,7 +2,7 @@
 # layers docs/architecture.md draws, and the GL-free layers include no GL or window header.
 #   physics   physics/ only (and its bullet/, custom/, scenes/)                asset_io  asset_io/ only
 #   anim      anim/, physics/               render    render/, anim/, asset_io/, physics/
-#   app/sim, app/commands (not gui/): no render/, sandbox/, commands/gui/ (they link no GL)
+#   app/sim, app/export, app/commands (not gui/): no render/, sandbox/, commands/gui/ (they link no GL)
 # The fixed test below (a line this script must refuse) keeps the check from passing by matching nothing.
 #   cmake -DSOURCE_DIR=path -P layers.cmake
 set(kGlHeaders "#include *<(GL/|GLES|EGL/|epoxy/|GLFW/|imgui)")
@@ -45,7 +45,8 @@ check_folder(render "" "render|anim|asset_io|physics" OFF)
 # The headless app: sim/ and commands/ outside commands/gui/ (app/ is on their include path, so
 # "sim/..." and "commands/..." are theirs).
 check_folder(app/sim "" "sim|physics|anim|asset_io" ON)
-check_folder(app/commands "/commands/gui/" "commands|sim|physics|anim|asset_io" ON)
+check_folder(app/export "" "export|sim|physics|anim|asset_io" ON)
+check_folder(app/commands "/commands/gui/" "commands|export|sim|physics|anim|asset_io" ON)
 
 if(failures)
   string(REPLACE ";" "\n" text "${failures}")

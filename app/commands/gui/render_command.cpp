@@ -16,7 +16,7 @@
 #include "commands/commands.hpp"
 #include "commands/gui/frame_sink.hpp"
 #include "commands/gui/gui_commands.hpp"
-#include "commands/gui/scene_meshes.hpp"
+#include "commands/scene_meshes.hpp"
 #include "commands/scene_options.hpp"
 #include "render/camera.hpp"
 #include "render/gl_context.hpp"

@@ -9,7 +9,7 @@
 #include "asset_io/asset_error.hpp"
 #include "commands/commands.hpp"
 #include "commands/gui/gui_commands.hpp"
-#include "commands/gui/scene_meshes.hpp"
+#include "commands/scene_meshes.hpp"
 #include "commands/scene_options.hpp"
 #include "render/render_error.hpp"
 #include "sandbox/sandbox_app.hpp"

@@ -1,4 +1,4 @@
-#include "commands/gui/scene_meshes.hpp"
+#include "commands/scene_meshes.hpp"
 
 namespace lahaut::cli {
 

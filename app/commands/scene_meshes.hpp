@@ -1,4 +1,4 @@
-// SceneMeshes: the meshes `lahaut render` and `lahaut run` draw, each from its command-line option
+// SceneMeshes: the meshes `lahaut render`, `run` and `export` use, each from its command-line option
 // (--house-mesh, --balloon-mesh, --bird-meshes) or else from the scene's [meshes] key, with where
 // each came from; a mesh that fails to load is reported with the key that named it, so the user
 // knows which scene line to fix and not only which file is bad.
