@@ -90,7 +90,7 @@ void add_step_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--csv", opts->csv, "write one row per step to this file");
   cmd->add_flag("--json", opts->json, "print one JSON object instead of the summary");
   cmd->add_flag("--balloon-positions", opts->balloon_positions,
-                "with --json: add balloon_positions, every balloon's centre [x, y, z] in the snapshot's order");
+                "with --json: add balloon_positions, every balloon's centre [x, y, z] in the snapshot's order, and house_size");
   cmd->add_option("--save-state", opts->save_state,
                   "write the whole state to this file after the run (--load-state continues it)");
   cmd->add_option("--load-state", opts->load_state,
@@ -117,6 +117,8 @@ void add_step_command(CLI::App& app, int& exit_code) {
       nlohmann::json list = nlohmann::json::array();
       for (const BalloonView& b : sim.snapshot().balloons) list.push_back({b.position.x, b.position.y, b.position.z});
       j["balloon_positions"] = std::move(list);
+      const glm::vec3 size = sim.snapshot().house_size;
+      j["house_size"] = {size.x, size.y, size.z};
     }
     if (opts->json)
       std::cout << j.dump(2) << "\n";
