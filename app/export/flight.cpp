@@ -67,8 +67,7 @@ class Recorder {
   Recorder(Simulation& sim, const RecordOptions& o, Flight& f) : sim_(sim), o_(o), f_(f) {
     f_.string_points = std::max(2, o.string_points);
     const WorldSnapshot& s = sim.snapshot();
-    f_.camera = default_camera(s);
-    const std::vector<size_t> order = nearest_first(s, f_.camera.eye);
+    const std::vector<size_t> order = nearest_first(s, default_camera(s).eye);
     const size_t cap = o.max_balloons < 0 ? order.size() : std::min(order.size(), size_t(o.max_balloons));
     const size_t heroes = o.strings < 0 ? order.size() : std::min(order.size(), size_t(o.strings));
     ids_.assign(s.balloons.size(), kNotExported);
@@ -98,6 +97,7 @@ class Recorder {
   void record(bool canopy) {
     const WorldSnapshot& s = sim_.snapshot();
     f_.house.push_back(s.house_position);
+    f_.camera.push_back(default_camera(s));
     if (canopy) record_canopy(s);
     record_curtains(s);
     record_birds(sim_.anim_snapshot());

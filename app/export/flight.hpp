@@ -40,8 +40,9 @@ struct CurtainTrack {
   std::vector<glm::vec3> points;  // rows * cols per frame, row-major
 };
 
-// The default camera: the sandbox's default view direction (35 degrees right of the front, 8
-// below the horizon, 40-degree vertical field of view) framing the house and canopy at frame 0.
+// The default camera: the renderer's default view direction (35 degrees right of the front, 8
+// below the horizon, 40-degree vertical field of view) framing the house and canopy, as
+// `lahaut render` frames every frame anew (so an export's camera follows the rising house).
 struct CameraPose {
   glm::vec3 eye{0.0f}, target{0.0f};
   float fov_y_deg = 40.0f, aspect = 16.0f / 9.0f, near_plane = 0.1f, far_plane = 1000.0f;
@@ -64,7 +65,7 @@ struct Flight {
   std::vector<CurtainTrack> curtains;
   std::vector<BirdTrack> birds;
   std::vector<FlightPipe> pipes;
-  CameraPose camera;
+  std::vector<CameraPose> camera;  // per frame
   std::string scene, backend;
   uint64_t seed = 0;
   bool diverged = false;

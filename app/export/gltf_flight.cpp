@@ -288,8 +288,9 @@ class Writer {
     }
   }
 
+  // The lawn, running on past the physics' slab towards the horizon as the renderer draws it.
   void ground() {
-    assets::MeshData d = assets::make_ground(f_.ground_size, f_.ground_height, 7.0f);
+    assets::MeshData d = assets::make_ground(std::max(f_.ground_size, 1200.0f), f_.ground_height, 7.0f);
     const fs::path tex = assets::asset_path("textures/ground.png");
     if (!d.parts.empty() && fs::exists(tex)) d.parts[0].material.texture = tex;
     std::vector<int> mats;
@@ -572,22 +573,34 @@ class Writer {
     }
   }
 
+  // The default camera, framing every frame anew as `lahaut render` does; its planes are frame
+  // 0's (glTF does not animate them), far enough for the whole flight.
   void camera() {
-    const CameraPose& c = f_.camera;
+    const CameraPose& c = f_.camera.front();
     tinygltf::Camera cam;
     cam.name = "default";
     cam.type = "perspective";
     cam.perspective.yfov = c.fov_y_deg * 3.14159265358979 / 180.0;
     cam.perspective.aspectRatio = c.aspect;
+    float far_plane = c.far_plane;
+    for (const CameraPose& p : f_.camera) far_plane = std::max(far_plane, p.far_plane);
     cam.perspective.znear = c.near_plane * s_;
-    cam.perspective.zfar = c.far_plane * s_;
+    cam.perspective.zfar = far_plane * s_;
     m_.cameras.push_back(cam);
+    std::vector<glm::vec3> eye;
+    std::vector<glm::quat> turn;
+    for (const CameraPose& p : f_.camera) {
+      eye.push_back(p.eye);
+      turn.push_back(look_rotation(p.target - p.eye, glm::vec3(0, 1, 0)));
+    }
     tinygltf::Node n;
     n.name = "camera";
     n.camera = 0;
-    n.translation = d3(sc(c.eye));
-    n.rotation = d4(look_rotation(c.target - c.eye, glm::vec3(0, 1, 0)));
-    add_node(std::move(n), true);
+    n.translation = d3(sc(eye[0]));
+    n.rotation = d4(turn[0]);
+    const int node = add_node(std::move(n), true);
+    translation(node, eye, times_);
+    rotation(node, turn, times_);
   }
 
   void sun() {
