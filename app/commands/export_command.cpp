@@ -73,6 +73,7 @@ bool binary_for(const std::string& out) {
   const std::string ext = p.extension().string();
   if (ext == ".glb") return true;
   if (ext == ".gltf") return false;
+  if (ext.empty()) throw SceneError("--out: " + out + ": no extension (expected .glb or .gltf)");
   throw SceneError("--out: " + out + ": unknown extension '" + ext + "' (expected .glb or .gltf)");
 }
 
@@ -141,8 +142,8 @@ int run_export(const ExportOptions& o) {
   ro.progress = progress_line();
   const exporter::Flight flight = exporter::record_flight(sim, ro);
   if (flight.diverged) {
-    std::cerr << "lahaut export: the simulation diverged at t = " << flight.diverged_at << " s (frame "
-              << flight.times.size() << " of " << frames << "): " << flight.divergence << "; no file written\n";
+    std::cerr << "lahaut export: the simulation diverged at t = " << flight.diverged_at << " s (stepping to frame "
+              << flight.times.size() + 1 << " of " << frames << "): " << flight.divergence << "; no file written\n";
     return kDiverged;
   }
   exporter::WriteOptions wo;

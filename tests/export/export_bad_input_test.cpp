@@ -1,5 +1,6 @@
 // `lahaut export` on bad input: exit 2, one line on stderr naming the option or file and why, and
-// no file (output or temporary) left behind (tests/app/bad_input_runner.hpp).
+// no file (output or temporary) left behind (tests/app/bad_input_runner.hpp); each case is a row of
+// docs/robustness.md's "Bad input" table.
 #include <gtest/gtest.h>
 
 #include "app/bad_input_runner.hpp"
@@ -13,7 +14,7 @@ const std::string kExport = "export --scene seed --seconds 0.2 ";
 
 const std::vector<BadCase> kCases = {
     {"export_unknown_extension", kExport + "--out {tmp}/flight.obj", {"--out", "flight.obj", "unknown extension '.obj'", ".glb or .gltf"}},
-    {"export_no_extension", kExport + "--out {tmp}/flight", {"--out", "unknown extension ''"}},
+    {"export_no_extension", kExport + "--out {tmp}/flight", {"--out", "flight: no extension", ".glb or .gltf"}},
     {"export_unwritable", kExport + "--out {tmp}/missing/dir/flight.glb", {"flight.glb", "cannot write"}},
     {"export_directory", kExport + "--out {tmp}/d.glb", {"d.glb", "cannot write", "directory"}, "", "mkdir {tmp}/d.glb"},
     {"export_zero_frames", "export --scene seed --frames 0 --out {tmp}/f.glb", {"--frames", "0 is out of range"}},
@@ -34,5 +35,8 @@ const std::vector<BadCase> kCases = {
 TEST_P(BadInput, Export) { expect_refused(GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(Cases, BadInput, ::testing::ValuesIn(kCases), lahaut::test::bad_case_name);
+
+// Every case has its row in docs/robustness.md's "Bad input" table.
+TEST(BadInputRows, EveryExportCaseIsInTheDocs) { lahaut::test::expect_rows_in_docs(kCases, "Cases/BadInput.Export"); }
 
 }  // namespace
