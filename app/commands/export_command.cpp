@@ -18,6 +18,7 @@
 #include "commands/pending_file.hpp"
 #include "commands/scene_meshes.hpp"
 #include "commands/scene_options.hpp"
+#include "commands/start_simulation.hpp"
 #include "export/export_meshes.hpp"
 #include "export/flight.hpp"
 #include "export/gltf_flight.hpp"
@@ -47,6 +48,7 @@ struct ExportOptions {
   std::vector<std::string> bird_meshes;
   std::string strings = "all";
   std::optional<int> max_balloons;
+  std::string load_state;  // the flight starts from this saved state instead of a new scene
   int canopy_every = 1;
   int string_points = 8;
   bool json = false;
@@ -106,18 +108,20 @@ std::function<void(long, long)> progress_line() {
   };
 }
 
-int run_export(const ExportOptions& o) {
+int run_export(const ExportOptions& o, const CLI::App& cmd) {
   const bool binary = binary_for(o.out);
   if (!o.motor.empty() && o.motor.size() != 3) throw SceneError("--motor: expected X,Y,Z, three numbers");
   const int strings = strings_kept(o.strings);
-  const SceneSpec spec = load_scene(o.scene);
-  limit_memory(o.scene);
+  const std::unique_ptr<Simulation> started = start_simulation(o.scene, o.load_state, cmd);
+  Simulation& sim = *started;
+  const SceneSpec spec = sim.spec();
   const long frames = o.frames ? *o.frames : std::lround(o.seconds * o.fps) + 1;
   step_count(static_cast<double>(frames - 1) / o.fps, spec);  // refuses a run of absurdly many steps
   check_size(o, spec, frames, strings);
   PendingStream file(o.out);  // fails now on an unwritable path, before the run
 
-  const SceneMeshes chosen(o.house_mesh, o.balloon_mesh, o.bird_meshes, spec, o.scene.scene);
+  const SceneMeshes chosen(o.house_mesh, o.balloon_mesh, o.bird_meshes, spec,
+                           o.load_state.empty() ? o.scene.scene : o.load_state);
   exporter::ExportMeshes meshes;
   try {
     meshes = exporter::load_export_meshes(
@@ -128,7 +132,6 @@ int run_export(const ExportOptions& o) {
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  Simulation sim(spec, o.scene.backend);
   exporter::RecordOptions ro;
   ro.frames = frames;
   ro.fps = o.fps;
@@ -229,10 +232,12 @@ void add_export_command(CLI::App& app, int& exit_code) {
                   "curtains and birds keep every frame)")
       ->check(in_range(1, 100000))
       ->capture_default_str();
+  cmd->add_option("--load-state", o->load_state,
+                  "start the flight from a state written by `lahaut step --save-state` (its scene and backend)");
   cmd->add_flag("--json", o->json, "print a JSON object: frames, balloons, strings, bytes, wall_seconds, ...");
-  cmd->callback([o, &exit_code] {
+  cmd->callback([o, cmd, &exit_code] {
     try {
-      exit_code = run_export(*o);
+      exit_code = run_export(*o, *cmd);
     } catch (const assets::AssetError& e) {  // a mesh or texture the scene or the command line names
       std::cerr << "lahaut export: " << e.what() << "\n";
       exit_code = kBadInput;

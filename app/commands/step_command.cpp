@@ -8,8 +8,8 @@
 #include "commands/commands.hpp"
 #include "commands/pending_file.hpp"
 #include "commands/scene_options.hpp"
+#include "commands/start_simulation.hpp"
 #include "physics/scene_error.hpp"
-#include "physics/state_io.hpp"
 #include "sim/run_summary.hpp"
 #include "sim/state_file.hpp"
 
@@ -26,28 +26,6 @@ struct StepOptions {
   std::string save_state;  // written after the run
   std::string load_state;  // the run starts from it instead of a new scene
 };
-
-// The simulation a run starts from: the scene built new, or the state of --load-state (which
-// carries its own scene, live parameters and backend).
-std::unique_ptr<Simulation> start_simulation(const StepOptions& o, const CLI::App& cmd) {
-  if (o.load_state.empty()) {
-    SceneSpec spec = load_scene(o.scene);
-    limit_memory(o.scene);  // after the up-front refusal: a later allocation fails with one line
-    return std::make_unique<Simulation>(std::move(spec), o.scene.backend);
-  }
-  for (const char* opt : {"--scene", "--backend", "--balloons", "--birds", "--seed", "--dt"})
-    if (cmd.count(opt) > 0)
-      throw SceneError(std::string("--load-state: the state carries its own scene and backend; ") +
-                       opt + " cannot change them");
-  const std::vector<uint8_t> bytes = read_state_file(o.load_state);
-  auto sim = std::make_unique<Simulation>(SceneSpec{}, backend_names().front());  // replaced by the state's
-  try {
-    sim->restore_state(bytes);
-  } catch (const StateError& e) {
-    throw SceneError(o.load_state + ": " + e.what());
-  }
-  return sim;
-}
 
 void write_csv_header(std::ostream& out) {
   out << "time,house_x,house_y,house_z,house_vx,house_vy,house_vz,balloons_attached,balloons_free,"
@@ -96,7 +74,7 @@ void add_step_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--load-state", opts->load_state,
                   "start from a state written by --save-state (its scene and backend) and step --seconds more");
   cmd->callback([opts, cmd, &exit_code] {
-    const std::unique_ptr<Simulation> started = start_simulation(*opts, *cmd);
+    const std::unique_ptr<Simulation> started = start_simulation(opts->scene, opts->load_state, *cmd);
     Simulation& sim = *started;
     const long steps = step_count(opts->seconds, sim.spec());
     std::optional<PendingStream> csv;  // renamed onto --csv only once complete

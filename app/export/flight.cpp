@@ -80,11 +80,12 @@ class Recorder {
   }
 
   // Steps to `steps`, matching identities after every step; false once diverged.
-  bool step_to(long steps, const ScriptedControls* script, int canopy_frame) {
+  // The script counts its steps from the flight's start (a restored state may be far into a run).
+  bool step_to(long steps, const ScriptedControls* script, int canopy_frame, long start) {
     while (sim_.steps() < steps) {
       if (sim_.diverged()) return false;
       if (script != nullptr) {
-        const Controls c = script->at(sim_.steps(), sim_.stats().balloons_attached);
+        const Controls c = script->at(sim_.steps() - start, sim_.stats().balloons_attached);
         sim_.set_thrust(c.thrust);
         if (c.release_balloons > 0) sim_.release_balloons(c.release_balloons);
       }
@@ -257,6 +258,7 @@ Flight record_flight(Simulation& sim, const RecordOptions& o) {
   f.backend = sim.backend_name();
   f.seed = sim.spec().seed;
   f.house_size = sim.snapshot().house_size;
+  f.start_time = sim.time();
   f.ground_height = static_cast<float>(sim.spec().ground.height);
   f.ground_size = static_cast<float>(sim.spec().ground.size);
   for (const AnimPipe& p : sim.anim_snapshot().pipes)
@@ -271,7 +273,7 @@ Flight record_flight(Simulation& sim, const RecordOptions& o) {
     const double t = static_cast<double>(k) / o.fps;
     const bool canopy = k % o.canopy_every == 0 || k == o.frames - 1;
     const int canopy_frame = static_cast<int>(f.canopy_frames.size());
-    if (!rec.step_to(start + std::lround(t / dt), script ? &*script : nullptr, canopy_frame)) {
+    if (!rec.step_to(start + std::lround(t / dt), script ? &*script : nullptr, canopy_frame, start)) {
       f.diverged = true;
       f.divergence = sim.stats().divergence;
       f.diverged_at = sim.time();

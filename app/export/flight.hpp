@@ -68,6 +68,7 @@ struct Flight {
   std::vector<CameraPose> camera;  // per frame
   std::string scene, backend;
   uint64_t seed = 0;
+  double start_time = 0.0;  // the simulation's time at frame 0 (0 unless started from a saved state)
   bool diverged = false;
   std::string divergence;
   double diverged_at = 0.0;

@@ -104,6 +104,7 @@ class Writer {
     x["fps"] = tinygltf::Value(o_.fps);
     x["frames"] = tinygltf::Value(static_cast<int>(f_.times.size()));
     x["metres_per_scene_unit"] = tinygltf::Value(o_.scale);
+    x["start_time"] = tinygltf::Value(f_.start_time);  // the simulated time of frame 0
     m_.asset.extras = tinygltf::Value(x);
   }
 

@@ -73,6 +73,24 @@ TEST_F(ExportCommand, KeysAreTheSimulationsStates) {
   }
 }
 
+// From a saved state (`step --save-state`): frame 0 is that state, and frame k the state `step
+// --load-state` reaches k / fps later.
+TEST_F(ExportCommand, AFlightCanStartFromASavedState) {
+  ASSERT_EQ(run_lahaut({"step", "--scene", "seed", "--seconds", "1", "--save-state", "s.state"}, dir_).exit_code, 0);
+  const tinygltf::Model m = exported({"--load-state", (dir_ / "s.state").string(), "--seconds", "1", "--fps", "10"}, "l.glb");
+  EXPECT_NEAR(m.asset.extras.Get("start_time").GetNumberAsDouble(), 1.0, 1e-9);
+  const int house = node_named(m, "house");
+  const std::vector<float> hp = floats(m, channel_output(m, house, "translation"));
+  ASSERT_EQ(hp.size(), 3u * 11u);
+  const ToolRun r = run_lahaut({"step", "--load-state", "s.state", "--seconds", "1", "--json"}, dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json s = nlohmann::json::parse(r.out);
+  for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(hp[30 + c], s["house_position"][c].get<float>());
+  const ToolRun refused = run_lahaut({"export", "--load-state", "s.state", "--seed", "3", "--out", "x.glb"}, dir_);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--seed cannot change them"), std::string::npos) << refused.err;
+}
+
 TEST_F(ExportCommand, ScaleIsMetresPerSceneUnit) {
   const tinygltf::Model one = exported({"--scene", "seed", "--seconds", "1"}, "one.glb");
   const tinygltf::Model two = exported({"--scene", "seed", "--seconds", "1", "--scale", "2.5"}, "two.glb");
