@@ -20,12 +20,12 @@ find_package(TinyGLTF REQUIRED)
 file(GLOB EXPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/export/*.cpp)
 add_library(lahaut_export STATIC ${EXPORT_SOURCES})
 target_link_libraries(lahaut_export PUBLIC lahaut_sim lahaut_assets TinyGLTF::TinyGLTF)
+target_compile_definitions(lahaut_export PUBLIC LAHAUT_VERSION="${PROJECT_VERSION}")  # into asset.extras
 
 file(GLOB COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 add_library(lahaut_commands STATIC ${COMMAND_SOURCES})
 # lahaut_assets: meshes and images without GL, for the headless commands (an exporter) to read.
 target_link_libraries(lahaut_commands PUBLIC lahaut_sim lahaut_export lahaut_assets CLI11::CLI11 Threads::Threads)
-target_compile_definitions(lahaut_commands PRIVATE LAHAUT_VERSION="${PROJECT_VERSION}")
 
 add_executable(lahaut_headless main.cpp)
 target_link_libraries(lahaut_headless PRIVATE lahaut_commands)

@@ -23,6 +23,7 @@ void item_tooltip(const char* text) {
 }
 
 void draw_panels(SandboxState& s, const Layout& l) {
+  poll_export(s);
   if (l.side_width > 0.0f) {
     ImGui::SetNextWindowPos({0.0f, 0.0f}, ImGuiCond_Always);
     ImGui::SetNextWindowSize({l.side_width, l.height - l.status_height}, ImGuiCond_Always);
@@ -31,6 +32,7 @@ void draw_panels(SandboxState& s, const Layout& l) {
     if (ImGui::Begin("Lahaut sandbox", nullptr, side)) {
       if (ImGui::CollapsingHeader("Controls", ImGuiTreeNodeFlags_DefaultOpen)) draw_controls(s);
       if (ImGui::CollapsingHeader("Checkpoint")) draw_checkpoint_panel(s);
+      if (ImGui::CollapsingHeader("Export")) draw_export_panel(s);
       if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) draw_view_toggles(s);
       if (ImGui::CollapsingHeader("Scene"))
         draw_scene_loader(s);

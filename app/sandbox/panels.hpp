@@ -26,6 +26,8 @@ void draw_stats(SandboxState& state);  // numbers and plots of the last ~10 s
 void draw_status_bar(SandboxState& state, const Layout& layout);
 void draw_divergence_dialog(SandboxState& state);  // what diverged; reset or undo the change
 void draw_checkpoint_panel(SandboxState& state);   // save / restore a checkpoint
+void draw_export_panel(SandboxState& state);       // a glTF export of the run, with a progress bar
+void poll_export(SandboxState& state);             // a finished export's message to the status line
 
 // The tooltip of the last item (ImGui 1.86 has no SetItemTooltip).
 void item_tooltip(const char* text);

@@ -9,6 +9,7 @@
 
 #include "sandbox/checkpoint.hpp"
 #include "sandbox/compare_view.hpp"
+#include "sandbox/export_job.hpp"
 #include "sandbox/key_bindings.hpp"
 #include "sandbox/param_table.hpp"
 #include "sandbox/stats_history.hpp"
@@ -66,6 +67,9 @@ struct SandboxState {
   // Simulated seconds per wall second over the last half second of running: under 1 (times the
   // time scale) when the physics' budget per frame cannot keep up (sandbox_app.cpp).
   double sim_speed = 1.0;
+
+  ExportSettings export_settings;  // the Export section's fields
+  std::unique_ptr<ExportJob> export_job = std::make_unique<ExportJob>();  // its thread, when running
 
   std::vector<Action> pending;  // asked by panels and keys, done by perform() before the next step
   std::string load_requested;   // a scene to load before the next step (it replaces `sim`)

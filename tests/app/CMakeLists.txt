@@ -15,7 +15,7 @@ foreach(src ${test_sources})
   add_dependencies(${stem} lahaut)
   # The sandbox's logic on the real simulation: its sources that include no ImGui, GLFW or GL
   # (actions, typed slider values, ...), compiled in.
-  if(stem MATCHES "^sandbox_robustness")
+  if(stem MATCHES "^sandbox_(robustness|export)")
     file(GLOB sandbox_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/sandbox/*.cpp)
     foreach(f ${sandbox_sources})
       set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${f})  # re-read when it changes
@@ -24,7 +24,7 @@ foreach(src ${test_sources})
         target_sources(${stem} PRIVATE ${f})
       endif()
     endforeach()
-    target_link_libraries(${stem} PRIVATE lahaut_sim)
+    target_link_libraries(${stem} PRIVATE lahaut_sim lahaut_commands)  # export_job: the exporter, PendingStream
     if(TARGET lahaut_render)
       target_link_libraries(${stem} PRIVATE lahaut_render)
     endif()
