@@ -28,7 +28,8 @@ bool same_balloon(const BalloonView& a, const BalloonView& b) {
 // The string of balloon slot i, resampled by arc length to n points (a sleeping string has only
 // its two ends; a backend may lay its ropes at another resolution).
 void resample_string(const WorldSnapshot& s, size_t i, int n, std::vector<glm::vec3>& out) {
-  const uint32_t a = s.string_offsets[i], b = s.string_offsets[i + 1];
+  const bool has = i + 1 < s.string_offsets.size() && s.string_offsets[i + 1] <= s.string_points.size();
+  const uint32_t a = has ? s.string_offsets[i] : 0, b = has ? s.string_offsets[i + 1] : 0;
   const glm::vec3* p = s.string_points.data() + a;
   const size_t m = b - a;
   if (m == 0) {
@@ -186,8 +187,10 @@ class Recorder {
       for (const CurtainView& c : s.curtains) f_.curtains.push_back({c.rows, c.cols, {}});
     for (size_t c = 0; c < f_.curtains.size() && c < s.curtains.size(); ++c) {
       const CurtainView& v = s.curtains[c];
-      f_.curtains[c].points.insert(f_.curtains[c].points.end(), v.points.begin(),
-                                   v.points.begin() + static_cast<long>(static_cast<size_t>(v.rows) * v.cols));
+      const size_t n = static_cast<size_t>(f_.curtains[c].rows) * f_.curtains[c].cols;
+      std::vector<glm::vec3>& out = f_.curtains[c].points;
+      out.insert(out.end(), v.points.begin(), v.points.begin() + static_cast<long>(std::min(n, v.points.size())));
+      out.resize(out.size() + (n - std::min(n, v.points.size())), glm::vec3(0.0f));  // a short grid: padded
     }
   }
 
