@@ -15,7 +15,7 @@ foreach(src ${test_sources})
   add_dependencies(${stem} lahaut)
   # The sandbox's logic on the real simulation: its sources that include no ImGui, GLFW or GL
   # (actions, typed slider values, ...), compiled in.
-  if(stem MATCHES "^sandbox_(robustness|export)")
+  if(stem MATCHES "^sandbox_robustness")
     file(GLOB sandbox_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/sandbox/*.cpp)
     foreach(f ${sandbox_sources})
       set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${f})  # re-read when it changes
@@ -28,6 +28,10 @@ foreach(src ${test_sources})
     if(TARGET lahaut_render)
       target_link_libraries(${stem} PRIVATE lahaut_render)
     endif()
+  endif()
+  if(stem MATCHES "^sandbox_export")  # the Export section's job alone: no GL, no ImGui, any build
+    target_sources(${stem} PRIVATE ${CMAKE_SOURCE_DIR}/app/sandbox/export_job.cpp)
+    target_link_libraries(${stem} PRIVATE lahaut_commands)
   endif()
   if(stem MATCHES "^sandbox_gui")  # opens the sandbox's window under Xvfb
     gtest_discover_tests(${stem} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app ENVIRONMENT "${LAHAUT_GL_TEST_ENV}")
