@@ -23,6 +23,7 @@
 #include "export/flight.hpp"
 #include "export/gltf_flight.hpp"
 #include "physics/scene_error.hpp"
+#include "physics/scene_keys.hpp"
 #include "physics/scene_toml.hpp"
 #include "sim/simulation.hpp"
 
@@ -48,6 +49,7 @@ struct ExportOptions {
   std::vector<std::string> bird_meshes;
   std::string strings = "all";
   std::optional<int> max_balloons;
+  std::vector<std::string> add;  // TIME:COUNT
   std::string load_state;  // the flight starts from this saved state instead of a new scene
   int canopy_every = 1;
   int string_points = 8;
@@ -96,6 +98,27 @@ void check_size(const ExportOptions& o, const SceneSpec& spec, long frames, int 
                      " an export may be; use fewer --frames or --fps, --max-balloons, --strings or --canopy-every");
 }
 
+// --add TIME:COUNT: COUNT balloons added at the chimney TIME seconds into the flight.
+std::pair<double, int> addition(const std::string& text, double seconds) {
+  const size_t colon = text.find(':');
+  double t = -1.0;
+  long n = -1;
+  try {
+    size_t a = 0, b = 0;
+    if (colon != std::string::npos) {
+      t = std::stod(text.substr(0, colon), &a);
+      n = std::stol(text.substr(colon + 1), &b);
+      if (a != colon || b != text.size() - colon - 1) t = -1.0;
+    }
+  } catch (const std::exception&) {
+    t = -1.0;
+  }
+  if (!(t >= 0.0 && t <= seconds) || n < 1 || n > 100000)
+    throw SceneError("--add: '" + text + "' is not TIME:COUNT with TIME in [0, " + scene_keys::format_double(seconds) +
+                     "] s of the export and COUNT in [1, 100000]");
+  return {t, static_cast<int>(n)};
+}
+
 // Progress on a terminal only: a pipe or a file gets nothing.
 std::function<void(long, long)> progress_line() {
   if (::isatty(STDERR_FILENO) == 0) return {};
@@ -140,6 +163,7 @@ int run_export(const ExportOptions& o, const CLI::App& cmd) {
   ro.canopy_every = o.canopy_every;
   ro.string_points = o.string_points;
   ro.scripted = o.script;
+  for (const std::string& a : o.add) ro.additions.push_back(addition(a, static_cast<double>(frames - 1) / o.fps));
   if (!o.motor.empty()) ro.thrust = Vec3{o.motor[0], o.motor[1], o.motor[2]};
   else if (o.boost) ro.thrust = Vec3{0.0, 0.0, spec.thrust.max > 0.0 ? spec.thrust.max : 1.0};
   ro.progress = progress_line();
@@ -209,6 +233,9 @@ void add_export_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--script", o->script,
                 "fly compare's scripted flight over the export: lift-off, boost along +x from T/3, a third of "
                 "the balloons released at 2T/3 (they fly away)");
+  cmd->add_option("--add", o->add,
+                  "TIME:COUNT: add COUNT balloons at the chimney TIME seconds in (repeatable; up to the scene's "
+                  "balloons.capacity); they appear in the file from then on");
   cmd->add_flag("--boost", o->boost, "fire the motor the whole run (thrust.max forward)");
   cmd->add_option("--motor", o->motor, "hold this thrust X,Y,Z the whole run (capped by thrust.max)")
       ->delimiter(',')

@@ -85,6 +85,8 @@ class Recorder {
   bool step_to(long steps, const ScriptedControls* script, int canopy_frame, long start) {
     while (sim_.steps() < steps) {
       if (sim_.diverged()) return false;
+      for (const auto& [t, n] : o_.additions)
+        if (std::lround(t / sim_.spec().dt) == sim_.steps() - start) sim_.add_balloons(n);
       if (script != nullptr) {
         const Controls c = script->at(sim_.steps() - start, sim_.stats().balloons_attached);
         sim_.set_thrust(c.thrust);

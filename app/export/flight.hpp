@@ -83,6 +83,9 @@ struct RecordOptions {
   int string_points = 8;  // points (tube rings, joints) per string, resampled by arc length
   bool scripted = false;  // compare's flight over the export's length (sim/scripted_controls.hpp)
   std::optional<Vec3> thrust;  // held the whole run (--boost, --motor)
+  // Balloons added at the chimney during the flight: {seconds from the start, count}, each
+  // given to the step that starts at that time (as the sandbox's Add button does).
+  std::vector<std::pair<double, int>> additions;
   std::function<void(long done, long total)> progress;  // after each frame
 };
 

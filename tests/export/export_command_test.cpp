@@ -126,6 +126,36 @@ TEST_F(ExportCommand, ReleasedBalloonsFlyAwayThenVanish) {
   EXPECT_EQ(vanished, 2);  // (5 + 1) / 3 released at 12 s, gone 5 s later
 }
 
+// Balloons added mid-flight (--add TIME:COUNT, as the sandbox's Add button) get nodes of their
+// own that show from the first frame after the step that added them (scale 0 before), near the
+// chimney, and their strings; the balloons there from the start keep theirs unmoved by it.
+TEST_F(ExportCommand, AddedBalloonsAppearWhenTheyAreAdded) {
+  const tinygltf::Model m = exported({"--scene", "seed", "--seconds", "1", "--fps", "10", "--add", "0.5:3"}, "a.glb");
+  int joints = 0;
+  for (const tinygltf::Skin& s : m.skins)
+    if (s.name.rfind("strings_", 0) == 0) joints += static_cast<int>(s.joints.size());
+  EXPECT_EQ(joints, 8 * 8);
+  for (int b = 5; b < 8; ++b) {
+    const int node = node_named(m, "balloon_" + std::to_string(b));
+    ASSERT_GE(node, 0) << b;
+    EXPECT_EQ(m.nodes[static_cast<size_t>(node)].scale[0], 0.0);  // not there at frame 0
+    const std::vector<float> scale = floats(m, channel_output(m, node, "scale"));
+    ASSERT_EQ(scale.size(), 3u * 11u);
+    for (size_t k = 0; k < 11; ++k)  // added by the step starting at 0.5 s: there from 0.6 s
+      EXPECT_EQ(scale[3 * k] > 0.0f, k >= 6) << "balloon " << b << " at frame " << k;
+    const std::vector<float> p = floats(m, channel_output(m, node, "translation"));
+    const std::vector<float> house = floats(m, channel_output(m, node_named(m, "house"), "translation"));
+    const float dy = p[3 * 6 + 1] - house[3 * 6 + 1];
+    EXPECT_GT(dy, 2.0f);  // spawned above the chimney (2.9 up the house), not somewhere else
+    EXPECT_LT(dy, 5.0f);
+  }
+  EXPECT_LT(node_named(m, "balloon_8"), 0);
+  const ToolRun late = run_lahaut({"export", "--scene", "seed", "--seconds", "1", "--add", "3:1", "--out", "x.glb"}, dir_);
+  EXPECT_EQ(late.exit_code, 2);
+  EXPECT_NE(late.err.find("--add: '3:1'"), std::string::npos) << late.err;
+  EXPECT_FALSE(fs::exists(dir_ / "x.glb"));
+}
+
 TEST_F(ExportCommand, SizeOptionsTakeOutWhatTheySay) {
   const tinygltf::Model m = exported(
       {"--scene", "up", "--balloons", "30", "--seconds", "0.5", "--max-balloons", "10", "--strings", "3",
