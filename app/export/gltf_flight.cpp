@@ -267,7 +267,6 @@ class Writer {
     n.translation = d3(sc(f_.house[0]));
     const int node = add_node(std::move(n), true);
     translation(node, f_.house, times_);
-    house_node_ = node;
     pipes(node);
   }
 
@@ -637,7 +636,7 @@ class Writer {
   tinygltf::Animation anim_;
   std::vector<int> roots_;
   std::map<std::string, int> textures_;
-  int times_ = -1, canopy_times_ = -1, sampler_ = 0, house_node_ = -1;
+  int times_ = -1, canopy_times_ = -1, sampler_ = 0;
 };
 
 }  // namespace

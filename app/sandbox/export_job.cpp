@@ -21,11 +21,6 @@ struct Cancelled {};
 
 }  // namespace
 
-ExportJob::~ExportJob() {
-  cancel_ = true;
-  if (thread_.joinable()) thread_.join();
-}
-
 std::string ExportJob::start(const SceneSpec& spec, const std::string& backend, const std::vector<uint8_t>& state,
                              const ExportSettings& s) {
   if (running_) return "an export is running already";

@@ -31,7 +31,12 @@ struct ExportSettings {
 class ExportJob {
  public:
   ExportJob() = default;
-  ~ExportJob();  // cancels a running export and waits for its thread
+  // Cancels a running export and waits for its thread. Inline: whatever holds a SandboxState
+  // (tests that compile a few sandbox sources) needs none of the exporter to destroy one.
+  ~ExportJob() {
+    cancel_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
   ExportJob(const ExportJob&) = delete;
   ExportJob& operator=(const ExportJob&) = delete;
 
