@@ -8,8 +8,8 @@
 #include "commands/commands.hpp"
 #include "commands/pending_file.hpp"
 #include "commands/scene_options.hpp"
+#include "commands/start_simulation.hpp"
 #include "physics/scene_error.hpp"
-#include "physics/state_io.hpp"
 #include "sim/run_summary.hpp"
 #include "sim/state_file.hpp"
 
@@ -22,31 +22,10 @@ struct StepOptions {
   double seconds = 10.0;
   std::string csv;
   bool json = false;
+  bool balloon_positions = false;  // --json: every balloon's centre too (what an export is checked against)
   std::string save_state;  // written after the run
   std::string load_state;  // the run starts from it instead of a new scene
 };
-
-// The simulation a run starts from: the scene built new, or the state of --load-state (which
-// carries its own scene, live parameters and backend).
-std::unique_ptr<Simulation> start_simulation(const StepOptions& o, const CLI::App& cmd) {
-  if (o.load_state.empty()) {
-    SceneSpec spec = load_scene(o.scene);
-    limit_memory(o.scene);  // after the up-front refusal: a later allocation fails with one line
-    return std::make_unique<Simulation>(std::move(spec), o.scene.backend);
-  }
-  for (const char* opt : {"--scene", "--backend", "--balloons", "--birds", "--seed", "--dt"})
-    if (cmd.count(opt) > 0)
-      throw SceneError(std::string("--load-state: the state carries its own scene and backend; ") +
-                       opt + " cannot change them");
-  const std::vector<uint8_t> bytes = read_state_file(o.load_state);
-  auto sim = std::make_unique<Simulation>(SceneSpec{}, backend_names().front());  // replaced by the state's
-  try {
-    sim->restore_state(bytes);
-  } catch (const StateError& e) {
-    throw SceneError(o.load_state + ": " + e.what());
-  }
-  return sim;
-}
 
 void write_csv_header(std::ostream& out) {
   out << "time,house_x,house_y,house_z,house_vx,house_vy,house_vz,balloons_attached,balloons_free,"
@@ -88,12 +67,14 @@ void add_step_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--seconds", opts->seconds, "simulated seconds")->check(in_range(0.0, 1e7))->capture_default_str();
   cmd->add_option("--csv", opts->csv, "write one row per step to this file");
   cmd->add_flag("--json", opts->json, "print one JSON object instead of the summary");
+  cmd->add_flag("--balloon-positions", opts->balloon_positions,
+                "with --json: add balloon_positions, every balloon's centre [x, y, z] in the snapshot's order, and house_size");
   cmd->add_option("--save-state", opts->save_state,
                   "write the whole state to this file after the run (--load-state continues it)");
   cmd->add_option("--load-state", opts->load_state,
                   "start from a state written by --save-state (its scene and backend) and step --seconds more");
   cmd->callback([opts, cmd, &exit_code] {
-    const std::unique_ptr<Simulation> started = start_simulation(*opts, *cmd);
+    const std::unique_ptr<Simulation> started = start_simulation(opts->scene, opts->load_state, *cmd);
     Simulation& sim = *started;
     const long steps = step_count(opts->seconds, sim.spec());
     std::optional<PendingStream> csv;  // renamed onto --csv only once complete
@@ -109,7 +90,14 @@ void add_step_command(CLI::App& app, int& exit_code) {
     }
     if (csv) csv->commit();
     if (!opts->save_state.empty()) write_state_file(opts->save_state, sim.save_state());
-    const nlohmann::json j = summary.to_json(sim);
+    nlohmann::json j = summary.to_json(sim);
+    if (opts->balloon_positions) {
+      nlohmann::json list = nlohmann::json::array();
+      for (const BalloonView& b : sim.snapshot().balloons) list.push_back({b.position.x, b.position.y, b.position.z});
+      j["balloon_positions"] = std::move(list);
+      const glm::vec3 size = sim.snapshot().house_size;
+      j["house_size"] = {size.x, size.y, size.z};
+    }
     if (opts->json)
       std::cout << j.dump(2) << "\n";
     else

@@ -24,10 +24,14 @@ foreach(src ${test_sources})
         target_sources(${stem} PRIVATE ${f})
       endif()
     endforeach()
-    target_link_libraries(${stem} PRIVATE lahaut_sim)
+    target_link_libraries(${stem} PRIVATE lahaut_sim lahaut_commands)  # export_job: the exporter, PendingStream
     if(TARGET lahaut_render)
       target_link_libraries(${stem} PRIVATE lahaut_render)
     endif()
+  endif()
+  if(stem MATCHES "^sandbox_export")  # the Export section's job alone: no GL, no ImGui, any build
+    target_sources(${stem} PRIVATE ${CMAKE_SOURCE_DIR}/app/sandbox/export_job.cpp)
+    target_link_libraries(${stem} PRIVATE lahaut_commands)
   endif()
   if(stem MATCHES "^sandbox_gui")  # opens the sandbox's window under Xvfb
     gtest_discover_tests(${stem} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app ENVIRONMENT "${LAHAUT_GL_TEST_ENV}")
