@@ -243,17 +243,22 @@ void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& ho
 }
 
 void BalloonSolver::project_positions(const HouseFrame& house, double h) {
-  for (int it = 0; it < kPositionIterations; ++it) {
+  for (int it = 0;; ++it) {
+    bool deep[ContactList::kGroups] = {};  // per group: groups 0 and 1 may run on two threads
     sweep([&](int g) {
-      contacts_.project_positions(g, p_.data(), v_.data(), ls_.data(), attached_.data(), h, it == 0);
+      deep[g] = contacts_.project_positions(g, p_.data(), v_.data(), ls_.data(), attached_.data(), h, it == 0);
     });
-    const bool last = it + 1 == kPositionIterations;
+    // kPositionIterations sweeps, and more while one still meets a deep pair (a pile pressed by a
+    // strong lift, a crowd of a hundred thousand), up to kMaxPositionIterations.
+    const bool any_deep = deep[0] || deep[1] || deep[2];
+    const bool last = it + 1 >= kMaxPositionIterations || (it + 1 >= kPositionIterations && !any_deep);
     Vec3 sum[2], vsum[2];
     halves([&](int half, int lo, int hi) { world_positions(house, h, last, lo, hi, sum[half], vsum[half]); });
     if (last && n_ > 0) {
       centroid_ = (sum[0] + sum[1]) / static_cast<double>(n_);
       mean_v_ = (vsum[0] + vsum[1]) / static_cast<double>(n_);
     }
+    if (last) break;
   }
 }
 

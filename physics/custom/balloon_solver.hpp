@@ -67,6 +67,7 @@ class BalloonSolver {
   // Gauss-Seidel sweeps per substep: velocities (impulses) then positions (projection).
   static constexpr int kVelocityIterations = 1;  // at least 1: its last world pass moves
   static constexpr int kPositionIterations = 3;
+  static constexpr int kMaxPositionIterations = 12;  // while a sweep still meets a deep pair
   // The Verlet skin: at least this many radii of the largest balloon, and enough for the
   // fastest relative mover to keep going for about kRebuildSubsteps substeps. Wider keeps the
   // list valid longer but makes it longer.

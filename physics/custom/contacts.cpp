@@ -58,11 +58,12 @@ void velocities(const std::vector<ContactList::Pair>& pairs, const ContactList::
 // it adds no energy either. Deep overlaps get the exact distance.
 template <int KA, int KB>
 inline void project(const ContactList::Pair& q, Vec3* p, Vec3* v, const Vec3* ls,
-                    const uint8_t* tethered, double inv_h, double& d2_out) {
+                    const uint8_t* tethered, double inv_h, double& d2_out, bool& deep) {
   Vec3 d = centre<KB>(p, ls, q.b) - centre<KA>(p, ls, q.a);
   const double rr = q.rr;
   double d2 = dot(d, d);
   d2_out = d2;
+  deep |= d2 < ContactList::kDeepShell * rr * rr;
   if (d2 >= rr * rr) return;
   double depth, scale;  // the correction is depth along d * scale (a unit normal, or nearly)
   if (d2 > 0.81 * rr * rr) {
@@ -94,10 +95,10 @@ inline void project(const ContactList::Pair& q, Vec3* p, Vec3* v, const Vec3* ls
 // touching; the later sweeps of the substep go over those only.
 template <int KA, int KB>
 void positions(const std::vector<ContactList::Pair>& pairs, ContactList::Indices& near, bool first,
-               Vec3* p, Vec3* v, const Vec3* ls, const uint8_t* tethered, double inv_h) {
+               Vec3* p, Vec3* v, const Vec3* ls, const uint8_t* tethered, double inv_h, bool& deep) {
   double d2;
   if (!first) {
-    for (uint32_t i : near) project<KA, KB>(pairs[i], p, v, ls, tethered, inv_h, d2);
+    for (uint32_t i : near) project<KA, KB>(pairs[i], p, v, ls, tethered, inv_h, d2, deep);
     return;
   }
   constexpr double shell = (1.0 + ContactList::kNearShell) * (1.0 + ContactList::kNearShell);
@@ -105,7 +106,7 @@ void positions(const std::vector<ContactList::Pair>& pairs, ContactList::Indices
   size_t count = 0;
   for (size_t i = 0; i < pairs.size(); ++i) {
     const ContactList::Pair& q = pairs[i];
-    project<KA, KB>(q, p, v, ls, tethered, inv_h, d2);
+    project<KA, KB>(q, p, v, ls, tethered, inv_h, d2, deep);
     out[count] = static_cast<uint32_t>(i);
     count += d2 < shell * q.rr * q.rr;
   }
@@ -219,15 +220,17 @@ void ContactList::solve_velocities(int group, Vec3* p, Vec3* v, const Vec3* ls,
   velocities<1, 1>(g.parts[3], t(3), p, v, ls, restitution);
 }
 
-void ContactList::project_positions(int group, Vec3* p, Vec3* v, const Vec3* ls,
+bool ContactList::project_positions(int group, Vec3* p, Vec3* v, const Vec3* ls,
                                     const uint8_t* tethered, double h, bool first) const {
   const Group& g = groups_[group];
   g.touching_valid = false;
   const double inv_h = h > 0.0 ? 1.0 / h : 0.0;
-  positions<0, 0>(g.parts[0], g.near[0], first, p, v, ls, tethered, inv_h);
-  positions<0, 1>(g.parts[1], g.near[1], first, p, v, ls, tethered, inv_h);
-  positions<1, 0>(g.parts[2], g.near[2], first, p, v, ls, tethered, inv_h);
-  positions<1, 1>(g.parts[3], g.near[3], first, p, v, ls, tethered, inv_h);
+  bool deep = false;
+  positions<0, 0>(g.parts[0], g.near[0], first, p, v, ls, tethered, inv_h, deep);
+  positions<0, 1>(g.parts[1], g.near[1], first, p, v, ls, tethered, inv_h, deep);
+  positions<1, 0>(g.parts[2], g.near[2], first, p, v, ls, tethered, inv_h, deep);
+  positions<1, 1>(g.parts[3], g.near[3], first, p, v, ls, tethered, inv_h, deep);
+  return deep;
 }
 
 ContactMeasure ContactList::measure(int group, const Vec3* p, const Vec3* ls, const double* big,

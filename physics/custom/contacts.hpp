@@ -78,8 +78,8 @@ class ContactList {
   // comment). The first sweep of a substep visits every candidate and notes those within
   // kNearShell of touching; the others visit only those (a pair further apart would need its
   // balloons to move more in a sweep than overlaps ever are deep; the measure still looks at
-  // all).
-  void project_positions(int group, Vec3* p, Vec3* v, const Vec3* ls, const uint8_t* tethered,
+  // all). Returns whether a pair it projected was deeper than kDeepShell (before its projection).
+  bool project_positions(int group, Vec3* p, Vec3* v, const Vec3* ls, const uint8_t* tethered,
                          double h, bool first = true) const;
   // A group's overlaps at the current positions; remembers which pairs touch.
   ContactMeasure measure(int group, const Vec3* p, const Vec3* ls, const double* big,
@@ -98,6 +98,9 @@ class ContactList {
   // The later projection sweeps of a substep look at pairs within this fraction of their
   // touching distance (at the first sweep).
   static constexpr double kNearShell = 0.02;
+  // A pair closer than this fraction of its contact distance, squared (0.98^2: an overlap of 2%
+  // of the two radii, 4% of one of two equal balloons), is deep: the solver sweeps again.
+  static constexpr double kDeepShell = 0.98 * 0.98;
 
  private:
   struct Group {

@@ -82,8 +82,8 @@ TEST(StepCommand, JsonHasTheDocumentedKeys) {
 }
 
 // Sound or said: a run that stays finite but leaves the accuracy bounds (overlap 5% of a
-// radius, stretch 2%) says so. A gale (tests/data/scenes/gale.toml: 200 balloons on a fixed house
-// in a 30 m/s wind) leaves custom's canopy about 7% deep; up at its own count stays under 2%.
+// radius, stretch 2%) says so. A gale (tests/data/scenes/gale.toml: 1,000 balloons on a fixed
+// house in a 100 m/s wind) leaves custom's canopy about 14% deep; up at its own count stays under 2%.
 TEST(StepCommand, ARunPastTheAccuracyBoundsSaysSo) {
   const auto past = step_json("--scene " + std::string(LAHAUT_TEST_DATA) + "/scenes/gale.toml --backend custom --seconds 3");
   ASSERT_FALSE(past["diverged"].get<bool>());
