@@ -7,6 +7,7 @@
 #include "physics/backend.hpp"
 #include "physics/scene_toml.hpp"
 #include "sandbox/sandbox_state.hpp"
+#include "sandbox/world_builder.hpp"
 
 namespace lahaut::sandbox {
 
@@ -40,9 +41,38 @@ void init_state(SandboxState& s, std::unique_ptr<Simulation> sim, const std::str
   after_rebuild(s);
 }
 
+void finish_rebuild(SandboxState& s, std::unique_ptr<Simulation> sim, const RebuildRequest& r) {
+  s.sim = std::move(sim);
+  if (!r.source.empty()) {  // a new scene: its own sliders, defaults and history
+    s.tunables.scene = s.sim->spec();
+    s.defaults = s.tunables;
+    s.defaults.time_scale = 1.0;  // the sandbox's own: a new scene keeps the chosen speed
+    s.scene_source = r.source;
+    s.load_error.clear();
+    s.history.clear();
+    s.checkpoint = Checkpoint{};  // of the scene that was
+  }
+  s.stage_changed = s.frame_requested = true;
+  after_rebuild(s);
+  s.status = r.done;
+}
+
+void fail_rebuild(SandboxState& s, const RebuildRequest& r, const std::string& why) {
+  if (!r.source.empty()) {
+    s.load_error = why;
+    s.status = "scene not loaded: kept " + s.sim->spec().name;
+  } else {
+    s.status = "not rebuilt on " + r.backend + ": " + why + " (the running world kept)";
+  }
+}
+
 void switch_backend(SandboxState& s, const std::string& name) {
   Simulation& sim = *s.sim;
   if (name == sim.backend_name()) return;
+  if (builds_beside(sim.spec())) {
+    s.rebuild_request = RebuildRequest{sim.spec(), name, "", "switched to " + name + ": the same scene, rebuilt"};
+    return;
+  }
   const std::string before = sim.backend_name();
   try {
     sim.set_backend(name);
@@ -94,6 +124,11 @@ void perform(SandboxState& s, Action a) {
       if (s.paused) ++s.steps_requested;
       break;
     case Action::kReset:
+      if (builds_beside(sim.spec())) {
+        s.rebuild_request =
+            RebuildRequest{sim.spec(), sim.backend_name(), "", "reset " + sim.spec().name + " on " + sim.backend_name()};
+        break;
+      }
       sim.reset();
       after_rebuild(s);
       s.status = "reset " + sim.spec().name + " on " + sim.backend_name();
@@ -138,19 +173,15 @@ bool load_scene_into(SandboxState& s, const std::string& name_or_path) {
   try {
     SceneSpec spec = resolve_scene(name_or_path);
     validate_scene(spec, "scene " + name_or_path);
+    RebuildRequest r{spec, s.sim->backend_name(), name_or_path,
+                     "loaded " + spec.name + " (" + std::to_string(spec.balloons.count) + " balloons)"};
+    if (builds_beside(spec)) {  // the app builds it and calls finish_rebuild or fail_rebuild
+      s.load_error.clear();
+      s.rebuild_request = std::move(r);
+      return true;
+    }
     // Built aside first: a scene that fails to build leaves the running one untouched.
-    auto next = std::make_unique<Simulation>(spec, s.sim->backend_name());
-    s.sim = std::move(next);
-    s.tunables.scene = spec;
-    s.defaults = s.tunables;
-    s.defaults.time_scale = 1.0;  // the sandbox's own: a new scene keeps the chosen speed
-    s.scene_source = name_or_path;
-    s.load_error.clear();
-    s.stage_changed = s.frame_requested = true;
-    s.history.clear();
-    s.checkpoint = Checkpoint{};  // of the scene that was
-    after_rebuild(s);
-    s.status = "loaded " + spec.name + " (" + std::to_string(spec.balloons.count) + " balloons)";
+    finish_rebuild(s, std::make_unique<Simulation>(spec, r.backend), r);
     return true;
   } catch (const std::exception& e) {
     s.load_error = e.what();

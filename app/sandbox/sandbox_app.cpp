@@ -94,6 +94,7 @@ class SandboxApp {
       count_frame(frame_start, wall_dt);
 
       perform_pending(state_);
+      if (state_.rebuild_request) rebuild_beside();
       step_physics(wall_dt);
       const bool last_frame =
           glfwWindowShouldClose(window) || g_stop_signal != 0 || quit_time_reached();
@@ -114,16 +115,35 @@ class SandboxApp {
   // run's first frame is its last. A build that fails throws what it threw (main: one line).
   void build_world() {
     GLFWwindow* window = context_->window();
-    while (builder_.busy()) {
-      glfwWaitEventsTimeout(0.05);
-      draw_progress(builder_.progress_line());
-      glfwSwapBuffers(window);
-    }
+    wait_for_build();
     init_state(state_, builder_.take(), options_.scene_source);
     inputs_ = {&state_, &orbit_, options_.height};
     install_input(window, &inputs_);
     max_steps_ = std::max(1, static_cast<int>(std::ceil(kMaxFrameSeconds / state_.sim->spec().dt)));
     if (g_stop_signal != 0) glfwSetWindowShouldClose(window, GLFW_TRUE);
+  }
+
+  // A reset, backend switch or scene load of a large world (RebuildRequest): built beside the
+  // window the same way; the running world stays until the new one is there, and stays if it
+  // fails. Keys pressed meanwhile wait in the queue.
+  void rebuild_beside() {
+    const RebuildRequest r = std::move(*state_.rebuild_request);
+    state_.rebuild_request.reset();
+    builder_.start(r.spec, r.backend);
+    wait_for_build();
+    try {
+      finish_rebuild(state_, builder_.take(), r);
+    } catch (const std::exception& e) {
+      fail_rebuild(state_, r, e.what());
+    }
+  }
+
+  void wait_for_build() {
+    while (builder_.busy()) {
+      glfwWaitEventsTimeout(0.05);
+      draw_progress(builder_.progress_line());
+      glfwSwapBuffers(context_->window());
+    }
   }
 
   void draw_progress(const std::string& line) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,16 @@ namespace lahaut::sandbox {
 // The physics' share of a frame: the sandbox takes no more steps a frame than fit in this
 // many milliseconds at the last frame's cost per step (at least one).
 inline constexpr double kPhysicsBudgetMs = 30.0;
+
+// A rebuild of a large world (builds_beside, world_builder.hpp): perform() asks for it, the app
+// builds it beside the window (its progress line showing) and hands it to finish_rebuild. Smaller
+// worlds are rebuilt at once.
+struct RebuildRequest {
+  SceneSpec spec;
+  std::string backend;
+  std::string source;  // a new scene's name or file; empty: the running scene again
+  std::string done;    // the status line once it is there
+};
 
 struct SandboxState {
   std::unique_ptr<Simulation> sim;
@@ -73,6 +84,7 @@ struct SandboxState {
 
   std::vector<Action> pending;  // asked by panels and keys, done by perform() before the next step
   std::string load_requested;   // a scene to load before the next step (it replaces `sim`)
+  std::optional<RebuildRequest> rebuild_request;  // a large world to build beside the window
   void request(Action a) { pending.push_back(a); }
 };
 
@@ -81,6 +93,10 @@ void init_state(SandboxState& state, SceneSpec spec, const std::string& backend,
                 const std::string& source);
 // The same around a Simulation built already (by a WorldBuilder: world_builder.hpp).
 void init_state(SandboxState& state, std::unique_ptr<Simulation> sim, const std::string& source);
+// A requested rebuild is there: it replaces the running world. Or it failed: the running world
+// stays and the status line (a scene's load error) says why.
+void finish_rebuild(SandboxState& state, std::unique_ptr<Simulation> sim, const RebuildRequest& request);
+void fail_rebuild(SandboxState& state, const RebuildRequest& request, const std::string& why);
 void perform(SandboxState& state, Action action);
 void perform_pending(SandboxState& state);
 // After a slider moved: hands tunables.scene to the simulation (no rebuild).

@@ -15,6 +15,11 @@
 
 namespace lahaut::sandbox {
 
+// Worlds of this many balloons or more are built beside the window, at the start and on a reset,
+// a backend switch or a scene load (below it a build takes well under a second on custom).
+inline constexpr int kBuildBesideFrom = 2000;
+inline bool builds_beside(const SceneSpec& spec) { return spec.balloons.count >= kBuildBesideFrom; }
+
 class WorldBuilder {
  public:
   WorldBuilder() = default;

@@ -196,4 +196,51 @@ TEST(WorldBuilder, BuildsBesideTheCallerAndHandsOverTheWorldOrItsError) {
       std::exception);
 }
 
+// A reset, a backend switch and a scene load of a large world are asked of the app, which builds
+// them beside the window (sandbox_app.cpp: rebuild_beside); the running world stays until the new
+// one is there. Below kBuildBesideFrom they happen at once, as before.
+TEST(WorldBuilder, LargeRebuildsAreAskedForAndHandedOver) {
+  SceneSpec spec = resolve_scene("up");
+  spec.balloons.count = kBuildBesideFrom;
+  spec.balloons.capacity = 0;
+  SandboxState s;
+  init_state(s, spec, "custom", "up");
+  for (int i = 0; i < 10; ++i) s.sim->step();
+  const Simulation* running = s.sim.get();
+
+  perform(s, Action::kReset);
+  ASSERT_TRUE(s.rebuild_request.has_value());
+  EXPECT_EQ(s.sim.get(), running) << "the running world stays while the new one is built";
+  EXPECT_EQ(s.sim->steps(), 10);
+  const RebuildRequest reset = *s.rebuild_request;
+  s.rebuild_request.reset();
+  EXPECT_EQ(reset.backend, "custom");
+  EXPECT_EQ(reset.spec.balloons.count, kBuildBesideFrom);
+  WorldBuilder b;
+  b.start(reset.spec, reset.backend);
+  finish_rebuild(s, b.take(), reset);
+  EXPECT_EQ(s.sim->steps(), 0);
+  EXPECT_EQ(static_cast<int>(s.sim->snapshot().balloons.size()), kBuildBesideFrom);
+  EXPECT_EQ(s.status, "reset up on custom");
+
+  switch_backend(s, "bullet");
+  ASSERT_TRUE(s.rebuild_request.has_value());
+  EXPECT_EQ(s.sim->backend_name(), "custom");
+  const RebuildRequest sw = *s.rebuild_request;
+  s.rebuild_request.reset();
+  EXPECT_EQ(sw.backend, "bullet");
+  // A build that fails keeps the running world and says why.
+  fail_rebuild(s, sw, "out of memory");
+  EXPECT_EQ(s.sim->backend_name(), "custom");
+  EXPECT_NE(s.status.find("out of memory"), std::string::npos) << s.status;
+
+  // A small world is rebuilt at once.
+  SandboxState small;
+  init_state(small, resolve_scene("seed"), "custom", "seed");
+  small.sim->step();
+  perform(small, Action::kReset);
+  EXPECT_FALSE(small.rebuild_request.has_value());
+  EXPECT_EQ(small.sim->steps(), 0);
+}
+
 }  // namespace
