@@ -284,7 +284,9 @@ class Writer {
       n.translation = d3(sc(pipes_[k].base));
       n.rotation = d4(glm::quat(glm::vec3(0, 1, 0), glm::normalize(pipes_[k].axis)));
       n.scale = {pipes_[k].radius * s_, pipes_[k].length * s_, pipes_[k].radius * s_};
-      m_.nodes[static_cast<size_t>(house_node)].children.push_back(add_node(std::move(n), false));
+      // The node first: adding it may move m_.nodes, so the house's node is looked up after.
+      const int pipe = add_node(std::move(n), false);
+      m_.nodes[static_cast<size_t>(house_node)].children.push_back(pipe);
     }
   }
 
