@@ -418,13 +418,23 @@ class Writer {
           }
       }
     }
+    add_skinned("strings_" + std::to_string(g), std::move(skin), ibm, pos, nor, {}, joints, weights, idx, mat);
+  }
+
+  // A skinned mesh (strings, curtains) and its node: the skin with its inverse bind matrices, one
+  // triangle primitive (uv only where given), written to the buffer in this order.
+  void add_skinned(const std::string& name, tinygltf::Skin skin, const std::vector<float>& ibm,
+                   const std::vector<glm::vec3>& pos, const std::vector<glm::vec3>& nor,
+                   const std::vector<glm::vec2>& uv, const std::vector<uint16_t>& joints,
+                   const std::vector<glm::vec4>& weights, const std::vector<uint32_t>& idx, int mat) {
     skin.inverseBindMatrices = buf_.mat4(ibm);
     m_.skins.push_back(std::move(skin));
     tinygltf::Mesh mesh;
-    mesh.name = "strings_" + std::to_string(g);
+    mesh.name = name;
     tinygltf::Primitive pr;
     pr.attributes["POSITION"] = buf_.vec3(pos, Target::kVertices, true);
     pr.attributes["NORMAL"] = buf_.vec3(nor, Target::kVertices, false);
+    if (!uv.empty()) pr.attributes["TEXCOORD_0"] = buf_.vec2(uv, Target::kVertices);
     pr.attributes["JOINTS_0"] = buf_.joints(joints);
     pr.attributes["WEIGHTS_0"] = buf_.vec4(weights, Target::kVertices);
     pr.indices = buf_.indices(idx);
@@ -433,7 +443,7 @@ class Writer {
     mesh.primitives.push_back(std::move(pr));
     m_.meshes.push_back(std::move(mesh));
     tinygltf::Node node;
-    node.name = "strings_" + std::to_string(g);
+    node.name = name;
     node.mesh = static_cast<int>(m_.meshes.size()) - 1;
     node.skin = static_cast<int>(m_.skins.size()) - 1;
     add_node(std::move(node), true);
@@ -488,26 +498,7 @@ class Writer {
           const uint32_t a = static_cast<uint32_t>(r * t.cols + k), b = a + static_cast<uint32_t>(t.cols);
           idx.insert(idx.end(), {a, b, a + 1, a + 1, b, b + 1});
         }
-      skin.inverseBindMatrices = buf_.mat4(ibm);
-      m_.skins.push_back(std::move(skin));
-      tinygltf::Mesh mesh;
-      mesh.name = "curtain_" + std::to_string(c);
-      tinygltf::Primitive pr;
-      pr.attributes["POSITION"] = buf_.vec3(pos, Target::kVertices, true);
-      pr.attributes["NORMAL"] = buf_.vec3(nor, Target::kVertices, false);
-      pr.attributes["TEXCOORD_0"] = buf_.vec2(uv, Target::kVertices);
-      pr.attributes["JOINTS_0"] = buf_.joints(joints);
-      pr.attributes["WEIGHTS_0"] = buf_.vec4(weights, Target::kVertices);
-      pr.indices = buf_.indices(idx);
-      pr.material = mat;
-      pr.mode = TINYGLTF_MODE_TRIANGLES;
-      mesh.primitives.push_back(std::move(pr));
-      m_.meshes.push_back(std::move(mesh));
-      tinygltf::Node node;
-      node.name = "curtain_" + std::to_string(c);
-      node.mesh = static_cast<int>(m_.meshes.size()) - 1;
-      node.skin = static_cast<int>(m_.skins.size()) - 1;
-      add_node(std::move(node), true);
+      add_skinned("curtain_" + std::to_string(c), std::move(skin), ibm, pos, nor, uv, joints, weights, idx, mat);
       ++st.curtains;
     }
   }
