@@ -293,7 +293,7 @@ void BalloonFactory::place_above(std::vector<BalloonInit>& out, const std::vecto
   if (left == 0) return;
   const double a = 2.0 * r_max + lean + 0.02 * r_max;
   const double y = top + drop + 0.02 * r_max;     // the small spheres clear the highest sphere
-  const Vec3 centre = spec_.house.position;
+  const Vec3 house = spec_.house.position;
   struct Spot {
     double x, z, d2;
   };
@@ -307,12 +307,11 @@ void BalloonFactory::place_above(std::vector<BalloonInit>& out, const std::vecto
     }
   std::stable_sort(spots.begin(), spots.end(), [](const Spot& p, const Spot& q) { return p.d2 < q.d2; });
   size_t next = 0;
-  const Vec3 house = spec_.house.position;
   for (size_t i = 0; i < out.size(); ++i) {
     if (placed[i]) continue;
     BalloonInit& b = out[i];
     const Spot& s = spots[next++];
-    b.position = Vec3{centre.x + s.x, y + r_max, centre.z + s.z};
+    b.position = Vec3{house.x + s.x, y + r_max, house.z + s.z};
     b.velocity = Vec3{0.0};
     const Vec3 d = b.position - (house + b.anchor);
     b.string_length = std::max(b.string_length, std::sqrt(dot(d, d)) - b.offset - b.small_radius);
