@@ -32,6 +32,10 @@ struct StepStats {
   int strings_awake = 0;            // strings simulated at full resolution this step
   int contacts = 0;                 // balloon-balloon sphere pairs in contact
   double kinetic_energy = 0.0;      // house + balloons + string particles + curtains
+  // The force the balloons put on the house, the mean over the last step: under house.lift_model
+  // "tethers" the pull of their tethers (and, on the custom backend, their pushes on its walls;
+  // at rest its sum balances the house's weight), under "seed" the formula's lift.
+  Vec3 house_pull{0.0};
   bool diverged = false;
   std::string divergence;           // which part diverged and why, when diverged
 };

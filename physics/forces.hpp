@@ -28,6 +28,28 @@ inline Vec3 house_lift(const SceneSpec& s, int n_attached, double house_y) {
 
 inline Vec3 weight(const SceneSpec& s, double mass) { return mass * s.gravity; }
 
+// house.lift_model: the tethers carry the canopy's pull to the house (else the seed's formula).
+inline bool lift_by_tethers(const SceneSpec& s) { return s.house.lift_model == "tethers"; }
+
+// What the seed model puts on the house besides house_lift: the attached strings' weight (the
+// house carries everything in that model), so that it settles where n lift rho(y)/rho0 = W + n w_s.
+inline Vec3 seed_string_weight(const SceneSpec& s, int n_attached) {
+  return n_attached * s.strings.mass * s.gravity;
+}
+
+// The force a tethered balloon's string puts on the balloon under the tethers model: its weight
+// and its air drag, both at the balloon's end (see StringSpec::mass).
+inline Vec3 string_pull(const SceneSpec& s, const Vec3& balloon_v) {
+  return s.strings.mass * s.gravity - s.strings.drag * (balloon_v - s.air.wind);
+}
+
+// The force on one balloon of the tethers model at rest, straight up: its buoyancy at its own
+// height, its weight and its string's. Its tether passes this on to the house.
+inline double tether_lift(const SceneSpec& s, double balloon_y) {
+  return s.balloons.buoyancy * density_ratio(s.air, s.ground.height, balloon_y) +
+         (s.balloons.mass + s.strings.mass) * s.gravity.y;
+}
+
 // Linear air drag relative to the wind.
 inline Vec3 linear_drag(double coefficient, const Vec3& velocity, const Vec3& wind) {
   return -coefficient * (velocity - wind);
@@ -39,13 +61,33 @@ inline Vec3 cloth_wind(double area, const Vec3& w, const Vec3& n) {
   return area * wn * n;
 }
 
-// Altitude equilibrium of the original model: n * lift * exp(-y/H) = M g  =>  y = H ln(n lift / M g).
+// Altitude equilibrium of the original model: n * lift * exp(-y/H) = M g + n w_s  =>  y = H ln(n
+// lift / (M g + n w_s)), w_s the weight of a string (0 in the seed).
 // Returns the ground height when the balloons cannot lift the house.
 inline double equilibrium_altitude(const SceneSpec& s, int n_attached) {
-  const double w = s.house.mass * std::abs(s.gravity.y);
+  const double w = (s.house.mass + n_attached * s.strings.mass) * std::abs(s.gravity.y);
   const double l = n_attached * s.balloons.lift;
   if (l <= w || s.air.scale_height <= 0.0) return s.ground.height;
   return s.ground.height + s.air.scale_height * std::log(l / w);
+}
+
+// The tethers model's equilibrium: the house hovers where the balloons' lifts, each at its own
+// height above the house (heights[i], its centre over the house's base), add up to the house's
+// weight: sum_i (B rho(y + h_i) / rho0 - (m + m_s) g) = M g, which with rho = rho0 exp(-(y -
+// ground) / H) is y = ground + H ln(B sum_i exp(-h_i / H) / ((M + n (m + m_s)) g)). The ground
+// height when they cannot lift it (or in uniform air, where no height balances).
+template <class Heights>
+double tethers_equilibrium_altitude(const SceneSpec& s, const Heights& heights) {
+  const double g = std::abs(s.gravity.y);
+  double lift = 0.0;
+  double n = 0.0;
+  for (double h : heights) {
+    lift += s.balloons.buoyancy * std::exp(-h / s.air.scale_height);
+    n += 1.0;
+  }
+  const double w = (s.house.mass + n * (s.balloons.mass + s.strings.mass)) * g;
+  if (lift <= w || s.air.scale_height <= 0.0) return s.ground.height;
+  return s.ground.height + s.air.scale_height * std::log(lift / w);
 }
 
 // Motor: each key event adds per_event along an axis, capped per axis.

@@ -35,6 +35,7 @@ const std::vector<Key> kTable = {
                    "Air drag on the house, F = -drag (v - wind).\nMore: it climbs and drifts "
                    "slower and settles sooner."}),
     LAHAUT_KEY("house", "fixed", house.fixed, "-"),
+    LAHAUT_KEY("house", "lift_model", house.lift_model, "-"),
 
     LAHAUT_KEY("balloons", "count", balloons.count, "-", kNonNegative),
     LAHAUT_KEY("balloons", "capacity", balloons.capacity, "-", kNonNegative),
@@ -91,6 +92,13 @@ const std::vector<Key> kTable = {
     LAHAUT_KEY("strings", "sleep_age", strings.sleep_age, "s", kNonNegative)
         .in_panel({"Strings", "sleep age", 0.0, 20.0, "%.1f s", false,
                    "Custom backend: a string sleeps only once awake this long."}),
+    LAHAUT_KEY("strings", "mass", strings.mass, "M", kNonNegative)
+        .in_panel({"Strings", "mass", 0.0, 1.0, "%.3g", false,
+                   "What a whole string weighs on its balloon (and through the tether on the\n"
+                   "house). More: a lower canopy and a lower flight."}),
+    LAHAUT_KEY("strings", "drag", strings.drag, "M/s", kNonNegative)
+        .in_panel({"Strings", "drag", 0.0, 2.0, "%.3g", false,
+                   "Air drag on a whole string, F = -drag (v - wind), taken at its balloon."}),
 
     // Not live, no slider: neither backend reads rho0 (lift and buoyancy are given at ground
     // density and only rho(y)/rho0 enters), so a slider of it moved nothing (live_keys_test).

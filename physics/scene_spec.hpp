@@ -29,6 +29,12 @@ struct HouseSpec {
   Vec3 chimney{-0.4, 2.9, 0.8};   // where the strings gather, house frame
   double drag = 1.0;              // linear drag: F = -drag * (v - wind)
   bool fixed = false;             // a fixed house does not move (test scenes)
+  // How the balloons lift the house. "tethers": each balloon's buoyancy, weight and drag (and
+  // its string's) reach the house through its tether and the house's motion follows from the
+  // canopy's. "seed": the original's formula, n * balloons.lift at the house's own altitude,
+  // whatever the balloons do (the default, as every default here is the seed's, so that its
+  // equilibria stay the original's; the named scenes built on it fly on "tethers").
+  std::string lift_model = "seed";
 };
 
 struct BalloonSpec {
@@ -65,6 +71,11 @@ struct StringSpec {
   double anchor_spread = 0.0; // attachment points spread uniformly in a disc of this radius
   double sleep_speed = 0.005; // a string whose particles all move slower than this...
   double sleep_age = 2.0;     // ... and that is older than this collapses to its two ends
+  // What a whole string weighs on its balloon and the house, and its air drag, F = -drag (v -
+  // wind), both taken at the balloon's end (exact for a taut vertical string, whose top carries
+  // its whole weight). 0: the original's weightless strings. The particles above only draw it.
+  double mass = 0.0;
+  double drag = 0.0;
 };
 
 // Density falls exponentially with altitude above the ground: rho(y) = rho0 * exp(-y / H).

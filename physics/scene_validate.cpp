@@ -158,6 +158,9 @@ void scene_keys::validate(const SceneSpec& s,
     fail(where_of("strings.length_profile"),
          "'strings.length_profile' must be \"uniform\" or \"ball\", got \"" +
              s.strings.length_profile + "\"");
+  if (s.house.lift_model != "tethers" && s.house.lift_model != "seed")
+    fail(where_of("house.lift_model"),
+         "'house.lift_model' must be \"tethers\" or \"seed\", got \"" + s.house.lift_model + "\"");
   const auto& c = s.curtains;
   if (c.count > 0) {
     if (c.rows < 2)

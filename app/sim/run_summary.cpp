@@ -39,6 +39,8 @@ nlohmann::json RunSummary::to_json(const Simulation& sim) const {
   j["final_penetration"] = st.max_penetration;
   j["strings_awake"] = st.strings_awake;
   j["kinetic_energy"] = st.kinetic_energy;
+  j["house_pull"] = nlohmann::json::array({st.house_pull.x, st.house_pull.y, st.house_pull.z});
+  j["lift_model"] = sim.spec().house.lift_model;
   j["diverged"] = st.diverged;
   // Sound or said: a run past the accuracy bounds says so even where it is not garbage.
   std::string exceeded;

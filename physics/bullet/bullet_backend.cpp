@@ -75,6 +75,7 @@ void BulletBackend::step(double dt, const Controls& controls) {
   }
 
   s.thrust = forces::cap_thrust(s.spec.thrust, controls.thrust);
+  s.pull_impulse = Vec3{0.0};
   if (controls.add_balloons > 0 || controls.release_balloons > 0) s.wake_request = true;
   for (int i = 0; i < controls.release_balloons; ++i) bullet::release_last_attached(s);
   for (int i = 0; i < controls.add_balloons; ++i) {
@@ -103,6 +104,10 @@ void BulletBackend::step(double dt, const Controls& controls) {
   bullet::remove_expired_balloons(s);
   bullet::update_sleep(s);
   bullet::compute_stats(s);
+  s.stats.house_pull = forces::lift_by_tethers(s.spec)
+                           ? s.pull_impulse / dt
+                           : forces::house_lift(s.spec, bullet::attached_count(s), bullet::house_base(s).y) +
+                                 forces::seed_string_weight(s.spec, bullet::attached_count(s));
   bullet::watch_soundness(s);
   s.stats.step_ms = clock.wall_ms();
   s.stats.step_cpu_ms = clock.thread_cpu_ms();

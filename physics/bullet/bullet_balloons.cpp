@@ -82,8 +82,9 @@ void add_balloon(Scene& s, const BalloonInit& init) {
   }
   if (s.tuning.tether_constraints) {
     const btScalar down = static_cast<btScalar>(init.offset + init.small_radius);
+    const bool pulls = forces::lift_by_tethers(s.spec) && !s.spec.house.fixed;
     b->tether = std::make_unique<TetherConstraint>(
-        *b->body, *s.house, static_cast<btScalar>(s.spec.house.size.y * 0.5), to_bt(init.anchor),
+        *b->body, *s.house, pulls, static_cast<btScalar>(s.spec.house.size.y * 0.5), to_bt(init.anchor),
         btVector3(0, -down, 0), static_cast<btScalar>(init.string_length),
         static_cast<btScalar>(s.tuning.tether_erp));
     s.world->addConstraint(b->tether.get(), false);
@@ -148,13 +149,18 @@ void remove_expired_balloons(Scene& s) {
 }
 
 void apply_balloon_forces(Scene& s) {
+  const bool strings_pull =
+      forces::lift_by_tethers(s.spec) && (s.spec.strings.mass > 0.0 || s.spec.strings.drag > 0.0);
   for (auto& bp : s.balloons) {
     btRigidBody& body = *bp->body;
     const Vec3 x = to_vec(body.getWorldTransform().getOrigin());
     const Vec3 v = to_vec(body.getLinearVelocity());
     // Buoyancy acts at the big sphere's centre, which is the body origin: no torque.
-    const Vec3 f = forces::balloon_buoyancy(s.spec, x.y) +
-                   forces::linear_drag(s.spec.balloons.drag, v, s.spec.air.wind);
+    Vec3 f = forces::balloon_buoyancy(s.spec, x.y) +
+             forces::linear_drag(s.spec.balloons.drag, v, s.spec.air.wind);
+    // Under the tethers model a tied balloon also carries its string's weight and drag (at the
+    // centre, as the custom solver takes it).
+    if (strings_pull && bp->attached) f += forces::string_pull(s.spec, v);
     body.applyCentralForce(to_bt(f));
   }
 }
@@ -168,7 +174,9 @@ Vec3 cross(const Vec3& a, const Vec3& b) {
 }
 
 // The centre is within reach of the anchor: back onto the sphere, outward relative speed removed.
-void hold_centre(const SceneSpec& spec, Balloon& b, const Vec3& anchor, const Vec3& anchor_v) {
+// Under the tethers model the house takes the removed momentum (pull: the house, else nullptr).
+void hold_centre(const SceneSpec& spec, Balloon& b, const Vec3& anchor, const Vec3& anchor_v,
+                 btRigidBody* pull, Vec3* pulled) {
   btTransform& t = b.body->getWorldTransform();
   const Vec3 d = to_vec(t.getOrigin()) - anchor;
   const double len = norm(d);
@@ -185,6 +193,8 @@ void hold_centre(const SceneSpec& spec, Balloon& b, const Vec3& anchor, const Ve
   const btVector3 arm = knot_position(b) - t.getOrigin();
   const btVector3 impulse = to_bt(-u * (vr * spec.balloons.mass));
   b.body->applyTorqueImpulse(arm.cross(impulse));
+  if (pull) pull->applyCentralImpulse(-impulse);
+  if (pull) *pulled -= to_vec(impulse);
 }
 
 // The knot is within string length (times 1 + tolerance) of the anchor: where a tilted balloon would
@@ -224,14 +234,23 @@ void hold_knot(Balloon& b, const Vec3& anchor, double tolerance) {
 void enforce_tethers(Scene& s) {
   const Vec3 house = house_base(s);
   const Vec3 house_v = house_velocity(s);
+  btRigidBody* pull = forces::lift_by_tethers(s.spec) && !s.spec.house.fixed ? s.house.get() : nullptr;
   for (auto& bp : s.balloons) {
     if (!bp->attached) continue;
     const Vec3 anchor = house + bp->init.anchor;
-    hold_centre(s.spec, *bp, anchor, house_v);
+    hold_centre(s.spec, *bp, anchor, house_v, pull, &s.pull_impulse);
     // With the string in the solver, turning the balloon after it would swing its small sphere
     // into the neighbours the solver had kept it from: only a gross miss is corrected.
     hold_knot(*bp, anchor, bp->tether ? kKnotTolerance : 0.0);
   }
+}
+
+void add_tether_pull(Scene& s) {
+  if (!forces::lift_by_tethers(s.spec)) return;
+  btVector3 sum(0, 0, 0);
+  for (const auto& bp : s.balloons)
+    if (bp->attached && bp->tether) sum += static_cast<const TetherConstraint&>(*bp->tether).house_impulse();
+  s.pull_impulse += to_vec(sum);
 }
 
 void apply_balloon_materials(Scene& s) {

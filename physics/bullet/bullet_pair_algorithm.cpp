@@ -46,10 +46,14 @@ BalloonPairAlgorithm::BalloonPairAlgorithm(const btCollisionAlgorithmConstructio
                                            btScalar margin_ratio)
     : btActivatingCollisionAlgorithm(ci, a, b), margin_ratio_(margin_ratio) {
   manifold_ = m_dispatcher->getNewManifold(a->getCollisionObject(), b->getCollisionObject());
-  // Speculative points lie up to the margin apart; Bullet's default threshold would call them
-  // invalid.
+  // Speculative points lie up to the margin, margin_ratio times the smaller radius, apart;
+  // Bullet's default threshold (a fraction of the bodies' size) could call them invalid. Twice
+  // the widest the margin can be for these two balloons: in proportion to their size, whatever
+  // the scene's units.
+  const Spheres s0 = spheres_of(a), s1 = spheres_of(b);
+  const btScalar r = std::max(std::max(s0.radius[0], s0.radius[1]), std::max(s1.radius[0], s1.radius[1]));
   manifold_->setContactBreakingThreshold(
-      std::max(manifold_->getContactBreakingThreshold(), btScalar(1.0)));
+      std::max(manifold_->getContactBreakingThreshold(), btScalar(2) * margin_ratio * r));
 }
 
 BalloonPairAlgorithm::~BalloonPairAlgorithm() {

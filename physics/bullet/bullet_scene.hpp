@@ -75,6 +75,9 @@ struct Scene {
 
   Vec3 thrust{0.0};
   double time = 0.0;
+  // The impulse the tethers gave the house in this step (house.lift_model "tethers"): the
+  // solver's rows and the after-tick hold; stats.house_pull is it over the step.
+  Vec3 pull_impulse{0.0};
   // Sleeping (tuning.sleeping): whether the balloons were put to sleep, and where the house was.
   bool asleep = false;
   Vec3 asleep_at{0.0};
@@ -104,6 +107,7 @@ void release_last_attached(Scene& s);
 void remove_expired_balloons(Scene& s);
 void apply_balloon_forces(Scene& s);
 void enforce_tethers(Scene& s);
+void add_tether_pull(Scene& s);  // the last tick's rows, into pull_impulse
 int attached_count(const Scene& s);
 btVector3 balloon_axis(const Balloon& b);
 btVector3 knot_position(const Balloon& b);

@@ -1,9 +1,12 @@
 // Sleeping (Tuning::sleeping). Bullet puts an island of balloons to sleep once all of them have
 // been slower than their thresholds for 2 s; a sleeping balloon is neither integrated nor solved,
-// and its pairs skip the narrow phase. But Bullet does not know that the tethers tie every balloon
-// to the house (they are projections, not constraints), so the house moving, a control, or a
-// balloon added or released wakes every balloon here. The rope of a sleeping balloon sleeps with
-// it (Bullet's soft-body solver skips inactive bodies): both its ends are still.
+// and its pairs skip the narrow phase. Under house.lift_model "seed" the tethers tie the balloons to
+// Bullet's fixed body, not to the house, so Bullet does not know that the house moving must move
+// them: the house moving, a control, or a balloon added or released wakes every balloon here.
+// Under "tethers" each tether joins its balloon to the house, which never sleeps (it holds the
+// balloons' lift): the canopy is one island with the house and stays awake. The rope of a
+// sleeping balloon sleeps with it (Bullet's soft-body solver skips inactive bodies): both its
+// ends are still.
 #include <cmath>
 
 #include "bullet_convert.hpp"

@@ -17,6 +17,7 @@ void pre_tick(btDynamicsWorld* world, btScalar) {
 
 void post_tick(btDynamicsWorld* world, btScalar) {
   Scene& s = *static_cast<Scene*>(world->getWorldUserInfo());
+  add_tether_pull(s);
   clamp_house_to_ground(s);
   enforce_tethers(s);
   pin_ropes(s);

@@ -23,6 +23,22 @@ struct Tuning {
   double speculative_margin = 0.1;
   // The strings are constraints of Bullet's solver (bullet_tether.hpp), solved with the contacts;
   // the projection of the tethers after each tick stays as a safety net.
+  //
+  // What is still rewritten after each tick, and why it is not (yet) a constraint Bullet solves:
+  // - enforce_tethers' hold_centre: with the tether rows in the solver it only acts where ten
+  //   sequential-impulse iterations left a string longer than its length (a canopy of thousands
+  //   pressing outward on its outer balloons), and in the plain reference it is the only
+  //   tether; whether the rows alone keep the 2% stretch bound on `film` is not measured yet
+  //   (left for the Bullet speed work of issue 16, which needs that answer too). It hands the
+  //   house the momentum it takes from the balloon (house.lift_model "tethers"), so momentum
+  //   balances; a position projection, it does not conserve energy, which the soundness watch's
+  //   energy bound allows for (docs/robustness.md).
+  // - hold_knot: turns a balloon only on a gross miss (its knot beyond kKnotTolerance of the
+  //   string's length), which a solver row at the knot already prevents in all but a crowd.
+  // - clamp_house_to_ground: Bullet's ground contact leaves the house a sliver (its contact slop)
+  //   below the ground, which a split impulse or a higher ERP shrinks but does not remove, and
+  //   the house must never be below the ground. Its velocity change is only the downward speed
+  //   it removes, the ground's reaction, which a contact would give too.
   bool tether_constraints = true;
   double tether_erp = 0.5;
   // Sequential-impulse iterations per tick (Bullet's default: 10).

@@ -187,17 +187,27 @@ void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& ho
   const double m = spec.balloons.mass;
   const double c = spec.balloons.drag;
   const Vec3 weight_wind = forces::weight(spec, m) + c * spec.air.wind;
-  // Drag is taken implicitly (v' = (v + h (f + c w) / m) / (1 + h c / m)): the same terminal
-  // velocity (f - c (v - w) = 0) as forces::linear_drag, stable at any drag.
-  const double damp = 1.0 / (1.0 + h * c / m);
-  const double hm = h / m;
+  // Under the tethers model a tied balloon also carries its string's weight and drag.
+  const bool strings_pull = forces::lift_by_tethers(spec) && (spec.strings.mass > 0.0 || spec.strings.drag > 0.0);
+  mass_ = m;
+  house_dv_[0] = house_dv_[1] = Vec3{0.0};
+  // Drag, k = h c / m: explicit where it is stable and accurate (k <= kExplicitDrag), v' = v (1 -
+  // k) + h (f + c w) / m, so that a balloon held still (by its tether, its neighbours) feels its
+  // whole buoyancy and the wind's whole push, and passes them on to the house; implicit beyond
+  // (v' = (v + h (f + c w) / m) / (1 + k): stable at any drag, but a held balloon would pass on
+  // only 1 / (1 + k) of its lift). The terminal velocity f - c (v - w) = 0 is the same either way.
+  const double k = h * c / m;
+  const bool explicit_drag = k <= kExplicitDrag;
+  const double keep = explicit_drag ? 1.0 - k : 1.0 / (1.0 + k);
+  const double hm = explicit_drag ? h / m : h / m / (1.0 + k);
   const bool check = list_valid_;
   double v_max2_half[2] = {0.0, 0.0}, worst_half[2] = {0.0, 0.0};
   halves([&](int half, int lo, int hi) {
     double v_max2 = 0.0, worst = 0.0;
     for (int s = lo; s < hi; ++s) {
-      const Vec3 f = forces::balloon_buoyancy(spec, p_[s].y) + weight_wind;
-      const Vec3 v = (v_[s] + hm * f) * damp;
+      Vec3 f = forces::balloon_buoyancy(spec, p_[s].y) + weight_wind;
+      if (strings_pull && attached_[s]) f += forces::string_pull(spec, v_[s]);
+      const Vec3 v = keep * v_[s] + hm * f;
       v_[s] = v;
       const Vec3 ls = -u_[s] * offset_[s];
       ls_[s] = ls;
@@ -238,7 +248,7 @@ void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& ho
       contacts_.solve_velocities(g, p_.data(), v_.data(), ls_.data(), spec.balloons.restitution);
     });
     const bool last = it + 1 == kVelocityIterations;
-    halves([&](int, int lo, int hi) { world_velocities(house, lo, hi, last ? h : 0.0); });
+    halves([&](int half, int lo, int hi) { world_velocities(house, half, lo, hi, last ? h : 0.0); });
   }
 }
 
@@ -253,7 +263,10 @@ void BalloonSolver::project_positions(const HouseFrame& house, double h) {
     const bool any_deep = deep[0] || deep[1] || deep[2];
     const bool last = it + 1 >= kMaxPositionIterations || (it + 1 >= kPositionIterations && !any_deep);
     Vec3 sum[2], vsum[2];
-    halves([&](int half, int lo, int hi) { world_positions(house, h, last, lo, hi, sum[half], vsum[half]); });
+    halves([&](int half, int lo, int hi) {
+      world_positions(house, h, last, half, lo, hi, sum[half], vsum[half]);
+    });
+    if (last) house_impulse_ = -mass_ * (house_dv_[0] + house_dv_[1]);
     if (last && n_ > 0) {
       centroid_ = (sum[0] + sum[1]) / static_cast<double>(n_);
       mean_v_ = (vsum[0] + vsum[1]) / static_cast<double>(n_);
@@ -262,11 +275,15 @@ void BalloonSolver::project_positions(const HouseFrame& house, double h) {
   }
 }
 
-void BalloonSolver::world_velocities(const HouseFrame& house, int lo, int hi, double move_h) {
+void BalloonSolver::world_velocities(const HouseFrame& house, int half, int lo, int hi, double move_h) {
   const Box box(house, r_max_ + 1.0);
   const Box around(house, r_max_ + 1.0 + offset_max_);  // for the balloon's centre p
+  // What the house and the tethers take from the balloons' velocities (not the ground's share).
+  Vec3 to_house{0.0};
   for (int s = lo; s < hi; ++s) {
     Vec3 v = v_[s];
+    const Vec3 v0 = v;
+    double ground_dvy = 0.0;
     const Vec3 p = p_[s];
     // Both spheres lie within offset + big radius of p: most balloons of a canopy are clear of
     // the ground and the house by more, and skip the sphere tests.
@@ -274,7 +291,10 @@ void BalloonSolver::world_velocities(const HouseFrame& house, int lo, int hi, do
     for (int k = 0; k < 2 && near; ++k) {
       const Vec3 c = k == 0 ? p : p + ls_[s];
       const double r = k == 0 ? big_[s] : small_[s];
-      if (c.y - r - house.ground <= kTouch * r && v.y < 0.0) v.y = 0.0;
+      if (c.y - r - house.ground <= kTouch * r && v.y < 0.0) {
+        ground_dvy -= v.y;
+        v.y = 0.0;
+      }
       if (box.far(c)) continue;
       Vec3 nrm;
       if (box_gap(c, r, box, house.ground, nrm) <= kTouch * r) {
@@ -293,6 +313,8 @@ void BalloonSolver::world_velocities(const HouseFrame& house, int lo, int hi, do
         if (vr > 0.0) v -= vr * u;
       }
     }
+    to_house += v - v0;
+    to_house.y -= ground_dvy;
     v_[s] = v;
     if (move_h > 0.0) {
       // The move, x += h v, from where the substep started.
@@ -300,18 +322,22 @@ void BalloonSolver::world_velocities(const HouseFrame& house, int lo, int hi, do
       p_[s] = p + move_h * v;
     }
   }
+  house_dv_[half] += to_house;
 }
 
-void BalloonSolver::world_positions(const HouseFrame& house, double h, bool axes, int lo, int hi,
-                                    Vec3& sum, Vec3& vsum) {
+void BalloonSolver::world_positions(const HouseFrame& house, double h, bool axes, int half, int lo,
+                                    int hi, Vec3& sum, Vec3& vsum) {
   // Each correction also takes away the approach that caused it, up to the approach itself
   // (inelastic at most), as the contacts do: see contacts.hpp.
   const double inv_h = h > 0.0 ? 1.0 / h : 0.0;
   const Box box(house, r_max_ + 1.0);
   const Box around(house, r_max_ + 1.0 + offset_max_);  // for the balloon's centre p
   sum = vsum = Vec3{0.0};
+  Vec3 to_house{0.0};  // as in world_velocities
   for (int s = lo; s < hi; ++s) {
     Vec3 p = p_[s], v = v_[s];
+    const Vec3 v0 = v;
+    double ground_dvy = 0.0;
     if (axes && !attached_[s]) {
       // A free balloon turns upright (kUprightRate) before the ground and the house push its
       // spheres out; an attached one leans along its string, known once the tether is done.
@@ -327,7 +353,11 @@ void BalloonSolver::world_positions(const HouseFrame& house, double h, bool axes
       const double below = house.ground + r - (k == 0 ? p.y : p.y + ls_[s].y);
       if (below > 0.0) {
         p.y += below;
-        if (v.y < 0.0) v.y += std::min(below * inv_h, -v.y);
+        if (v.y < 0.0) {
+          const double dvy = std::min(below * inv_h, -v.y);
+          v.y += dvy;
+          ground_dvy += dvy;
+        }
       }
     }
     for (int k = 0; k < 2 && near; ++k) {
@@ -371,11 +401,14 @@ void BalloonSolver::world_positions(const HouseFrame& house, double h, bool axes
       u_[s] = u;
       ls_[s] = -u * offset_[s];
     }
+    to_house += v - v0;
+    to_house.y -= ground_dvy;
     p_[s] = p;
     v_[s] = v;
     sum += p;
     vsum += v;
   }
+  house_dv_[half] += to_house;
 }
 
 BalloonMeasure BalloonSolver::measure(const Vec3& house_p, double mass, double max_speed,

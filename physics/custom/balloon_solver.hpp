@@ -55,6 +55,11 @@ class BalloonSolver {
   BalloonMeasure measure(const Vec3& house_p, double mass, double max_speed, double max_distance) const;
 
   int candidates() const { return contacts_.size(); }
+  // The impulse the balloons gave the house in the last substep: what the tethers and the house's
+  // walls took from their velocities, the reaction to it (the ground's share left out; the
+  // contacts between balloons cancel). Momentum balances: the house takes it (house.lift_model
+  // "tethers").
+  const Vec3& house_impulse() const { return house_impulse_; }
   // The second thread to share the work with (nullptr: none). Not owned; the results do not
   // depend on it.
   void set_worker(Worker* worker) { worker_ = worker; }
@@ -73,6 +78,8 @@ class BalloonSolver {
   // list valid longer but makes it longer.
   static constexpr double kSkin = 0.05;
   static constexpr double kRebuildSubsteps = 8.0;
+  // Balloon drag is explicit up to this h c / m (stable below 2; accurate well below 1).
+  static constexpr double kExplicitDrag = 0.5;
 
   // The slots, for tests and benchmarks.
   int slots() const { return n_; }
@@ -87,9 +94,10 @@ class BalloonSolver {
   void gather_layout(const BalloonSet& b);
   void rebuild(double margin);
   // [lo, hi) of the slots; move_h > 0 also moves them by move_h v.
-  void world_velocities(const HouseFrame& house, int lo, int hi, double move_h);
-  void world_positions(const HouseFrame& house, double h, bool axes, int lo, int hi, Vec3& sum,
-                       Vec3& vsum);
+  // half: which half of the slots (where its share of house_impulse goes).
+  void world_velocities(const HouseFrame& house, int half, int lo, int hi, double move_h);
+  void world_positions(const HouseFrame& house, double h, bool axes, int half, int lo, int hi,
+                       Vec3& sum, Vec3& vsum);
   // f(half, lo, hi) on both halves of the slots, on two threads when there is a worker.
   template <class F>
   void halves(F&& f);
@@ -118,6 +126,11 @@ class BalloonSolver {
   double allowed_ = 0.0;     // how far a sphere may move from built_ before the list is stale
   double r_max_ = 0.0, offset_max_ = 0.0;
   int64_t rebuilds_ = 0;
+  // house_impulse: per half during a substep (summed in a fixed order: the same with one thread
+  // or two), and the sum.
+  double mass_ = 1.0;
+  Vec3 house_dv_[2] = {Vec3{0.0}, Vec3{0.0}};
+  Vec3 house_impulse_{0.0};
   SpatialHash grid_;
   // Scratch.
   std::vector<Vec3> centres_;

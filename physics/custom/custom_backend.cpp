@@ -1,5 +1,6 @@
 // CustomBackend: building the world, live parameters, and the order of one step.
 #include "custom/custom_backend.hpp"
+#include "forces.hpp"
 #include "scene_keys.hpp"
 #include "step_clock.hpp"
 
@@ -147,6 +148,7 @@ void CustomBackend::substep(double h, const Vec3& thrust) {
   custom::house_move(house_, spec_, h);
   // Whatever overlap is left is projected away; the velocity loses the approach that made it.
   solver_.project_positions(house_frame(), h);
+  house_.pull = solver_.house_impulse();
 }
 
 void CustomBackend::step(double dt, const Controls& controls) {
@@ -168,8 +170,16 @@ void CustomBackend::step(double dt, const Controls& controls) {
     const int n = substeps(dt) * crossing_split(dt / substeps(dt));
     const double h = dt / n;
     solver_.begin_step(balloons_);
-    for (int s = 0; s < n; ++s) substep(h, controls.thrust);
+    Vec3 pulled{0.0};
+    for (int s = 0; s < n; ++s) {
+      substep(h, controls.thrust);
+      pulled += house_.pull;
+    }
     solver_.end_step(balloons_);
+    stats_.house_pull = forces::lift_by_tethers(spec_)
+                            ? pulled / dt
+                            : forces::house_lift(spec_, n_attached_, house_.p.y) +
+                                  forces::seed_string_weight(spec_, n_attached_);
     // Strings do not push back on their balloons, and backward Euler is stable at any step:
     // once per step, after the balloons.
     strings_.step(dt, spec_.gravity, house_, balloons_);

@@ -70,6 +70,8 @@ std::vector<uint8_t> CustomBackend::save_state() const {
   w.put(watch_finding_);
   w.tag("SNDO");  // the outrun lag, added later (older states lack it: read as 0)
   w.put<double>(watch_.outrun_lag);
+  w.tag("PULL");  // the tethers' pull on the house, added later (older states lack it: none)
+  w.put(house_.pull);
   return std::move(w.bytes());
 }
 
@@ -119,6 +121,10 @@ void CustomBackend::restore_state(const std::vector<uint8_t>& bytes) {
   if (!r.done()) {
     r.expect("SNDO");
     watch.outrun_lag = r.get<double>();
+  }
+  if (!r.done()) {
+    r.expect("PULL");
+    r.get(house.pull);
   }
   if (!r.done()) throw StateError("state malformed: bytes left over at the end");
 

@@ -18,10 +18,25 @@ void house_update_velocity(HouseState& house, const SceneSpec& spec, int n_attac
   const double m = spec.house.mass;
   const double c = spec.house.drag;
   const Vec3 wind = spec.air.wind;
-  const Vec3 f = forces::weight(spec, m) + forces::house_lift(spec, n_attached, house.p.y) + thrust;
-  // Linear drag taken implicitly: the same terminal velocity as forces::linear_drag, but stable
-  // for any drag coefficient someone dials in live.
-  Vec3 v = (house.v + h * (f + c * wind) / m) / (1.0 + h * c / m);
+  Vec3 f = forces::weight(spec, m) + thrust;
+  Vec3 v;
+  if (forces::lift_by_tethers(spec)) {
+    // The balloons were solved against the house as an immovable anchor and their pull comes a
+    // substep late. Taken alone that overshoots when the canopy is as heavy as the house (each
+    // substep the balloons hand back the momentum they took to follow the house's last change,
+    // a multiplier of -canopy/house). So the tied balloons count in the house's inertia here and
+    // what they took is handed back: exact when they all move with the house, and never
+    // oscillating when some do not (the multiplier is then between 0 and 1).
+    const double carried = n_attached * spec.balloons.mass;
+    f += house.pull / h;
+    v = ((m + carried) * house.v + h * (f + c * wind) + carried * h * house.accel) /
+        (m + carried + h * c);
+  } else {
+    f += forces::house_lift(spec, n_attached, house.p.y) + forces::seed_string_weight(spec, n_attached);
+    // Linear drag taken implicitly: the same terminal velocity as forces::linear_drag, but
+    // stable for any drag coefficient someone dials in live.
+    v = (house.v + h * (f + c * wind) / m) / (1.0 + h * c / m);
+  }
 
   const bool on_ground = house.p.y <= spec.ground.height + 1e-9;
   if (on_ground && v.y <= 0.0) {

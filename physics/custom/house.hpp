@@ -1,5 +1,6 @@
-// The house: a box that only translates. Weight, the balloons' lift (the original's model,
-// evaluated at the house), linear drag, thrust, and ground contact with Coulomb friction.
+// The house: a box that only translates. Weight, the balloons' lift (through their tethers, or
+// the original's formula at the house: house.lift_model), linear drag, thrust, and ground
+// contact with Coulomb friction.
 #pragma once
 
 #include "scene_spec.hpp"
@@ -10,10 +11,15 @@ struct HouseState {
   Vec3 p{0.0};  // centre of the base, world
   Vec3 v{0.0};
   Vec3 accel{0.0};  // of the last substep; wakes sleeping strings
+  // The tethers model: the impulse the balloons gave the house in the last substep (through
+  // their tethers and by pressing on its walls), which it takes in the next (BalloonSolver::
+  // house_impulse).
+  Vec3 pull{0.0};
 };
 
 // The velocity half of a semi-implicit Euler step. The balloons' velocity constraints need the
-// house's new velocity while it is still at its old position, hence two halves.
+// house's new velocity while it is still at its old position, hence two halves. n_attached
+// balloons are tied to it.
 void house_update_velocity(HouseState& house, const SceneSpec& spec, int n_attached,
                            const Vec3& thrust, double h);
 // The position half: x += h v, then never below the ground.

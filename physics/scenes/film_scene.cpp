@@ -12,7 +12,9 @@ SceneSpec film_scene() {
   s.description = "The film's flying house: 10,297 balloons at the chimney, flying at a stable height";
   s.house.chimney = {-0.4, 3.35, 0.8};  // top of the brick chimney of the generated house mesh
   s.house.position = {0.0, 10.0, 0.0};  // at its equilibrium altitude y* = 10, at rest
-  s.house.drag = 3.0;                   // about critical: 2 sqrt(m W / H) = 2.8
+  s.house.lift_model = "tethers";
+  s.house.mass = 17000.0;               // the canopy's pull at y* = 10 (film.toml)
+  s.house.drag = 5100.0;                // the seed's drag per unit mass (the canopy's own: 9,300)
   s.air.scale_height = 20.0;            // the canopy is 19 units tall: H = 10 would thin by e^1.9 across it
   s.balloons.count = 10297;
   s.balloons.lift = 0.0006404666488103829;  // 4 e^(10/20) / 10297: n lift e^(-y*/H) = weight 4
@@ -25,6 +27,8 @@ SceneSpec film_scene() {
   s.strings.length_jitter = 18.0;
   s.strings.length_profile = "ball";
   s.strings.anchor_spread = 0.25;  // a bundle tied around the chimney's top
+  s.strings.mass = kStringMass;    // 3% of a balloon's net lift (scenes.hpp)
+  s.strings.drag = kStringDrag;
   s.curtains.count = 2;
   s.curtains.rows = s.curtains.cols = 10;
   s.curtains.width = 0.8;

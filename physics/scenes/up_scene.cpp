@@ -1,6 +1,8 @@
 // `up`: the default scene. The house on its lawn under a canopy of a few hundred balloons in
-// the film's colours (saturated, one light tint), strings gathered at the chimney, ready to lift off. The lift per balloon
-// is set so that the 400 balloons settle the house near 10 ln(2.5) = 9.2 units up.
+// the film's colours (saturated, one light tint), strings gathered at the chimney, ready to lift off.
+// The balloons lift the house through their tethers (house.lift_model = "tethers"); the house's
+// mass is set so that the 400 settle it near 9.2 units up, where the seed model's lift of 0.025
+// a balloon settled it (assets/scenes/up.toml gives the arithmetic).
 #include "scenes.hpp"
 
 namespace lahaut {
@@ -10,6 +12,9 @@ SceneSpec up_scene() {
   s.name = "up";
   s.description = "The house on its lawn under a canopy of 400 balloons, ready to lift off";
   s.house.chimney = {-0.4, 3.35, 0.8};  // top of the brick chimney of the generated house mesh
+  s.house.lift_model = "tethers";
+  s.house.mass = 260.0;  // settles at 9.16 under the 400 balloons' pull (up.toml)
+  s.house.drag = 26.0;   // the seed's drag per unit mass
   s.balloons.count = 400;
   s.balloons.capacity = 2000;
   s.balloons.lift = 0.025;  // 400 * 0.025 = 10 = 2.5 x the house's weight of 4
@@ -21,6 +26,8 @@ SceneSpec up_scene() {
   s.strings.length = 5.0;
   s.strings.length_jitter = 2.0;
   s.strings.anchor_spread = 0.15;
+  s.strings.mass = kStringMass;  // 3% of a balloon's net lift (scenes.hpp)
+  s.strings.drag = kStringDrag;
   s.curtains.count = 2;
   s.curtains.rows = s.curtains.cols = 10;
   s.curtains.width = 0.8;

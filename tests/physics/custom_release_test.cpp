@@ -84,3 +84,23 @@ TEST(CustomRelease, AFreeBalloonTurnsUprightGradually) {
 
 }  // namespace
 }  // namespace lahaut
+
+// The film's canopy, a third let go at once (issue 15: free balloons among free balloons get
+// the same velocity treatment as tethered ones). 3,432 freed balloons rise out through the
+// 6,865 still tied and through each other: from the release to the end the overlaps stay under
+// the 5% bound (they reached 5.6% when two free balloons kept the approach that made their
+// overlap).
+TEST(CustomRelease, AThirdOfTheFilmCanopyLetGoStaysUnderTheBoundAmongEachOther) {
+  const SceneSpec s = film_scene();
+  CustomBackend b;
+  b.build(s);
+  test::run_for(b, 1.0, s.dt);
+  const StepStats before = b.stats();
+  ASSERT_FALSE(before.diverged);
+  b.step(s.dt, test::release(before.balloons_attached / 3));
+  double worst = b.stats().max_penetration_ratio;
+  test::run_for(b, 4.0, s.dt, {}, [&](const Backend& w) { worst = std::max(worst, w.stats().max_penetration_ratio); });
+  EXPECT_LT(worst, 0.05) << "the film-scale bound: overlaps under 5% of the smaller radius";
+  EXPECT_FALSE(b.stats().diverged);
+  RecordProperty("worst_overlap", std::to_string(worst));
+}
