@@ -10,6 +10,7 @@
 
 #include "scene_spec.hpp"
 #include "snapshot.hpp"
+#include "world_state.hpp"
 
 namespace lahaut {
 
@@ -60,6 +61,14 @@ class Backend {
   // StateError (state_io.hpp) on bytes it cannot take, leaving the backend as it was.
   virtual std::vector<uint8_t> save_state() const = 0;
   virtual void restore_state(const std::vector<uint8_t>& state) = 0;
+  // The hot swap (Simulation::switch_backend): the world's state in backend-neutral numbers
+  // (world_state.hpp), and a world of `spec` built as that state has it instead of at t = 0.
+  // Any backend's export builds on any backend: positions carry over to float precision (Bullet
+  // keeps floats), what a backend keeps beyond the state (caches, sleep) starts afresh.
+  // build_from throws StateError on a state whose arrays disagree with their counts, leaving the
+  // backend as it was.
+  virtual WorldState export_state() const = 0;
+  virtual void build_from(const SceneSpec& spec, const WorldState& state) = 0;
 };
 
 // The backend registry (backend_factory.cpp). make_backend takes any name of

@@ -1,6 +1,7 @@
 // What each sandbox action does to the state: balloons, pause and step, reset, backend switch,
 // camera and panel toggles, scene loading.
 #include <algorithm>
+#include <cstdio>
 #include <exception>
 #include <string>
 
@@ -66,22 +67,23 @@ void fail_rebuild(SandboxState& s, const RebuildRequest& r, const std::string& w
   }
 }
 
+// The hot swap (Simulation::switch_backend): the flight goes on from where it is, so the run's
+// summary, the motor, the checkpoints and the stats plot go on too (no after_rebuild). It is done
+// at once at any size: building from a state lays out no canopy, the slow part of a rebuild
+// (builds_beside). Refused (a diverged world), the running world stays and the status says why.
 void switch_backend(SandboxState& s, const std::string& name) {
   Simulation& sim = *s.sim;
   if (name == sim.backend_name()) return;
-  if (builds_beside(sim.spec())) {
-    s.rebuild_request = RebuildRequest{sim.spec(), name, "", "switched to " + name + ": the same scene, rebuilt"};
-    return;
-  }
-  const std::string before = sim.backend_name();
   try {
-    sim.set_backend(name);
-    s.status = "switched to " + name + ": the same scene, rebuilt";
+    sim.switch_backend(name);
+    char at[32];
+    std::snprintf(at, sizeof at, "%.2f", sim.time());
+    s.status = "switched to " + name + " at t = " + at + " s: the flight goes on";
+  } catch (const SwapError& e) {
+    s.status = e.what();
   } catch (const std::exception& e) {
-    sim.set_backend(before);  // back to the one that worked
     s.status = "cannot switch to " + name + ": " + e.what();
   }
-  after_rebuild(s);
 }
 
 namespace {

@@ -28,6 +28,14 @@ const char* compare_mode_name(CompareMode mode) {
 }
 
 void CompareTwin::follow(const Simulation& sim) {
+  // A hot swap of the sandbox's own (Tab): the twin swaps too, so both flights go on, each on
+  // the backend the other left. A twin that diverged cannot: it is rebuilt below.
+  if (twin_ != nullptr && followed_ == &sim && followed_backend_ != sim.backend_name() &&
+      twin_->backend_name() == sim.backend_name() && sim.steps() >= followed_steps_ &&
+      !twin_->diverged()) {
+    twin_->switch_backend(other_backend(sim.backend_name()));
+    followed_backend_ = sim.backend_name();
+  }
   const bool rebuilt = twin_ == nullptr || followed_ != &sim || followed_backend_ != sim.backend_name() ||
                        sim.steps() < followed_steps_ || twin_->spec().name != sim.spec().name;
   if (rebuilt) {

@@ -69,7 +69,7 @@ void draw_controls(SandboxState& s) {
   for (const std::string& name : backend_names()) {
     ImGui::SameLine();
     if (ImGui::RadioButton(name.c_str(), s.sim->backend_name() == name)) switch_backend(s, name);
-    item_tooltip("Run the same scene on this solver (Tab switches): it is rebuilt from its start");
+    item_tooltip("Carry the flight over to this solver where it is (Tab switches); Reset starts it again");
   }
   ImGui::SameLine();
   ImGui::TextDisabled("[Tab]");

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,12 @@ anim::AnimSpec anim_spec_for_scene(const SceneSpec& spec);
 // The keys of the animation layer ([birds], [flock], [exhaust]).
 bool is_anim_key(const scene_keys::Key& key);
 
+// Simulation::switch_backend refused (the world diverged): the message is one line, for a status
+// bar or stderr.
+struct SwapError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 class Simulation {
  public:
   Simulation(SceneSpec spec, const std::string& backend_name);
@@ -44,6 +51,14 @@ class Simulation {
 
   void reset();                                   // rebuild the same scene on the same backend
   void set_backend(const std::string& name);      // rebuild the same scene on another backend
+  // The hot swap (simulation_swap.cpp): the world goes on, from where it is, on another backend.
+  // The house, balloons (attached or free), strings and curtains carry over (Backend::
+  // export_state / build_from: positions move by float rounding, far below a balloon's radius),
+  // and so do the time, the step count, the controls, the step records and maxima and the flock.
+  // Throws std::invalid_argument for a name that is no backend, SwapError when the world
+  // diverged (nothing changes: reset() or set_backend() start it again); the same name does
+  // nothing.
+  void switch_backend(const std::string& name);
   void set_spec(SceneSpec spec);                  // rebuild with a new scene
   // Sliders: the live keys of `spec` (scene_keys::copy_live) go to the backend and to the flock
   // and exhaust, without a rebuild; a new bird count re-spawns the flock. Other keys are ignored.

@@ -34,6 +34,7 @@ void BulletBackend::build(const SceneSpec& spec) {
   bullet::create_curtains(*s);
   bullet::compute_stats(*s);
   scene_ = std::move(s);
+  steps_ = 0;
   log_.start(spec);
 }
 
@@ -62,6 +63,7 @@ void BulletBackend::update_params(const SceneSpec& spec) {
 void BulletBackend::step(double dt, const Controls& controls) {
   if (!scene_) return;
   log_.record_step(dt, controls);
+  ++steps_;
   if (scene_->stats.diverged || !(dt > 0.0)) return;
   bullet::Scene& s = *scene_;
   const StepClock clock;

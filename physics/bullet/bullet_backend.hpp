@@ -37,12 +37,16 @@ class BulletBackend : public Backend {
   // (bullet_replay_log.hpp says why): it takes as long as those steps took.
   std::vector<uint8_t> save_state() const override;
   void restore_state(const std::vector<uint8_t>& state) override;
+  // The hot swap (bullet_world_state.cpp).
+  WorldState export_state() const override;
+  void build_from(const SceneSpec& spec, const WorldState& state) override;
 
  private:
   bullet::Tuning tuning_;
   std::string name_;
   std::unique_ptr<bullet::Scene> scene_;  // null until build()
   bullet::ReplayLog log_;
+  int64_t steps_ = 0;  // steps since t = 0 (a world built from a state starts at its count)
 };
 
 }  // namespace lahaut

@@ -43,6 +43,8 @@ uint64_t ReplayLog::steps() const {
 void ReplayLog::save(StateWriter& w) const {
   w.tag("RLOG");
   put_scene(w, built_);
+  w.put<uint8_t>(from_.has_value());
+  if (from_) put_world_state(w, *from_);
   w.put<uint64_t>(entries_.size());
   for (const Entry& e : entries_) {
     w.put<uint8_t>(e.is_params());
@@ -60,6 +62,7 @@ ReplayLog ReplayLog::load(StateReader& r) {
   r.expect("RLOG");
   ReplayLog log;
   log.built_ = get_scene(r);
+  if (r.get<uint8_t>() != 0) log.from_ = get_world_state(r);
   const uint64_t n = r.get<uint64_t>();
   for (uint64_t k = 0; k < n; ++k) {
     Entry e;

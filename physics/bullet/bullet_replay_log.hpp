@@ -3,14 +3,18 @@
 // those and restored by building the same scene again and replaying them: Bullet keeps solver
 // caches, contact manifolds and broadphase pair orders that no byte copy of the bodies restores,
 // and a deterministic replay gives the very same state, bit for bit. Runs of identical steps are
-// kept as one entry with a count, so a long steady run costs a few bytes.
+// kept as one entry with a count, so a long steady run costs a few bytes. A world built from a
+// state (a hot swap) records that state, and its replay starts there: Bullet's build_from is as
+// deterministic as build.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "backend.hpp"
 #include "state_io.hpp"
+#include "world_state.hpp"
 
 namespace lahaut::bullet {
 
@@ -27,13 +31,20 @@ class ReplayLog {
 
   void start(const SceneSpec& built) {
     built_ = built;
+    from_.reset();
     entries_.clear();
     params_.clear();
+  }
+  // Built from a state (a hot swap, BulletBackend::build_from): the replay starts from it.
+  void start(const SceneSpec& built, const WorldState& from) {
+    start(built);
+    from_ = from;
   }
   void record_step(double dt, const Controls& c);
   void record_params(const SceneSpec& spec);
 
   const SceneSpec& built() const { return built_; }
+  const std::optional<WorldState>& built_from() const { return from_; }
   const std::vector<Entry>& entries() const { return entries_; }
   const SceneSpec& params(const Entry& e) const { return params_[e.params]; }
   uint64_t steps() const;
@@ -44,6 +55,7 @@ class ReplayLog {
 
  private:
   SceneSpec built_;
+  std::optional<WorldState> from_;
   std::vector<Entry> entries_;
   std::vector<SceneSpec> params_;
 };

@@ -1,12 +1,14 @@
 // BulletBackend::save_state / restore_state: the replay record (bullet_replay_log.hpp) behind a
-// tag and the backend's name; restoring builds the recorded scene again and replays it.
+// tag and the backend's name; restoring builds the recorded scene again (from the state it was
+// built from, after a hot swap) and replays it.
 #include "bullet_backend.hpp"
 #include "state_io.hpp"
 
 namespace lahaut {
 namespace {
 
-constexpr uint32_t kStateVersion = 1;
+// 2: the log may start from a world state (a hot swap); version 1 states had no such mark.
+constexpr uint32_t kStateVersion = 2;
 
 }  // namespace
 
@@ -28,7 +30,10 @@ void BulletBackend::restore_state(const std::vector<uint8_t>& bytes) {
   if (name != name_) throw StateError("state of backend '" + name + "', not '" + name_ + "'");
   const bullet::ReplayLog log = bullet::ReplayLog::load(r);
   if (!r.done()) throw StateError("state malformed: bytes left over at the end");
-  build(log.built());
+  if (log.built_from())
+    build_from(log.built(), *log.built_from());
+  else
+    build(log.built());
   for (const bullet::ReplayLog::Entry& e : log.entries()) {
     if (e.is_params()) {
       update_params(log.params(e));

@@ -45,6 +45,10 @@ class CustomBackend : public Backend {
   // Every array, bit for bit (custom_state.cpp).
   std::vector<uint8_t> save_state() const override;
   void restore_state(const std::vector<uint8_t>& state) override;
+  // The hot swap (custom_world_state.cpp): a sleeping string is exported as its straight line;
+  // a world built from a state has every string awake and its solver's order made afresh.
+  WorldState export_state() const override;
+  void build_from(const SceneSpec& spec, const WorldState& state) override;
   // 1 or 2: a second thread takes half of the balloons' slot passes, of the contact sweeps
   // (the pairs of one half of the canopy, while the caller does the other half's, then the pairs
   // across on one thread) and of the awake strings; the results are the same either way.
