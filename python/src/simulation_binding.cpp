@@ -100,6 +100,24 @@ void load_state(PySimulation& s, py::handle data) {
   s.sim->restore_state(bytes);  // StateError: lahaut.StateError, the simulation as it was
 }
 
+// The hot swap: lahaut.DivergedError (the core's one line) for a diverged world, ValueError for a
+// name that is no backend; either way the simulation is as it was.
+void switch_backend(PySimulation& s, py::handle backend) {
+  if (!PyUnicode_Check(backend.ptr()))
+    raise(PyExc_TypeError, "switch_backend: backend must be a str (" + joined_backends() + "), got " + type_name(backend));
+  const std::string name = backend.cast<std::string>();
+  const std::vector<std::string> names = backend_names();
+  if (std::find(names.begin(), names.end(), name) == names.end())
+    raise(PyExc_ValueError, "switch_backend: unknown backend '" + name + "' (expected one of " + joined_backends() + ")");
+  s.check_idle("switch_backend");
+  s.release_views();
+  try {
+    s.sim->switch_backend(name);
+  } catch (const SwapError& e) {
+    raise(diverged_error_type(), e.what());
+  }
+}
+
 py::bytes save_state(const PySimulation& s) {
   s.check_idle("save_state");
   const std::vector<uint8_t> b = s.sim->save_state();
@@ -246,6 +264,11 @@ read it again (docs/python.md, "View lifetime").)")
       .def("load_state", &load_state, py::arg("data"),
            "Continues from save_state() bytes (their scene and backend); lahaut.StateError on bytes it "
            "cannot take, leaving the simulation as it was.")
+      .def("switch_backend", &switch_backend, py::arg("backend"),
+           "Carries the running flight over to `backend` (backend_names()) where it is: the house, "
+           "balloons (attached or free), strings, curtains, time, steps, controls and flock go on; "
+           "positions move by less than 1% of a balloon radius. lahaut.DivergedError once the "
+           "simulation diverged (nothing changes), ValueError for an unknown backend.")
       .def("__repr__", [](const PySimulation& s) {
         return "<lahaut.Simulation '" + s.sim->spec().name + "' on " + s.sim->backend_name() + ", " +
                std::to_string(s.sim->steps()) + " steps>";

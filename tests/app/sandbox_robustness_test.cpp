@@ -196,9 +196,11 @@ TEST(WorldBuilder, BuildsBesideTheCallerAndHandsOverTheWorldOrItsError) {
       std::exception);
 }
 
-// A reset, a backend switch and a scene load of a large world are asked of the app, which builds
-// them beside the window (sandbox_app.cpp: rebuild_beside); the running world stays until the new
-// one is there. Below kBuildBesideFrom they happen at once, as before.
+// A reset and a scene load of a large world are asked of the app, which builds them beside the
+// window (sandbox_app.cpp: rebuild_beside); the running world stays until the new one is there.
+// Below kBuildBesideFrom they happen at once, as before. A backend switch is a hot swap
+// (Simulation::switch_backend) at any size: it lays out no canopy, the slow part of a rebuild,
+// so it is done at once and the flight goes on.
 TEST(WorldBuilder, LargeRebuildsAreAskedForAndHandedOver) {
   SceneSpec spec = resolve_scene("up");
   spec.balloons.count = kBuildBesideFrom;
@@ -223,15 +225,20 @@ TEST(WorldBuilder, LargeRebuildsAreAskedForAndHandedOver) {
   EXPECT_EQ(static_cast<int>(s.sim->snapshot().balloons.size()), kBuildBesideFrom);
   EXPECT_EQ(s.status, "reset up on custom");
 
+  for (int i = 0; i < 5; ++i) s.sim->step();
   switch_backend(s, "bullet");
-  ASSERT_TRUE(s.rebuild_request.has_value());
-  EXPECT_EQ(s.sim->backend_name(), "custom");
-  const RebuildRequest sw = *s.rebuild_request;
-  s.rebuild_request.reset();
-  EXPECT_EQ(sw.backend, "bullet");
+  EXPECT_FALSE(s.rebuild_request.has_value());
+  EXPECT_EQ(s.sim->backend_name(), "bullet");
+  EXPECT_EQ(s.sim->steps(), 5);
+  EXPECT_EQ(static_cast<int>(s.sim->snapshot().balloons.size()), kBuildBesideFrom);
   // A build that fails keeps the running world and says why.
-  fail_rebuild(s, sw, "out of memory");
-  EXPECT_EQ(s.sim->backend_name(), "custom");
+  perform(s, Action::kReset);
+  ASSERT_TRUE(s.rebuild_request.has_value());
+  const RebuildRequest again = *s.rebuild_request;
+  s.rebuild_request.reset();
+  fail_rebuild(s, again, "out of memory");
+  EXPECT_EQ(s.sim->backend_name(), "bullet");
+  EXPECT_EQ(s.sim->steps(), 5);
   EXPECT_NE(s.status.find("out of memory"), std::string::npos) << s.status;
 
   // A small world is rebuilt at once.
