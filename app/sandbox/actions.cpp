@@ -59,7 +59,9 @@ void finish_rebuild(SandboxState& s, std::unique_ptr<Simulation> sim, const Rebu
 }
 
 void fail_rebuild(SandboxState& s, const RebuildRequest& r, const std::string& why) {
-  if (!r.source.empty()) {
+  if (r.swap) {
+    s.status = "not switched to " + r.backend + ": " + why + " (the running world kept)";
+  } else if (!r.source.empty()) {
     s.load_error = why;
     s.status = "scene not loaded: kept " + s.sim->spec().name;
   } else {
@@ -67,18 +69,34 @@ void fail_rebuild(SandboxState& s, const RebuildRequest& r, const std::string& w
   }
 }
 
+namespace {
+
+std::string swapped_line(const Simulation& sim) {
+  char at[32];
+  std::snprintf(at, sizeof at, "%.2f", sim.time());
+  return "switched to " + sim.backend_name() + " at t = " + at + " s: the flight goes on";
+}
+
+}  // namespace
+
+void finish_swap(SandboxState& s, const RebuildRequest&) { s.status = swapped_line(*s.sim); }
+
 // The hot swap (Simulation::switch_backend): the flight goes on from where it is, so the run's
-// summary, the motor, the checkpoints and the stats plot go on too (no after_rebuild). It is done
-// at once at any size: building from a state lays out no canopy, the slow part of a rebuild
-// (builds_beside). Refused (a diverged world), the running world stays and the status says why.
+// summary, the motor, the checkpoints and the stats plot go on too (no after_rebuild). A large
+// world is built beside the window as a rebuild is (Bullet builds 2,000 balloons in 0.7 s).
+// Refused (a diverged world), the running world stays and the status says why.
 void switch_backend(SandboxState& s, const std::string& name) {
   Simulation& sim = *s.sim;
   if (name == sim.backend_name()) return;
+  if (builds_beside(sim.spec()) && !sim.diverged()) {
+    RebuildRequest r{sim.spec(), name, "", ""};
+    r.swap = true;
+    s.rebuild_request = std::move(r);
+    return;
+  }
   try {
     sim.switch_backend(name);
-    char at[32];
-    std::snprintf(at, sizeof at, "%.2f", sim.time());
-    s.status = "switched to " + name + " at t = " + at + " s: the flight goes on";
+    s.status = swapped_line(sim);
   } catch (const SwapError& e) {
     s.status = e.what();
   } catch (const std::exception& e) {

@@ -123,12 +123,23 @@ class SandboxApp {
     if (g_stop_signal != 0) glfwSetWindowShouldClose(window, GLFW_TRUE);
   }
 
-  // A reset, backend switch or scene load of a large world (RebuildRequest): built beside the
+  // A reset, backend switch (a hot swap) or scene load of a large world (RebuildRequest): built beside the
   // window the same way; the running world stays until the new one is there, and stays if it
   // fails. Keys pressed meanwhile wait in the queue.
   void rebuild_beside() {
     const RebuildRequest r = std::move(*state_.rebuild_request);
     state_.rebuild_request.reset();
+    if (r.swap) {  // a hot swap of the running world: it takes no step until it is done
+      builder_.start_swap(*state_.sim, r.backend);
+      wait_for_build();
+      try {
+        builder_.take_swap();
+        finish_swap(state_, r);
+      } catch (const std::exception& e) {
+        fail_rebuild(state_, r, e.what());
+      }
+      return;
+    }
     builder_.start(r.spec, r.backend);
     wait_for_build();
     try {

@@ -33,6 +33,10 @@ struct RebuildRequest {
   std::string backend;
   std::string source;  // a new scene's name or file; empty: the running scene again
   std::string done;    // the status line once it is there
+  // A hot swap (Simulation::switch_backend) of the running world to `backend`, not a rebuild:
+  // the app runs it beside the window on the running Simulation (WorldBuilder::start_swap),
+  // which takes no step meanwhile, then calls finish_swap.
+  bool swap = false;
 };
 
 struct SandboxState {
@@ -97,6 +101,8 @@ void init_state(SandboxState& state, std::unique_ptr<Simulation> sim, const std:
 // stays and the status line (a scene's load error) says why.
 void finish_rebuild(SandboxState& state, std::unique_ptr<Simulation> sim, const RebuildRequest& request);
 void fail_rebuild(SandboxState& state, const RebuildRequest& request, const std::string& why);
+// A requested hot swap is done (the Simulation runs on request.backend now).
+void finish_swap(SandboxState& state, const RebuildRequest& request);
 void perform(SandboxState& state, Action action);
 void perform_pending(SandboxState& state);
 // After a slider moved: hands tunables.scene to the simulation (no rebuild).
@@ -104,7 +110,9 @@ void apply_tunables(SandboxState& state);
 // "Load scene...": a registered name or a .toml file. On failure the running scene is kept and
 // the error goes to load_error; returns whether it loaded.
 bool load_scene_into(SandboxState& state, const std::string& name_or_path);
-// Rebuilds the same scene (live parameters included) on another backend.
+// Carries the running flight over to another backend (a hot swap): at once, or for a large world
+// (builds_beside) asked of the app as a RebuildRequest with swap set. A diverged world is refused
+// with a status line.
 void switch_backend(SandboxState& state, const std::string& name);
 
 }  // namespace lahaut::sandbox

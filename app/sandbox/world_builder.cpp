@@ -43,6 +43,30 @@ void WorldBuilder::start(SceneSpec spec, std::string backend) {
   });
 }
 
+void WorldBuilder::start_swap(Simulation& sim, std::string backend) {
+  if (thread_.joinable()) throw std::logic_error("WorldBuilder: a build is already under way");
+  what_ = sim.spec().name + ": " + grouped(static_cast<int>(sim.snapshot().balloons.size())) +
+          " balloons carried over to " + backend;
+  done_.store(false, std::memory_order_relaxed);
+  built_.reset();
+  error_ = nullptr;
+  start_ = std::chrono::steady_clock::now();
+  thread_ = std::thread([this, &sim, backend = std::move(backend)] {
+    try {
+      sim.switch_backend(backend);
+    } catch (...) {
+      error_ = std::current_exception();
+    }
+    done_.store(true, std::memory_order_release);
+  });
+}
+
+void WorldBuilder::take_swap() {
+  if (!thread_.joinable()) throw std::logic_error("WorldBuilder: nothing was swapped");
+  thread_.join();
+  if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+}
+
 double WorldBuilder::seconds() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }

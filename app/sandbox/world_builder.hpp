@@ -29,6 +29,11 @@ class WorldBuilder {
 
   // Starts building `spec` on `backend`; one build at a time.
   void start(SceneSpec spec, std::string backend);
+  // Starts a hot swap of `sim` to `backend` (Simulation::switch_backend); `sim` must not be
+  // stepped or read until take_swap() returns.
+  void start_swap(Simulation& sim, std::string backend);
+  // Once the swap is done (waits for it otherwise); rethrows what it threw (the world unchanged).
+  void take_swap();
   bool busy() const { return thread_.joinable() && !done_.load(std::memory_order_acquire); }
   bool started() const { return thread_.joinable(); }
   double seconds() const;  // since start()

@@ -196,11 +196,10 @@ TEST(WorldBuilder, BuildsBesideTheCallerAndHandsOverTheWorldOrItsError) {
       std::exception);
 }
 
-// A reset and a scene load of a large world are asked of the app, which builds them beside the
-// window (sandbox_app.cpp: rebuild_beside); the running world stays until the new one is there.
-// Below kBuildBesideFrom they happen at once, as before. A backend switch is a hot swap
-// (Simulation::switch_backend) at any size: it lays out no canopy, the slow part of a rebuild,
-// so it is done at once and the flight goes on.
+// A reset, a backend switch and a scene load of a large world are asked of the app, which builds
+// them beside the window (sandbox_app.cpp: rebuild_beside); the running world stays until the new
+// one is there. Below kBuildBesideFrom they happen at once, as before. The backend switch is a
+// hot swap (Simulation::switch_backend) run on the running world: the flight goes on.
 TEST(WorldBuilder, LargeRebuildsAreAskedForAndHandedOver) {
   SceneSpec spec = resolve_scene("up");
   spec.balloons.count = kBuildBesideFrom;
@@ -226,11 +225,23 @@ TEST(WorldBuilder, LargeRebuildsAreAskedForAndHandedOver) {
   EXPECT_EQ(s.status, "reset up on custom");
 
   for (int i = 0; i < 5; ++i) s.sim->step();
+  const Simulation* flying = s.sim.get();
   switch_backend(s, "bullet");
-  EXPECT_FALSE(s.rebuild_request.has_value());
+  ASSERT_TRUE(s.rebuild_request.has_value());
+  EXPECT_EQ(s.sim->backend_name(), "custom");
+  const RebuildRequest sw = *s.rebuild_request;
+  s.rebuild_request.reset();
+  EXPECT_TRUE(sw.swap);
+  EXPECT_EQ(sw.backend, "bullet");
+  WorldBuilder swapper;
+  swapper.start_swap(*s.sim, sw.backend);
+  swapper.take_swap();
+  finish_swap(s, sw);
+  EXPECT_EQ(s.sim.get(), flying) << "a hot swap keeps the Simulation";
   EXPECT_EQ(s.sim->backend_name(), "bullet");
   EXPECT_EQ(s.sim->steps(), 5);
   EXPECT_EQ(static_cast<int>(s.sim->snapshot().balloons.size()), kBuildBesideFrom);
+  EXPECT_NE(s.status.find("switched to bullet"), std::string::npos) << s.status;
   // A build that fails keeps the running world and says why.
   perform(s, Action::kReset);
   ASSERT_TRUE(s.rebuild_request.has_value());
