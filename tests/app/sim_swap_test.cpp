@@ -11,6 +11,7 @@
 
 #include "app/sandbox/actions.cpp"
 #include "app/sandbox/checkpoint.cpp"
+#include "app/sandbox/compare_view.cpp"
 #include "physics/backend.hpp"
 #include "physics/scene_toml.hpp"
 
@@ -163,6 +164,24 @@ TEST(SandboxSwap, TabCarriesTheFlightOverAndBackspaceResets) {
   perform(s, Action::kReset);
   EXPECT_EQ(s.sim->steps(), 0);
   EXPECT_EQ(s.sim->backend_name(), "custom");
+}
+
+// With the comparison on, Tab swaps both: each flight goes on, on the backend the other left.
+TEST(SandboxSwap, TheCompareTwinSwapsToo) {
+  Simulation sim(small_up(), "custom");
+  CompareTwin twin;
+  for (int i = 0; i < 30; ++i) {
+    twin.follow(sim);
+    sim.step();
+    twin.step(1);
+  }
+  ASSERT_EQ(twin.sim()->backend_name(), "bullet");
+  const double twin_y = twin.sim()->snapshot().house_position.y;
+  sim.switch_backend("bullet");
+  twin.follow(sim);
+  EXPECT_EQ(twin.sim()->backend_name(), "custom");
+  EXPECT_EQ(twin.sim()->steps(), 30) << "the twin was rebuilt instead of swapped";
+  EXPECT_EQ(twin.sim()->snapshot().house_position.y, twin_y);
 }
 
 TEST(SandboxSwap, ASwapWhileDivergedIsAStatusLineAndTheWorldStays) {
