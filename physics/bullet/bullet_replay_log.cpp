@@ -58,11 +58,11 @@ void ReplayLog::save(StateWriter& w) const {
   }
 }
 
-ReplayLog ReplayLog::load(StateReader& r) {
+ReplayLog ReplayLog::load(StateReader& r, bool with_origin) {
   r.expect("RLOG");
   ReplayLog log;
   log.built_ = get_scene(r);
-  if (r.get<uint8_t>() != 0) log.from_ = get_world_state(r);
+  if (with_origin && r.get<uint8_t>() != 0) log.from_ = get_world_state(r);
   const uint64_t n = r.get<uint64_t>();
   for (uint64_t k = 0; k < n; ++k) {
     Entry e;

@@ -50,8 +50,9 @@ class ReplayLog {
   uint64_t steps() const;
 
   void save(StateWriter& w) const;
-  // Reads a log saved by save(); throws StateError.
-  static ReplayLog load(StateReader& r);
+  // Reads a log saved by save() (by one that knew no world state: with_origin false); throws
+  // StateError.
+  static ReplayLog load(StateReader& r, bool with_origin = true);
 
  private:
   SceneSpec built_;

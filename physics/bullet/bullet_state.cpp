@@ -7,7 +7,8 @@
 namespace lahaut {
 namespace {
 
-// 2: the log may start from a world state (a hot swap); version 1 states had no such mark.
+// 2: the log may start from a world state (a hot swap). Version 1 states, which lack the mark,
+// still load.
 constexpr uint32_t kStateVersion = 2;
 
 }  // namespace
@@ -24,11 +25,12 @@ std::vector<uint8_t> BulletBackend::save_state() const {
 void BulletBackend::restore_state(const std::vector<uint8_t>& bytes) {
   StateReader r(bytes);
   r.expect("LHBT");
-  if (r.get<uint32_t>() != kStateVersion) throw StateError("state of another version of the bullet backend");
+  const uint32_t version = r.get<uint32_t>();
+  if (version != kStateVersion && version != 1) throw StateError("state of another version of the bullet backend");
   std::string name;
   r.get(name);
   if (name != name_) throw StateError("state of backend '" + name + "', not '" + name_ + "'");
-  const bullet::ReplayLog log = bullet::ReplayLog::load(r);
+  const bullet::ReplayLog log = bullet::ReplayLog::load(r, version >= 2);
   if (!r.done()) throw StateError("state malformed: bytes left over at the end");
   if (log.built_from())
     build_from(log.built(), *log.built_from());

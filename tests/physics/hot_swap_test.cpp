@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -189,6 +190,34 @@ TEST(HotSwapState, ARoundTripStaysWithinTheBound) {
   back->build_from(spec, bullet->export_state());
   const StateJump j = state_jump(start, back->export_state());
   EXPECT_LE(j.max(), 0.01 * smallest_radius(start));
+}
+
+// Bullet states saved before a replay could start from a world state (version 1: no mark for
+// it after the scene) still restore, to the same world.
+TEST(HotSwapState, AVersionOneBulletStateStillRestores) {
+  const SceneSpec spec = scene();
+  auto b = make_backend("bullet");
+  b->build(spec);
+  step_to(*b, spec, 0, 20);
+  std::vector<uint8_t> v1 = b->save_state();
+  auto u64 = [&](size_t at) {
+    uint64_t n;
+    std::memcpy(&n, v1.data() + at, sizeof n);
+    return static_cast<size_t>(n);
+  };
+  // "LHBT", version, name (length + chars), "RLOG", scene TOML (length + chars), then the mark.
+  size_t at = 8;
+  at += 8 + u64(at);
+  at += 4;
+  at += 8 + u64(at);
+  ASSERT_LT(at, v1.size());
+  ASSERT_EQ(v1[at], 0) << "a world built from a scene has no world state in its log";
+  v1.erase(v1.begin() + static_cast<ptrdiff_t>(at));
+  const uint32_t one = 1;
+  std::memcpy(v1.data() + 4, &one, sizeof one);
+  auto restored = make_backend("bullet");
+  restored->restore_state(v1);
+  EXPECT_EQ(restored->state_hash(), b->state_hash());
 }
 
 TEST(HotSwapState, AStateWhoseArraysDisagreeIsRefusedAndChangesNothing) {
