@@ -1,12 +1,15 @@
 // BulletBackend::save_state / restore_state: the replay record (bullet_replay_log.hpp) behind a
-// tag and the backend's name; restoring builds the recorded scene again and replays it.
+// tag and the backend's name; restoring builds the recorded scene again (from the state it was
+// built from, after a hot swap) and replays it.
 #include "bullet_backend.hpp"
 #include "state_io.hpp"
 
 namespace lahaut {
 namespace {
 
-constexpr uint32_t kStateVersion = 1;
+// 2: the log may start from a world state (a hot swap). Version 1 states, which lack the mark,
+// still load.
+constexpr uint32_t kStateVersion = 2;
 
 }  // namespace
 
@@ -22,13 +25,17 @@ std::vector<uint8_t> BulletBackend::save_state() const {
 void BulletBackend::restore_state(const std::vector<uint8_t>& bytes) {
   StateReader r(bytes);
   r.expect("LHBT");
-  if (r.get<uint32_t>() != kStateVersion) throw StateError("state of another version of the bullet backend");
+  const uint32_t version = r.get<uint32_t>();
+  if (version != kStateVersion && version != 1) throw StateError("state of another version of the bullet backend");
   std::string name;
   r.get(name);
   if (name != name_) throw StateError("state of backend '" + name + "', not '" + name_ + "'");
-  const bullet::ReplayLog log = bullet::ReplayLog::load(r);
+  const bullet::ReplayLog log = bullet::ReplayLog::load(r, version >= 2);
   if (!r.done()) throw StateError("state malformed: bytes left over at the end");
-  build(log.built());
+  if (log.built_from())
+    build_from(log.built(), *log.built_from());
+  else
+    build(log.built());
   for (const bullet::ReplayLog::Entry& e : log.entries()) {
     if (e.is_params()) {
       update_params(log.params(e));
