@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "asset_io/asset_error.hpp"
 #include "commands/commands.hpp"
 #include "commands/scene_options.hpp"
 #include "physics/scene_error.hpp"
@@ -32,6 +33,9 @@ int run_cli(std::vector<std::string> args) {
     std::cerr << "lahaut: " << e.what() << " (see lahaut --help)\n";
     return lahaut::cli::kBadInput;
   } catch (const lahaut::SceneError& e) {
+    std::cerr << "lahaut: " << e.what() << "\n";
+    return lahaut::cli::kBadInput;
+  } catch (const lahaut::assets::AssetError& e) {  // a mesh the scene's physics needs (a house mesh)
     std::cerr << "lahaut: " << e.what() << "\n";
     return lahaut::cli::kBadInput;
   } catch (const std::bad_alloc&) {

@@ -36,12 +36,21 @@ struct MeshPart {
   Material material;
 };
 
+// A named node or mesh of the file (an OBJ's `o`/`g`, a glTF node, ...) and the bounds of the
+// triangles under it, transforms baked in: how a house mesh tells where its chimney and windows
+// are (app/commands/house_mesh_fit.cpp).
+struct NamedPart {
+  std::string name;
+  glm::vec3 bounds_min{0.0f}, bounds_max{0.0f};
+};
+
 struct MeshData {
   std::vector<Vertex> vertices;
   std::vector<uint32_t> indices;
   std::vector<MeshPart> parts;
   std::string source;  // file it came from, or "procedural ..."
   glm::vec3 bounds_min{0.0f}, bounds_max{0.0f};
+  std::vector<NamedPart> named;  // load order, parents after their children; a name may repeat
 
   void compute_bounds();
 };

@@ -95,11 +95,30 @@ struct Group {
   std::vector<uint32_t> indices;
 };
 
-void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, std::map<unsigned, Group>& groups,
-             const std::vector<bool>& glass_meshes, size_t& ignored) {
+// The bounds of what a node (or mesh) holds; empty until a vertex is added.
+struct Extent {
+  glm::vec3 lo{0.0f}, hi{0.0f};
+  bool any = false;
+  void add(const glm::vec3& p) {
+    lo = any ? glm::min(lo, p) : p;
+    hi = any ? glm::max(hi, p) : p;
+    any = true;
+  }
+  void add(const Extent& e) {
+    if (e.any) add(e.lo), add(e.hi);
+  }
+};
+
+void name_part(std::vector<NamedPart>& named, const aiString& name, const Extent& e) {
+  if (e.any && name.length > 0) named.push_back({name.C_Str(), e.lo, e.hi});
+}
+
+Extent collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, std::map<unsigned, Group>& groups,
+               const std::vector<bool>& glass_meshes, size_t& ignored, std::vector<NamedPart>& named) {
   const aiMatrix4x4 transform = parent * node->mTransformation;
   aiMatrix3x3 normal_matrix(transform);
   normal_matrix.Inverse().Transpose();
+  Extent here;
   for (unsigned i = 0; i < node->mNumMeshes; ++i) {
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[i]];
     if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) {
@@ -110,10 +129,12 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     const unsigned key = mesh->mMaterialIndex + (glass_meshes[node->mMeshes[i]] ? 1000000u : 0u);
     Group& g = groups[key];
     const auto base = static_cast<uint32_t>(g.vertices.size());
+    Extent of_mesh;
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       Vertex out;
       const aiVector3D p = transform * mesh->mVertices[v];
       out.position = {p.x, p.y, p.z};
+      of_mesh.add(out.position);
       if (mesh->HasNormals()) {
         aiVector3D n = normal_matrix * mesh->mNormals[v];
         n.Normalize();
@@ -130,9 +151,13 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
       }
       for (int k = 0; k < 3; ++k) g.indices.push_back(base + face.mIndices[k]);
     }
+    if (mesh->mName != node->mName) name_part(named, mesh->mName, of_mesh);
+    here.add(of_mesh);
   }
   for (unsigned c = 0; c < node->mNumChildren; ++c)
-    collect(scene, node->mChildren[c], transform, groups, glass_meshes, ignored);
+    here.add(collect(scene, node->mChildren[c], transform, groups, glass_meshes, ignored, named));
+  if (node != scene->mRootNode) name_part(named, node->mName, here);
+  return here;
 }
 
 // assimp 5.2's PLY reader loops forever on a header that never ends (found by fuzz/mesh_load_fuzz):
@@ -429,9 +454,9 @@ MeshData to_mesh_data(Assimp::Importer& importer, const aiScene* scene, const fs
     glass_meshes[i] = lower(scene->mMeshes[i]->mName.C_Str()).find("glass") != std::string::npos;
   std::map<unsigned, Group> groups;
   size_t ignored = 0;  // points and lines: a face of fewer than 3 corners, as a cut file ends
-  collect(scene, scene->mRootNode, aiMatrix4x4(), groups, glass_meshes, ignored);
-
   MeshData out;
+  collect(scene, scene->mRootNode, aiMatrix4x4(), groups, glass_meshes, ignored, out.named);
+
   out.source = file.string();
   for (auto& [key, g] : groups) {
     if (g.indices.empty()) continue;

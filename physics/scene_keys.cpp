@@ -1,6 +1,7 @@
 // The scene key table (see scene_keys.hpp) and the comparison built on it.
 #include "scene_keys.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -305,6 +306,12 @@ const std::vector<Key> kTable = {
     LAHAUT_KEY("meshes", "balloon", meshes.balloon, "-"),
     LAHAUT_KEY("meshes", "bird_up", meshes.bird_up, "-"),
     LAHAUT_KEY("meshes", "bird_down", meshes.bird_down, "-"),
+
+    // A house mesh's shape in the physics (app/commands/house_mesh_fit.cpp, docs/assets.md).
+    LAHAUT_KEY("house", "hull", house.hull, "L"),
+    LAHAUT_KEY("house", "chimney_in_mesh", house.chimney_in_mesh, "-"),
+    LAHAUT_KEY("house", "chimney_node", house.chimney_node, "-"),
+    LAHAUT_KEY("curtains", "rods_in_mesh", curtains.rods_in_mesh, "-"),
 };
 
 #undef LAHAUT_KEY
@@ -408,7 +415,7 @@ const std::vector<std::string_view>& table_names() {
   static const std::vector<std::string_view> names = [] {
     std::vector<std::string_view> out;
     for (const auto& k : kTable)
-      if (!k.table.empty() && (out.empty() || out.back() != k.table)) out.push_back(k.table);
+      if (!k.table.empty() && std::find(out.begin(), out.end(), k.table) == out.end()) out.push_back(k.table);
     return out;
   }();
   return names;

@@ -117,9 +117,10 @@ struct Key {
   }
 };
 
-// Every key, in file order: top-level keys, then the tables.
+// Every key: top-level keys, then the tables (a table's rows may come in more than one block;
+// the writer gathers them, in the order the tables first appear).
 const std::vector<Key>& table();
-// Names of the tables, in file order ("house", "balloons", ...).
+// Names of the tables, each once, in the order they first appear ("house", "balloons", ...).
 const std::vector<std::string_view>& table_names();
 const Key* find(std::string_view table, std::string_view name);
 

@@ -29,6 +29,14 @@ struct HouseSpec {
   Vec3 chimney{-0.4, 2.9, 0.8};   // where the strings gather, house frame
   double drag = 1.0;              // linear drag: F = -drag * (v - wind)
   bool fixed = false;             // a fixed house does not move (test scenes)
+  // From a house mesh (app/commands/house_mesh_fit.cpp fills these from [meshes] house or
+  // --house-mesh; the physics sees only numbers). hull: the collider's points, house frame, at
+  // most 64, empty for the box of `size` (the mesh's bounds then). chimney_in_mesh: `chimney`
+  // is in the mesh's own coordinates (turned into the house frame when the mesh is fitted).
+  // chimney_node: the mesh part whose top the strings are tied to (default: one named *chimney*).
+  std::vector<Vec3> hull;
+  bool chimney_in_mesh = false;
+  std::string chimney_node;
 };
 
 struct BalloonSpec {
@@ -89,6 +97,7 @@ struct CurtainSpec {
   double gravity = 9.81;           // curtains use their own gravity (the original's)
   double max_substep = 0.005;      // semi-implicit Euler step bound
   std::vector<Vec3> rods{{-1.1, 2.3, 1.4}, {1.1, 2.3, 1.4}};  // rod centres, house frame; rods run along x
+  bool rods_in_mesh = false;  // `rods` are in the house mesh's own coordinates (see HouseSpec::hull)
 };
 
 struct ThrustSpec {
@@ -104,7 +113,7 @@ struct BirdsSpec {
 
 // The renderer's meshes (any file assimp reads; see docs/assets.md). Empty: the generated asset.
 // A relative path in a scene file is resolved against that file's directory when it loads. The
-// physics never reads these; `--house-mesh`, `--balloon-mesh` and `--bird-meshes` override them.
+// physics never reads these (a house mesh's shape reaches it as HouseSpec's numbers); `--house-mesh`, `--balloon-mesh` and `--bird-meshes` override them.
 struct MeshSpec {
   std::string house;
   std::string balloon;

@@ -1,10 +1,12 @@
 // scene_to_toml: a SceneSpec as a complete TOML scene file, every key of the table given, with
 // numbers written so that they read back to the very same doubles.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <sstream>
 #include <type_traits>
+#include <vector>
 
 #include "scene_keys.hpp"
 #include "scene_toml.hpp"
@@ -103,13 +105,15 @@ std::string scene_to_toml(const SceneSpec& spec) {
   std::ostringstream out;
   out << "# Lahaut scene, every key given (written by scene_to_toml; the format: "
          "docs/scenes.md).\n";
-  std::string_view current;
-  for (const auto& key : scene_keys::table()) {
-    if (key.table != current) {
-      current = key.table;
-      out << "\n[" << current << "]\n";
-    }
-    out << key.name << " = " << scene_keys::value_text(key, spec) << "\n";
+  // Tables in the order they first appear, each written once with all its keys: a block of rows
+  // added at the table's end for one feature (house.hull, ...) lands in its own table.
+  std::vector<std::string_view> tables;
+  for (const auto& key : scene_keys::table())
+    if (std::find(tables.begin(), tables.end(), key.table) == tables.end()) tables.push_back(key.table);
+  for (const std::string_view table : tables) {
+    if (!table.empty()) out << "\n[" << table << "]\n";
+    for (const auto& key : scene_keys::table())
+      if (key.table == table) out << key.name << " = " << scene_keys::value_text(key, spec) << "\n";
   }
   return out.str();
 }

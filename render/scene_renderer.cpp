@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "asset_io/asset_paths.hpp"
+#include "asset_io/mesh_fit.hpp"
 #include "render/balloon_batch.hpp"
 #include "render/billboard_batch.hpp"
 #include "render/bird_batch.hpp"
@@ -389,8 +390,10 @@ SceneRenderer::SceneRenderer(const RendererOptions& options) : impl_(std::make_u
     balloon = generated_mesh("meshes/balloon.obj", "balloon", default_balloon);
     balloon_low = generated_mesh("meshes/balloon_low.obj", "low balloon", low_balloon);
   } else {
-    // A user's balloon: big sphere radius 1 at the origin is assumed, as for the generated one.
+    // A user's balloon, whatever its size: fitted to the two spheres (big one radius 1 at the
+    // origin, the knot below), as the generated one is made.
     balloon = assets::load_mesh(options.balloon_mesh);
+    assets::fit_balloon(balloon);
     balloon_low = balloon;
   }
   r.balloon_source = balloon.source;

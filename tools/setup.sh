@@ -2,7 +2,8 @@
 # Installs the Debian packages Lahaut needs. Idempotent; silent when everything is there.
 #   tools/setup.sh        what building and running needs
 #   tools/setup.sh test   that, plus the real clients the tests load our output in
-#                         (Blender, node for the glTF validator and three.js, pytest, Dask)
+#                         (Blender, node for the glTF validator and three.js, pytest, Dask) and
+#                         assimp-testmodels (other projects' models, flown as houses in the tests)
 set -euo pipefail
 
 packages=(
@@ -15,7 +16,7 @@ packages=(
   libtinygltf-dev pybind11-dev python3-dev python3-numpy
 )
 if [ "${1:-}" = test ]; then
-  packages+=(blender python3-pytest python3-distributed nodejs)
+  packages+=(blender python3-pytest python3-distributed nodejs assimp-testmodels)
   # npm comes with some node builds (NodeSource's); Debian ships it apart.
   command -v npm >/dev/null 2>&1 || packages+=(npm)
 fi

@@ -45,7 +45,6 @@ struct ExportOptions {
   bool script = false;
   bool boost = false;
   std::vector<double> motor;
-  std::string house_mesh, balloon_mesh;
   std::vector<std::string> bird_meshes;
   std::string strings = "all";
   std::optional<int> max_balloons;
@@ -143,7 +142,7 @@ int run_export(const ExportOptions& o, const CLI::App& cmd) {
   check_size(o, spec, frames, strings);
   PendingStream file(o.out);  // fails now on an unwritable path, before the run
 
-  const SceneMeshes chosen(o.house_mesh, o.balloon_mesh, o.bird_meshes, spec,
+  const SceneMeshes chosen(o.scene.house_mesh, o.scene.balloon_mesh, o.bird_meshes, spec,
                            o.load_state.empty() ? o.scene.scene : o.load_state);
   exporter::ExportMeshes meshes;
   try {
@@ -241,8 +240,6 @@ void add_export_command(CLI::App& app, int& exit_code) {
       ->delimiter(',')
       ->expected(3)
       ->check(in_range(-1e6, 1e6));
-  cmd->add_option("--house-mesh", o->house_mesh, "export this mesh as the house (scaled to the house's size)");
-  cmd->add_option("--balloon-mesh", o->balloon_mesh, "export this mesh as the balloon (big sphere of radius 1)");
   cmd->add_option("--bird-meshes", o->bird_meshes, "export this pair as the bird: UP,DOWN wing poses, same vertex order")
       ->delimiter(',')
       ->expected(2);

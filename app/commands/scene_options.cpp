@@ -12,6 +12,8 @@
 #include <string>
 #include <type_traits>
 
+#include "commands/house_mesh_fit.hpp"
+#include "commands/scene_meshes.hpp"
 #include "physics/backend.hpp"
 #include "physics/scene_error.hpp"
 #include "physics/scene_keys.hpp"
@@ -150,6 +152,11 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, const std::string& defaul
       ->check(in_range(0, 100000));
   cmd.add_option("--seed", o.seed, "random seed (overrides the scene)")->check(seed_check());
   cmd.add_option("--dt", o.dt, "fixed timestep in seconds (overrides the scene)")->check(in_range(1e-6, 1.0));
+  cmd.add_option("--house-mesh", o.house_mesh,
+                 "this mesh is the house, drawn and flown: scaled to the house's size, its collider, "
+                 "chimney and windows taken from it (docs/assets.md); overrides [meshes] house");
+  cmd.add_option("--balloon-mesh", o.balloon_mesh,
+                 "draw this mesh as the balloon, fitted to its two spheres; overrides [meshes] balloon");
   cmd.add_option_function<std::string>(
          "--max-memory",
          [&o](const std::string& text) {
@@ -171,6 +178,11 @@ SceneSpec load_scene(const SceneOptions& o) {
   if (o.birds) spec.birds.count = *o.birds;
   if (o.seed) spec.seed = *o.seed;
   if (o.dt) spec.dt = *o.dt;
+  // The house mesh shapes the physics: fitted here, before the estimate and the build.
+  const SceneMeshes meshes(o.house_mesh, o.balloon_mesh, {}, spec, o.scene);
+  if (!o.house_mesh.empty()) spec.meshes.house = o.house_mesh;
+  if (!o.balloon_mesh.empty()) spec.meshes.balloon = o.balloon_mesh;
+  if (!meshes.house.path.empty()) apply_house_mesh(spec, meshes.house.path, meshes.house.named_by);
   // The options are range-checked already; what is left is how they combine with the scene
   // (a count too large for memory), so the message names the options given.
   std::string given;

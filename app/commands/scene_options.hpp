@@ -1,5 +1,5 @@
 // The options every scene-running subcommand shares (--scene, --backend, --balloons, --birds,
-// --seed, --dt) and how they turn into a validated SceneSpec.
+// --seed, --dt, --house-mesh, --balloon-mesh) and how they turn into a validated SceneSpec.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -23,6 +23,9 @@ struct SceneOptions {
   std::optional<int> birds;
   std::optional<uint64_t> seed;
   std::optional<double> dt;
+  // --house-mesh, --balloon-mesh: override the scene's [meshes] house and balloon. The house's
+  // shape is the physics' too (house_mesh_fit.hpp), so every scene-running command has them.
+  std::string house_mesh, balloon_mesh;
 };
 
 // A CLI11 check that the value converts to T and lies in [lo, hi]. Unlike CLI::Range it refuses

@@ -6,6 +6,7 @@
 
 #include "asset_io/asset_error.hpp"
 #include "asset_io/asset_paths.hpp"
+#include "asset_io/mesh_fit.hpp"
 #include "asset_io/procedural.hpp"
 
 namespace lahaut::exporter {
@@ -65,7 +66,12 @@ ExportMeshes load_export_meshes(const MeshPaths& p, const glm::vec3& house_size)
     m.house = assets::load_mesh(p.house);
     fit_house(m.house, house_size);
   }
-  m.balloon = p.balloon.empty() ? generated("meshes/balloon.obj", "balloon", egg_balloon) : assets::load_mesh(p.balloon);
+  if (p.balloon.empty()) {
+    m.balloon = generated("meshes/balloon.obj", "balloon", egg_balloon);
+  } else {
+    m.balloon = assets::load_mesh(p.balloon);
+    assets::fit_balloon(m.balloon);  // as the renderer draws it (asset_io/mesh_fit.hpp)
+  }
   m.pipe = generated("meshes/pipe.obj", "pipe", open_pipe);
   assets::MeshLoadOptions keep;
   keep.join_vertices = false;  // morph targets: the vertex order must stay as written

@@ -68,7 +68,8 @@ struct Scene {
   std::unique_ptr<btSoftRigidDynamicsWorld> world;
   std::unique_ptr<btSoftBodyWorldInfo> curtain_info;  // curtains fall with their own gravity
 
-  std::unique_ptr<btBoxShape> ground_shape, house_shape;
+  std::unique_ptr<btBoxShape> ground_shape;
+  std::unique_ptr<btCollisionShape> house_shape;  // a box, or a house mesh's hull (bullet_house_shape)
   std::unique_ptr<btRigidBody> ground, house;
   std::vector<std::unique_ptr<Balloon>> balloons;  // live ones, in the order they were attached
   std::vector<Curtain> curtains;

@@ -7,6 +7,7 @@
 #include "bullet_broadphase.hpp"
 #include "bullet_convert.hpp"
 #include "bullet_pair_algorithm.hpp"
+#include "bullet_house_shape.hpp"
 #include "bullet_soft_solver.hpp"
 #include "bullet_scene.hpp"
 #include "forces.hpp"
@@ -17,7 +18,7 @@ void install_tick_callbacks(Scene& s);  // bullet_ticks.cpp
 
 namespace {
 
-std::unique_ptr<btRigidBody> make_static_box(btBoxShape* shape, const btVector3& centre,
+std::unique_ptr<btRigidBody> make_static_box(btCollisionShape* shape, const btVector3& centre,
                                              double friction) {
   btRigidBody::btRigidBodyConstructionInfo info(0.0f, nullptr, shape, btVector3(0, 0, 0));
   info.m_friction = static_cast<btScalar>(friction);
@@ -148,8 +149,9 @@ void create_world(Scene& s) {
   else
     s.world->addRigidBody(s.ground.get(), kGroundGroup, kHouseGroup | kBalloonGroup);
 
-  // House: a box that only translates; its body centre is half its height above the base.
-  s.house_shape = std::make_unique<btBoxShape>(to_bt(spec.house.size * 0.5));
+  // House: a box (or a house mesh's hull) that only translates; its body centre is half its
+  // height above the base.
+  s.house_shape = make_house_shape(spec.house);
   const btVector3 centre = to_bt(spec.house.position + Vec3{0.0, spec.house.size.y * 0.5, 0.0});
   if (spec.house.fixed) {
     s.house = make_static_box(s.house_shape.get(), centre, 1.0);

@@ -33,6 +33,9 @@ foreach(src ${test_sources})
     target_sources(${stem} PRIVATE ${CMAKE_SOURCE_DIR}/app/sandbox/export_job.cpp)
     target_link_libraries(${stem} PRIVATE lahaut_commands)
   endif()
+  if(stem MATCHES "^house_mesh")  # the house mesh's fit (app/commands/house_mesh_fit), called directly
+    target_link_libraries(${stem} PRIVATE lahaut_commands)
+  endif()
   if(stem MATCHES "^sandbox_gui")  # opens the sandbox's window under Xvfb
     gtest_discover_tests(${stem} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app ENVIRONMENT "${LAHAUT_GL_TEST_ENV}")
   else()

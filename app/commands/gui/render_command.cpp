@@ -42,8 +42,6 @@ struct RenderOptions {
   std::string camera = "default";
   std::optional<int> frames;
   bool json = false;
-  std::string house_mesh;
-  std::string balloon_mesh;
   std::vector<std::string> bird_meshes;  // UP,DOWN
   int samples = 4;
   bool boost = false;
@@ -134,7 +132,7 @@ int run_render(const RenderOptions& o) {
   const SceneSpec spec = load_scene(o.scene);
   step_count(o.seconds + o.frames.value_or(0) / o.fps, spec);  // refuses a run of absurdly many steps
   std::unique_ptr<FrameSink> sink = FrameSink::open(o.out, o.width, o.height, o.fps);
-  const SceneMeshes meshes(o.house_mesh, o.balloon_mesh, o.bird_meshes, spec, o.scene.scene);
+  const SceneMeshes meshes(o.scene.house_mesh, o.scene.balloon_mesh, o.bird_meshes, spec, o.scene.scene);
   // Fails fast (no display, bad asset) before the stepping.
   std::optional<Renderer> made;
   try {
@@ -246,8 +244,6 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--frames", opts->frames, "draw N frames after the stepping, one frame's time apart")
       ->check(in_range(1, 1000000));
   cmd->add_flag("--json", opts->json, "print a JSON object: frames, ms_per_frame_median, draw_calls, ... + the step summary");
-  cmd->add_option("--house-mesh", opts->house_mesh, "draw this mesh as the house (scaled to the house's size)");
-  cmd->add_option("--balloon-mesh", opts->balloon_mesh, "draw this mesh as the balloon (big sphere of radius 1)");
   cmd->add_option("--bird-meshes", opts->bird_meshes,
                   "draw this pair as the bird: UP,DOWN wing poses, same vertex order (scaled to the bird's span)")
       ->delimiter(',')

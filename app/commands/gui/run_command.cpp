@@ -30,7 +30,6 @@ struct RunOptions {
   std::optional<int> samples;          // unset: sandbox::view_defaults decides
   std::optional<double> render_scale;  // the same
   bool no_vsync = false;
-  std::string house_mesh, balloon_mesh;
   std::vector<std::string> bird_meshes;  // UP,DOWN
   std::string compare = "off";
 };
@@ -66,10 +65,6 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   "(default: start at 1, 0.5 for scenes of over 2000 balloons, and follow the frame rate)")
       ->check(in_range(0.25, 1.0));
   cmd->add_flag("--no-vsync", opts->no_vsync, "do not wait for the display's refresh");
-  cmd->add_option("--house-mesh", opts->house_mesh,
-                  "draw this mesh as the house (scaled to the house's size)");
-  cmd->add_option("--balloon-mesh", opts->balloon_mesh,
-                  "draw this mesh as the balloon (big sphere of radius 1)");
   cmd->add_option("--bird-meshes", opts->bird_meshes,
                   "draw this pair as the bird: UP,DOWN wing poses, same vertex order (scaled to the bird's span)")
       ->delimiter(',')
@@ -97,7 +92,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     o.auto_resolution = !opts->render_scale.has_value();  // a scale asked for stays put
     o.vsync = !opts->no_vsync;
     // The command line's meshes override the scene's [meshes] keys.
-    const SceneMeshes meshes(opts->house_mesh, opts->balloon_mesh, opts->bird_meshes, o.spec, opts->scene.scene);
+    const SceneMeshes meshes(opts->scene.house_mesh, opts->scene.balloon_mesh, opts->bird_meshes, o.spec, opts->scene.scene);
     o.house_mesh = meshes.house.path;
     o.balloon_mesh = meshes.balloon.path;
     o.bird_up_mesh = meshes.bird_up.path;
