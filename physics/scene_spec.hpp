@@ -29,13 +29,13 @@ struct HouseSpec {
   Vec3 chimney{-0.4, 2.9, 0.8};   // where the strings gather, house frame
   double drag = 1.0;              // linear drag: F = -drag * (v - wind)
   bool fixed = false;             // a fixed house does not move (test scenes)
+  bool chimney_in_mesh = false;   // see below
   // From a house mesh (app/commands/house_mesh_fit.cpp fills these from [meshes] house or
   // --house-mesh; the physics sees only numbers). hull: the collider's points, house frame, at
   // most 64, empty for the box of `size` (the mesh's bounds then). chimney_in_mesh: `chimney`
   // is in the mesh's own coordinates (turned into the house frame when the mesh is fitted).
   // chimney_node: the mesh part whose top the strings are tied to (default: one named *chimney*).
   std::vector<Vec3> hull;
-  bool chimney_in_mesh = false;
   std::string chimney_node;
 };
 

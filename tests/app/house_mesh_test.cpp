@@ -14,6 +14,7 @@
 #include "app/argv_runner.hpp"
 #include "asset_io/asset_paths.hpp"
 #include "asset_io/mesh_data.hpp"
+#include "asset_io/mesh_fit.hpp"
 #include "commands/house_mesh_fit.hpp"
 #include "physics/backend.hpp"
 #include "physics/scene_error.hpp"
@@ -262,6 +263,23 @@ TEST_P(HouseMeshFlight, BalloonsDoNotSinkIntoTheRoof) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, HouseMeshFlight, ::testing::ValuesIn(backend_names()));
+
+// A user balloon, whatever its size, covers the two spheres as the generated one does: its bounds
+// become balloon.obj's (the big sphere of radius 1 at the origin, the knot's tip below), and its
+// normals stay unit length.
+TEST(BalloonMesh, AnySizeIsFittedToTheTwoSpheres) {
+  if (!have_models()) LAHAUT_SKIP_OR_FAIL_IN_CI("needs Debian's assimp-testmodels (" << kModels << ")");
+  const assets::MeshData ours = assets::load_mesh(assets::asset_path("meshes/balloon.obj"));
+  for (const std::string& m : {std::string("PLY/Wuson.ply"), std::string("Collada/duck.dae")}) {
+    assets::MeshData b = assets::load_mesh(kModels / m);
+    assets::fit_balloon(b);
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_NEAR(b.bounds_min[a], ours.bounds_min[a], 1e-3) << m << " axis " << a;
+      EXPECT_NEAR(b.bounds_max[a], ours.bounds_max[a], 1e-3) << m << " axis " << a;
+    }
+    for (const assets::Vertex& v : b.vertices) ASSERT_NEAR(glm::length(v.normal), 1.0f, 1e-4f) << m;
+  }
+}
 
 // The command line: --house-mesh and a scene's [meshes] house give the same flight; step --json
 // says where the anchor and the collider are; bad meshes are one line and exit 2.

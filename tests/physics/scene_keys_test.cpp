@@ -68,16 +68,16 @@ TEST(SceneKeys, AsManyKeysAsSceneSpecHasFields) {
                 sizeof(MeshSpec),
             3 * str + v + d + 8 /* int substeps, padded */ + sizeof(uint64_t) +
                 4 /* BirdsSpec's padding at the end */);
-  EXPECT_EQ(count["house"], 6);
-  EXPECT_EQ(sizeof(HouseSpec), 2 * d + 3 * v + 8 /* bool, padded */);
+  EXPECT_EQ(count["house"], 9);
+  EXPECT_EQ(sizeof(HouseSpec), 2 * d + 3 * v + 8 /* 2 bools, padded */ + vec + str);
   EXPECT_EQ(count["balloons"], 16);
   EXPECT_EQ(sizeof(BalloonSpec), 2 * sizeof(int) + 13 * d + vec);
   EXPECT_EQ(count["strings"], 10);
   EXPECT_EQ(sizeof(StringSpec), 8 * d + str + 8 /* int particles, padded */);
   EXPECT_EQ(count["air"], 3);
   EXPECT_EQ(sizeof(AirSpec), 2 * d + v);
-  EXPECT_EQ(count["curtains"], 14);
-  EXPECT_EQ(sizeof(CurtainSpec), 16 /* 3 ints, padded */ + 10 * d + vec);
+  EXPECT_EQ(count["curtains"], 15);
+  EXPECT_EQ(sizeof(CurtainSpec), 16 /* 3 ints, padded */ + 10 * d + vec + 8 /* bool, padded */);
   EXPECT_EQ(count["thrust"], 2);
   EXPECT_EQ(sizeof(ThrustSpec), 2 * d);
   EXPECT_EQ(count["ground"], 3);
