@@ -1,3 +1,4 @@
+// fit_to_box: a mesh's bounds stretched onto a box, its normals by the inverse transpose.
 #include "asset_io/mesh_fit.hpp"
 
 #include <glm/geometric.hpp>

@@ -1,4 +1,8 @@
+// fit_house_mesh: a house mesh's fitted vertices into the scene's house numbers (size, hull,
+// chimney, curtain rods), by the rules of docs/assets.md "A house mesh in the physics".
 #include "commands/house_mesh_fit.hpp"
+
+#include <LinearMath/btConvexHullComputer.h>
 
 #include <algorithm>
 #include <cctype>
@@ -7,8 +11,6 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <iostream>
-
-#include <LinearMath/btConvexHullComputer.h>
 
 #include "asset_io/asset_error.hpp"
 #include "physics/scene_error.hpp"
@@ -43,7 +45,8 @@ std::vector<Box> parts_named(const assets::MeshData& mesh, const HouseFit& fit, 
   for (const assets::NamedPart& p : mesh.named) {
     if (!match(lower(p.name))) continue;
     const Box b{fit.apply(to_vec(p.bounds_min)), fit.apply(to_vec(p.bounds_max))};
-    const bool seen = std::any_of(out.begin(), out.end(), [&](const Box& o) { return o.lo == b.lo && o.hi == b.hi; });
+    const bool seen = std::any_of(out.begin(), out.end(),
+                                  [&](const Box& o) { return o.lo == b.lo && o.hi == b.hi; });
     if (!seen) out.push_back(b);
   }
   return out;
@@ -71,8 +74,10 @@ std::vector<std::pair<Vec3, double>> hull_planes(const std::vector<Vec3>& points
     Vec3 n(0.0), centre(0.0);
     int corners = 0;
     do {
-      const btVector3 &a = hull.vertices[e->getSourceVertex()], &b = hull.vertices[e->getTargetVertex()];
-      n += Vec3((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()), (a.x() - b.x()) * (a.y() + b.y()));
+      const btVector3 &a = hull.vertices[e->getSourceVertex()],
+                      &b = hull.vertices[e->getTargetVertex()];
+      n += Vec3((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()),
+                (a.x() - b.x()) * (a.y() + b.y()));
       centre += Vec3(a.x(), a.y(), a.z());
       ++corners;
       e = e->getNextEdgeOfFace();
@@ -102,7 +107,8 @@ std::vector<Vec3> hull_points(const std::vector<Vec3>& fitted) {
       d[a] = sign;
       add(support(fitted, d));
     }
-  for (int i = 0; i < 8; ++i) add(support(fitted, Vec3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1)));
+  for (int i = 0; i < 8; ++i)
+    add(support(fitted, Vec3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1)));
   Vec3 lo = fitted.front(), hi = fitted.front();
   for (const Vec3& p : fitted) lo = glm::min(lo, p), hi = glm::max(hi, p);
   const double enough = 1e-6 * glm::length(hi - lo);
@@ -138,7 +144,8 @@ void place_chimney(SceneSpec& spec, const assets::MeshData& mesh, const HouseFit
     for (const assets::NamedPart& p : mesh.named)
       if (names.size() < 200 && names.find("'" + p.name + "'") == std::string::npos)
         names += (names.empty() ? "" : ", ") + ("'" + p.name + "'");
-    throw SceneError("house.chimney_node: '" + h.chimney_node + "' is not a part of house mesh " + mesh.source +
+    throw SceneError("house.chimney_node: '" + h.chimney_node + "' is not a part of house mesh " +
+                     mesh.source +
                      (names.empty() ? " (it has no named parts)" : " (its parts: " + names + ")"));
   }
   if (!chimneys.empty()) {
@@ -152,7 +159,8 @@ void place_chimney(SceneSpec& spec, const assets::MeshData& mesh, const HouseFit
     if (surface_top(mesh, raw.x, raw.z, y) && fit.apply(Vec3(raw.x, y, raw.z)).y >= all.lo.y - 1e-9)
       a.y = fit.apply(Vec3(raw.x, y, raw.z)).y;
     if (h.chimney_in_mesh)
-      notices.push_back("house mesh " + mesh.source + " names a chimney: house.chimney is not used");
+      notices.push_back("house mesh " + mesh.source +
+                        " names a chimney: house.chimney is not used");
     h.chimney = a;
   } else if (h.chimney_in_mesh) {
     h.chimney = fit.apply(h.chimney);
@@ -161,9 +169,10 @@ void place_chimney(SceneSpec& spec, const assets::MeshData& mesh, const HouseFit
     for (const Vec3& p : fitted)
       if (p.y > top.y) top = p;
     h.chimney = top;
-    notices.push_back("house mesh " + mesh.source + " has no part named chimney: the strings are tied to its " +
-                      "highest point " + vec_text(top) + " (name a part chimney, or give house.chimney with " +
-                      "house.chimney_in_mesh = true)");
+    notices.push_back(
+        "house mesh " + mesh.source + " has no part named chimney: the strings are tied to its " +
+        "highest point " + vec_text(top) + " (name a part chimney, or give house.chimney with " +
+        "house.chimney_in_mesh = true)");
   }
   h.chimney_in_mesh = false;  // house frame from here on (a saved state carries it so)
 }
@@ -193,7 +202,8 @@ void place_curtains(SceneSpec& spec, const assets::MeshData& mesh, const HouseFi
                                [](const Box& b) { return b.hi.z - b.lo.z > b.hi.x - b.lo.x; }),
                 windows.end());
   if (windows.size() < all_windows)
-    notices.push_back("house mesh " + mesh.source + ": " + std::to_string(all_windows - windows.size()) +
+    notices.push_back("house mesh " + mesh.source + ": " +
+                      std::to_string(all_windows - windows.size()) +
                       " window(s) in a side wall get no curtain (rods run along x)");
   if (!windows.empty()) {
     c.width = c.height = 1e30;
@@ -202,13 +212,15 @@ void place_curtains(SceneSpec& spec, const assets::MeshData& mesh, const HouseFi
       c.height = std::min(c.height, b.hi.y - b.lo.y);
     }
     c.rods.clear();
-    for (const Box& b : windows) c.rods.push_back(inside_walls(b.top_centre(), c.width, c.height, spec.house.size));
+    for (const Box& b : windows)
+      c.rods.push_back(inside_walls(b.top_centre(), c.width, c.height, spec.house.size));
     c.count = static_cast<int>(c.rods.size());
   } else if (in_mesh) {
     for (Vec3& r : c.rods) r = inside_walls(fit.apply(r), c.width, c.height, spec.house.size);
   } else {
-    notices.push_back("house mesh " + mesh.source + " has no part named window*: no curtains (name its " +
-                      "windows window..., or give curtains.rods with curtains.rods_in_mesh = true)");
+    notices.push_back(
+        "house mesh " + mesh.source + " has no part named window*: no curtains (name its " +
+        "windows window..., or give curtains.rods with curtains.rods_in_mesh = true)");
     c.count = 0;
     c.rods.clear();
   }
@@ -231,7 +243,8 @@ bool surface_top(const assets::MeshData& mesh, double x, double z, double& y) {
     const glm::vec3& a = mesh.vertices[mesh.indices[t]].position;
     const glm::vec3& b = mesh.vertices[mesh.indices[t + 1]].position;
     const glm::vec3& c = mesh.vertices[mesh.indices[t + 2]].position;
-    const double d = (double(b.z) - c.z) * (double(a.x) - c.x) + (double(c.x) - b.x) * (double(a.z) - c.z);
+    const double d =
+        (double(b.z) - c.z) * (double(a.x) - c.x) + (double(c.x) - b.x) * (double(a.z) - c.z);
     if (std::abs(d) < 1e-18) continue;  // seen edge on from above
     const double u = ((double(b.z) - c.z) * (x - c.x) + (double(c.x) - b.x) * (z - c.z)) / d;
     const double v = ((double(c.z) - a.z) * (x - c.x) + (double(a.x) - c.x) * (z - c.z)) / d;
@@ -244,7 +257,8 @@ bool surface_top(const assets::MeshData& mesh, double x, double z, double& y) {
   return hit;
 }
 
-void fit_house_mesh(SceneSpec& spec, const assets::MeshData& mesh, std::vector<std::string>& notices) {
+void fit_house_mesh(SceneSpec& spec, const assets::MeshData& mesh,
+                    std::vector<std::string>& notices) {
   if (mesh.vertices.empty() || mesh.indices.empty())
     throw SceneError("house mesh " + mesh.source + ": no triangles");
   const Vec3 ext = to_vec(mesh.bounds_max) - to_vec(mesh.bounds_min);

@@ -29,7 +29,8 @@ HouseFit house_fit(const assets::MeshData& mesh, const Vec3& size);
 // Fits `mesh` (its source names it in messages) into spec.house and sets the physics' fields
 // from it. Notices (a chimney or windows not found) go to `notices`, one line each. Throws
 // SceneError, one line, on a mesh without a footprint or a house.chimney_node it does not hold.
-void fit_house_mesh(SceneSpec& spec, const assets::MeshData& mesh, std::vector<std::string>& notices);
+void fit_house_mesh(SceneSpec& spec, const assets::MeshData& mesh,
+                    std::vector<std::string>& notices);
 
 // The highest point of the mesh's triangles over (x, z), or nothing when no triangle covers it.
 bool surface_top(const assets::MeshData& mesh, double x, double z, double& y);

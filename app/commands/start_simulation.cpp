@@ -13,7 +13,8 @@ std::unique_ptr<Simulation> start_simulation(const SceneOptions& scene, const st
     limit_memory(scene);  // after the up-front refusal: a later allocation fails with one line
     return std::make_unique<Simulation>(std::move(spec), scene.backend);
   }
-  for (const char* opt : {"--scene", "--backend", "--balloons", "--birds", "--seed", "--dt", "--house-mesh", "--balloon-mesh"})
+  for (const char* opt :
+       {"--scene", "--backend", "--balloons", "--birds", "--seed", "--dt", "--house-mesh", "--balloon-mesh"})
     if (cmd.count(opt) > 0)
       throw SceneError(std::string("--load-state: the state carries its own scene and backend; ") + opt +
                        " cannot change them");

@@ -25,8 +25,9 @@ std::unique_ptr<btCollisionShape> hull_shape(const HouseSpec& house) {
     coords.insert(coords.end(), {q.x(), q.y(), q.z()});
   }
   btConvexHullComputer computer;
-  const btScalar shrunk = computer.compute(coords.data(), 3 * sizeof(btScalar), static_cast<int>(house.hull.size()),
-                                           kHullMargin, 0.25f);  // a thin hull: less
+  const btScalar shrunk =
+      computer.compute(coords.data(), 3 * sizeof(btScalar), static_cast<int>(house.hull.size()),
+                       kHullMargin, 0.25f);  // a thin hull: less
   auto shape = std::make_unique<btConvexHullShape>();
   const bool ok = shrunk > 0.0f && computer.vertices.size() >= 4;
   if (ok) {

@@ -2,7 +2,8 @@
 // fitted mesh's, the strings' anchor lies on the mesh's top surface (its chimney's top, or its
 // highest point), windows hold the curtains, and on both backends the house lands on its own
 // footprint and the balloons rest on its roof without sinking into it. Models nobody here made:
-// Debian's assimp-testmodels (skipped without it, a failure under CI); ours: assets/meshes/house.obj.
+// Debian's assimp-testmodels (skipped without it, a failure under CI); ours:
+// assets/meshes/house.obj.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -98,11 +99,13 @@ void expect_shape_follows(const Fitted& f, const std::string& what) {
   }
   const Vec3 anchor = f.spec.house.chimney;
   const double top = top_over(f.mesh, f.vertices, anchor.x, anchor.z);
-  EXPECT_NEAR(anchor.y, top, 1e-4 * f.spec.house.size.y) << what << ": the anchor is not on the top surface";
+  EXPECT_NEAR(anchor.y, top, 1e-4 * f.spec.house.size.y)
+      << what << ": the anchor is not on the top surface";
 }
 
 TEST(HouseMesh, OtherProjectsModelsGiveTheColliderAndAnchor) {
-  if (!have_models()) LAHAUT_SKIP_OR_FAIL_IN_CI("needs Debian's assimp-testmodels (" << kModels << ")");
+  if (!have_models())
+    LAHAUT_SKIP_OR_FAIL_IN_CI("needs Debian's assimp-testmodels (" << kModels << ")");
   for (const std::string& m : kTestModels) {
     const Fitted f = fit(kModels / m);
     expect_shape_follows(f, m);
@@ -124,7 +127,8 @@ TEST(HouseMesh, OurHousesChimneyHoldsTheStrings) {
   const cli::HouseFit k = cli::house_fit(f.mesh, resolve_scene("seed").house.size);
   for (const assets::NamedPart& p : f.mesh.named)
     if (p.name.find("chimney") != std::string::npos)
-      lo = glm::min(lo, k.apply(Vec3(p.bounds_min))), hi = glm::max(hi, k.apply(Vec3(p.bounds_max)));
+      lo = glm::min(lo, k.apply(Vec3(p.bounds_min))),
+      hi = glm::max(hi, k.apply(Vec3(p.bounds_max)));
   ASSERT_TRUE(std::isfinite(lo.x)) << "house.obj has parts named chimney";
   EXPECT_NEAR(f.spec.house.chimney.x, 0.5 * (lo.x + hi.x), 1e-9);
   EXPECT_NEAR(f.spec.house.chimney.z, 0.5 * (lo.z + hi.z), 1e-9);
@@ -139,10 +143,12 @@ fs::path write_named_house(const fs::path& dir) {
   const auto box = [&](const char* name, Vec3 a, Vec3 b, int& base) {
     o << "o " << name << "\n";
     for (int i = 0; i < 8; ++i)
-      o << "v " << (i & 1 ? b.x : a.x) << " " << (i & 2 ? b.y : a.y) << " " << (i & 4 ? b.z : a.z) << "\n";
+      o << "v " << (i & 1 ? b.x : a.x) << " " << (i & 2 ? b.y : a.y) << " " << (i & 4 ? b.z : a.z)
+        << "\n";
     const int f[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                           {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-    for (const auto& t : f) o << "f " << base + t[0] << " " << base + t[1] << " " << base + t[2] << "\n";
+    for (const auto& t : f)
+      o << "f " << base + t[0] << " " << base + t[1] << " " << base + t[2] << "\n";
     base += 8;
   };
   int base = 1;
@@ -178,7 +184,8 @@ TEST(HouseMesh, NamedChimneyAndWindows) {
 }
 
 TEST(HouseMesh, ChimneyAndRodsInMeshCoordinates) {
-  if (!have_models()) LAHAUT_SKIP_OR_FAIL_IN_CI("needs Debian's assimp-testmodels (" << kModels << ")");
+  if (!have_models())
+    LAHAUT_SKIP_OR_FAIL_IN_CI("needs Debian's assimp-testmodels (" << kModels << ")");
   SceneSpec spec = resolve_scene("seed");
   const assets::MeshData mesh = assets::load_mesh(kModels / "OBJ/box.obj");
   const cli::HouseFit k = cli::house_fit(mesh, spec.house.size);
@@ -220,20 +227,23 @@ TEST(HouseMesh, AChimneyNodeNotInTheMeshIsRefused) {
 class HouseMeshFlight : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(HouseMeshFlight, LandsOnItsFootprint) {
-  if (!have_models()) LAHAUT_SKIP_OR_FAIL_IN_CI("needs Debian's assimp-testmodels (" << kModels << ")");
+  if (!have_models())
+    LAHAUT_SKIP_OR_FAIL_IN_CI("needs Debian's assimp-testmodels (" << kModels << ")");
   for (const std::string& m : {std::string("Collada/duck.dae"), std::string("PLY/Wuson.ply")}) {
     SceneSpec spec = fit(kModels / m).spec;
     spec.balloons.count = 0;
     spec.house.position.y = spec.ground.height + 0.5;
     Simulation sim(spec, GetParam());
     for (int i = 0; i < std::lround(3.0 / spec.dt); ++i) sim.step();
-    EXPECT_NEAR(sim.snapshot().house_position.y, spec.ground.height, 0.01) << m << " on " << GetParam();
+    EXPECT_NEAR(sim.snapshot().house_position.y, spec.ground.height, 0.01)
+        << m << " on " << GetParam();
     EXPECT_NEAR(sim.snapshot().house_velocity.y, 0.0, 0.01) << m;
   }
 }
 
 TEST_P(HouseMeshFlight, BalloonsDoNotSinkIntoTheRoof) {
-  if (!have_models()) LAHAUT_SKIP_OR_FAIL_IN_CI("needs Debian's assimp-testmodels (" << kModels << ")");
+  if (!have_models())
+    LAHAUT_SKIP_OR_FAIL_IN_CI("needs Debian's assimp-testmodels (" << kModels << ")");
   const Fitted f = fit(kModels / "Collada/duck.dae");
   SceneSpec spec = f.spec;
   spec.house.fixed = true;
@@ -251,7 +261,8 @@ TEST_P(HouseMeshFlight, BalloonsDoNotSinkIntoTheRoof) {
     for (const BalloonView& b : sim.snapshot().balloons) {
       const Vec3 c = Vec3(b.position) - house;
       const double top = top_over(f.mesh, f.vertices, c.x, c.z);
-      if (!std::isfinite(top) || c.y < top - spec.house.size.y * 0.5) continue;  // beside, or under a overhang
+      if (!std::isfinite(top) || c.y < top - spec.house.size.y * 0.5)
+        continue;  // beside, or under a overhang
       ++over_roof;
       worst = std::min(worst, (c.y - b.radius) - top);
     }
@@ -268,7 +279,8 @@ INSTANTIATE_TEST_SUITE_P(Backends, HouseMeshFlight, ::testing::ValuesIn(backend_
 // become balloon.obj's (the big sphere of radius 1 at the origin, the knot's tip below), and its
 // normals stay unit length.
 TEST(BalloonMesh, AnySizeIsFittedToTheTwoSpheres) {
-  if (!have_models()) LAHAUT_SKIP_OR_FAIL_IN_CI("needs Debian's assimp-testmodels (" << kModels << ")");
+  if (!have_models())
+    LAHAUT_SKIP_OR_FAIL_IN_CI("needs Debian's assimp-testmodels (" << kModels << ")");
   const assets::MeshData ours = assets::load_mesh(assets::asset_path("meshes/balloon.obj"));
   for (const std::string& m : {std::string("PLY/Wuson.ply"), std::string("Collada/duck.dae")}) {
     assets::MeshData b = assets::load_mesh(kModels / m);
@@ -291,27 +303,32 @@ TEST(HouseMeshCli, OptionAndSceneTableFlyTheSame) {
     s << "extends = \"seed\"\n[meshes]\nhouse = \"named_house.obj\"\n";
   }
   for (const std::string& backend : backend_names()) {
-    const auto a = test::run_lahaut_argv({"step", "--scene", "seed", "--house-mesh", mesh.string(), "--backend",
-                                          backend, "--seconds", "1", "--json"},
+    const auto a = test::run_lahaut_argv({"step", "--scene", "seed", "--house-mesh", mesh.string(),
+                                          "--backend", backend, "--seconds", "1", "--json"},
                                          dir);
-    const auto b = test::run_lahaut_argv(
-        {"step", "--scene", (dir / "with_mesh.toml").string(), "--backend", backend, "--seconds", "1", "--json"}, dir);
-    const auto plain = test::run_lahaut_argv({"step", "--scene", "seed", "--backend", backend, "--seconds", "1", "--json"}, dir);
+    const auto b = test::run_lahaut_argv({"step", "--scene", (dir / "with_mesh.toml").string(),
+                                          "--backend", backend, "--seconds", "1", "--json"},
+                                         dir);
+    const auto plain = test::run_lahaut_argv(
+        {"step", "--scene", "seed", "--backend", backend, "--seconds", "1", "--json"}, dir);
     ASSERT_EQ(a.exit_code, 0) << a.err;
     ASSERT_EQ(b.exit_code, 0) << b.err;
-    const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out), jp = nlohmann::json::parse(plain.out);
+    const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out),
+               jp = nlohmann::json::parse(plain.out);
     EXPECT_EQ(ja["state_hash"], jb["state_hash"]) << backend;
     EXPECT_NE(ja["state_hash"], jp["state_hash"]) << backend << ": the mesh changes the physics";
     // The anchor and bounds, world: the house's position plus the fitted chimney and box.
     const SceneSpec fitted = fit(mesh).spec;
     const auto pos = ja["house_position"];
     for (int i = 0; i < 3; ++i)
-      EXPECT_NEAR(ja["house_anchor"][i].get<double>(), pos[i].get<double>() + fitted.house.chimney[i], 1e-6);
+      EXPECT_NEAR(ja["house_anchor"][i].get<double>(),
+                  pos[i].get<double>() + fitted.house.chimney[i], 1e-6);
     EXPECT_NEAR(ja["house_bounds"][1][1].get<double>() - ja["house_bounds"][0][1].get<double>(),
                 fitted.house.size.y, 1e-9);
     EXPECT_NEAR(ja["house_bounds"][0][1].get<double>(), pos[1].get<double>(), 1e-9);
   }
-  for (const char* command : {"bench", "compare", "export"}) {  // every scene-running command has them
+  for (const char* command :
+       {"bench", "compare", "export"}) {  // every scene-running command has them
     const auto help = test::run_lahaut_argv({command, "--help"}, dir);
     EXPECT_NE(help.out.find("--house-mesh"), std::string::npos) << command;
     EXPECT_NE(help.out.find("--balloon-mesh"), std::string::npos) << command;
@@ -324,7 +341,8 @@ TEST(HouseMeshCli, BadHouseMeshesAreOneLineAndExitTwo) {
   const fs::path mesh = write_named_house(dir);
   {
     std::ofstream s(dir / "bad_node.toml");
-    s << "extends = \"seed\"\n[house]\nchimney_node = \"flue\"\n[meshes]\nhouse = \"named_house.obj\"\n";
+    s << "extends = \"seed\"\n[house]\nchimney_node = \"flue\"\n[meshes]\nhouse = "
+         "\"named_house.obj\"\n";
   }
   const std::string no_triangles = std::string(LAHAUT_TEST_DATA) + "/bad/no_triangles.obj";
   const std::vector<std::vector<std::string>> runs = {

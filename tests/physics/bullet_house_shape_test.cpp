@@ -2,9 +2,9 @@
 // hull (as before house meshes), and for a hull its collision surface, margin included, is the
 // points' hull: the shape's bounds are the points' bounds, so a house mesh rests on its own
 // lowest point.
-#include <gtest/gtest.h>
-
 #include "bullet/bullet_house_shape.hpp"
+
+#include <gtest/gtest.h>
 
 namespace lahaut {
 namespace {
@@ -29,7 +29,7 @@ TEST(BulletHouseShape, AHullsSurfaceIsItsPoints) {
   // A gabled house: a 4 x 2 x 3 block under a ridge 3 high (house frame: base centre at 0).
   HouseSpec h;
   h.size = {4.0, 3.0, 3.0};
-  h.hull = {{-2, 0, -1.5}, {2, 0, -1.5}, {-2, 0, 1.5}, {2, 0, 1.5}, {-2, 2, -1.5},
+  h.hull = {{-2, 0, -1.5}, {2, 0, -1.5}, {-2, 0, 1.5}, {2, 0, 1.5},  {-2, 2, -1.5},
             {2, 2, -1.5},  {-2, 2, 1.5}, {2, 2, 1.5},  {0, 3, -1.5}, {0, 3, 1.5}};
   const auto shape = bullet::make_house_shape(h);
   ASSERT_EQ(shape->getShapeType(), CONVEX_HULL_SHAPE_PROXYTYPE);
@@ -37,7 +37,8 @@ TEST(BulletHouseShape, AHullsSurfaceIsItsPoints) {
   // Support along each axis (what the contacts use): the points' extent, body centre 1.5 up.
   const auto reach = [&](btVector3 d) { return hull.localGetSupportingVertex(d).dot(d); };
   EXPECT_NEAR(reach({0, -1, 0}), 1.5, 2e-3);  // the base
-  EXPECT_NEAR(reach({0, 1, 0}), 1.5, 5e-3);   // the ridge (a ridge edge rounds by a part of the margin)
+  EXPECT_NEAR(reach({0, 1, 0}), 1.5,
+              5e-3);  // the ridge (a ridge edge rounds by a part of the margin)
   EXPECT_NEAR(reach({1, 0, 0}), 2.0, 2e-3);
   EXPECT_NEAR(reach({0, 0, -1}), 1.5, 2e-3);
   // Over the eaves the roof is lower than the ridge: a hull, not the box.

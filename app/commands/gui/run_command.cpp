@@ -92,7 +92,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
     o.auto_resolution = !opts->render_scale.has_value();  // a scale asked for stays put
     o.vsync = !opts->no_vsync;
     // The command line's meshes override the scene's [meshes] keys.
-    const SceneMeshes meshes(opts->scene.house_mesh, opts->scene.balloon_mesh, opts->bird_meshes, o.spec, opts->scene.scene);
+    const SceneMeshes meshes(opts->scene.house_mesh, opts->scene.balloon_mesh, opts->bird_meshes, o.spec,
+                             opts->scene.scene);
     o.house_mesh = meshes.house.path;
     o.balloon_mesh = meshes.balloon.path;
     o.bird_up_mesh = meshes.bird_up.path;
