@@ -23,6 +23,7 @@ std::string divergence_parameters(const SceneSpec& spec, double dt, int substeps
 #include <cmath>
 #include <limits>
 
+#include "air_gusts.hpp"
 #include "backend.hpp"
 #include "forces.hpp"
 
@@ -33,7 +34,7 @@ double kinetic_energy_bound(const SceneSpec& s, int balloons, double house_speed
   if (!(b.drag > 0.0)) return std::numeric_limits<double>::infinity();
   const double g = std::sqrt(s.gravity.x * s.gravity.x + s.gravity.y * s.gravity.y + s.gravity.z * s.gravity.z);
   const Vec3& w = s.air.wind;
-  const double wind = std::sqrt(w.x * w.x + w.y * w.y + w.z * w.z);
+  const double wind = std::sqrt(w.x * w.x + w.y * w.y + w.z * w.z) + AirGusts::max_speed(s.air);
   const double relative = (std::abs(b.buoyancy) + b.mass * g) / b.drag + wind + std::sqrt(2.0) * b.spawn_speed;
   const double n = std::max(0, balloons);
   const double cloth = std::max(0, s.curtains.count) * double(s.curtains.rows) * double(s.curtains.cols);

@@ -103,6 +103,13 @@ const std::vector<Key> kTable = {
         .in_panel({"Air", "wind", -10.0, 10.0, "%.2f", false,
                    "Wind velocity: x east, y up (an updraft or a downdraft), z towards the default\n"
                    "camera. Drags the house, the balloons and the curtains."}),
+    // Gusts (physics/air_gusts.hpp): the amplitude is live; the scales act at the next build.
+    LAHAUT_KEY("air", "gusts", air.gusts, "L/s", kNonNegative)
+        .in_panel({"Air", "gusts", 0.0, 3.0, "%.2f", false,
+                   "Rms speed of the gusts: smooth, divergence-free curl noise drawn from the\n"
+                   "scene's seed, added to the wind on the balloons and the curtains. 0: none."}),
+    LAHAUT_KEY("air", "gust_length", air.gust_length, "L", kPositive),
+    LAHAUT_KEY("air", "gust_time", air.gust_time, "s", kPositive),
 
     LAHAUT_KEY("curtains", "count", curtains.count, "-", kNonNegative),
     // rows and cols must be >= 2 only when there are curtains: checked in validate_scene.

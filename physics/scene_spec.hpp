@@ -72,6 +72,11 @@ struct AirSpec {
   double density = 1.0;        // rho0, density at the ground (lift and buoyancy scale with rho/rho0)
   double scale_height = 10.0;  // H; 0 means uniform air
   Vec3 wind{0.0, 0.0, 0.0};    // air velocity, world
+  // Gusts (air_gusts.hpp): a divergence-free curl-noise field added to the wind, drawn from the
+  // scene's seed. gusts is its rms speed (0: off); gust_length and gust_time its scales.
+  double gusts = 0.0;
+  double gust_length = 6.0;
+  double gust_time = 4.0;
 };
 
 struct CurtainSpec {

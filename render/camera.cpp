@@ -1,4 +1,5 @@
 #include "render/camera.hpp"
+#include "render/lighting.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -80,7 +81,7 @@ Bounds canopy_bounds(const WorldSnapshot& s) {
 }
 
 const std::vector<std::string>& camera_preset_names() {
-  static const std::vector<std::string> names{"default", "front", "side", "top", "follow", "back"};
+  static const std::vector<std::string> names{"default", "front", "side", "top", "follow", "back", "backlit"};
   return names;
 }
 
@@ -184,6 +185,14 @@ std::optional<Camera> camera_preset(std::string_view name, const WorldSnapshot& 
     // their smoke and flames against the wall and the sky.
     const glm::vec3 target = s.house_position + glm::vec3(0.0f, 0.7f, -0.5f * s.house_size.z - 1.0f);
     return orbit_camera(target, 222.0f, 10.0f, 5.5f);
+  }
+  if (name == "backlit") {
+    // Looking up at the canopy against the sun (the default Lighting's): from the side away from
+    // it and from below, so the sun is about 30 degrees above the line of sight and the balloons
+    // are lit from behind (their latex glows at the rims, balloon_shading.glsl).
+    const glm::vec3 sun = Lighting{}.towards_sun;
+    const float sun_yaw = glm::degrees(std::atan2(sun.x, sun.z));
+    return fit_camera(all, centre, sun_yaw + 180.0f, -20.0f, aspect, 0.04f);
   }
   return std::nullopt;
 }

@@ -14,6 +14,10 @@ struct Lighting {
   float exposure = 1.0f;
   float fog_density = 0.0035f;  // per scene unit; distant ground fades into the horizon
   float shadow_softness = 0.06f;  // PCF tap spacing, world units (at least 1.5 shadow-map texels)
+  // The sun through the balloons' latex (balloon_shading.glsl): 1 lets a balloon between the
+  // camera and the sun glow most at its rim, where the view crosses the most latex; 0 leaves the
+  // flat glow of before (`lahaut render --no-latex`, for comparisons).
+  float latex_transmission = 1.0f;
 };
 
 }  // namespace lahaut::render

@@ -292,11 +292,13 @@ struct SceneRenderer::Impl {
     glEnable(GL_CULL_FACE);
     use_with_frame(balloon, f, L);
     balloon.set("u_alpha", alpha);
+    balloon.set("u_latex", L.latex_transmission);
     if (alpha < 1.0f) balloon.set("u_shadows_on", 0);
     balloons->draw_meshes(st);
     glDisable(GL_CULL_FACE);
     use_with_frame(impostor, f, L);
     impostor.set("u_alpha", alpha);
+    impostor.set("u_latex", L.latex_transmission);
     if (alpha < 1.0f) impostor.set("u_shadows_on", 0);
     impostor.set("u_camera_up", glm::vec3(f.view[0][1], f.view[1][1], f.view[2][1]));
     balloons->draw_impostors(st);

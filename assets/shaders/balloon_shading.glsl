@@ -1,9 +1,13 @@
 // Latex balloon shading, shared by the mesh balloons (balloon.frag) and the impostors
 // (impostor.frag) so the two levels of detail light alike: wrapped diffuse (light creeps round
-// the terminator), sun shining through when backlit, a small bright specular highlight and a
-// broad sheen, a soft Fresnel rim of sky. local_y: the height on the unit balloon (the neck
-// and knot, below -1.25, are darker and matte); vis: the sun's visibility there.
+// the terminator), the sun shining through the latex when backlit (brightest at the rim, where
+// the view crosses the most latex: the film's canopy glows at its edges against the sun), a
+// small bright specular highlight and a broad sheen, a soft Fresnel rim of sky. local_y: the
+// height on the unit balloon (the neck and knot, below -1.25, are darker and matte); vis: the
+// sun's visibility there.
 #include "common.glsl"
+
+uniform float u_latex;  // Lighting::latex_transmission: 1 the latex's rim glow, 0 the flat glow
 
 // One hardware 2x2 PCF tap of the sun's shadow map (sun_visibility takes 9): for balloons a
 // few pixels wide, where the softer edge cannot be seen and nine taps cost half the frame.
@@ -21,8 +25,19 @@ vec4 shade_balloon(vec3 world, vec3 n, vec3 color, float local_y, float vis, flo
   float ndl = dot(n, u_towards_sun);
   float wrap = max((ndl + 0.4) / 1.4, 0.0);
   vec3 diffuse = albedo * (sky_light(n) * 0.55 + u_sun_color * wrap * mix(0.25, 1.0, vis) * 0.85);
+  // The sun through the latex, for a balloon between the camera and the sun: light enters the
+  // lit far side, crosses the gas and leaves through the membrane facing the camera, scattered
+  // forward about the sun's direction (back). A thin membrane scatters in proportion to the latex
+  // the view ray crosses, thickness / (n . v), saturating as 1 - exp(-tau / (n . v)): face on a
+  // little dimmer than the flat 0.35 of before (0.27), up to 4.5 times that towards the rim and
+  // deeper in colour there (the light is filtered by more latex: albedo^2 at the edge), so a
+  // back-lit balloon glows at its edges. u_latex = 0: the flat glow of before. Front lit (the sun
+  // behind the camera), back = 0 and nothing changes.
   float back = pow(max(dot(-v, u_towards_sun), 0.0), 4.0);
-  vec3 through = albedo * u_sun_color * back * 0.35;
+  const float kTau = 0.25;
+  float nv = max(dot(n, v), 0.0);
+  vec3 latex = 1.2 * (1.0 - exp(-kTau / max(nv, 0.05))) * mix(albedo, vec3(1.0), nv);
+  vec3 through = albedo * u_sun_color * back * mix(vec3(0.35), latex, u_latex);
   vec3 h = normalize(v + u_towards_sun);
   float nh = max(dot(n, h), 0.0);
   float gloss = 1.0 - knot;

@@ -89,6 +89,7 @@ void BulletBackend::step(double dt, const Controls& controls) {
     }
     bullet::add_balloon(s, s.factory->spawn(bullet::house_base(s), occupied, bullet::house_velocity(s)));
   }
+  s.gusts.follow(s.spec.air, s.spec.seed);
   bullet::update_sleep(s);  // a control or a new or released balloon wakes them before the tick
   if (s.tuning.one_group_while_awake)
     s.world->getSimulationIslandManager()->setSplitIslands(s.asleep);

@@ -154,7 +154,7 @@ void apply_balloon_forces(Scene& s) {
     const Vec3 v = to_vec(body.getLinearVelocity());
     // Buoyancy acts at the big sphere's centre, which is the body origin: no torque.
     const Vec3 f = forces::balloon_buoyancy(s.spec, x.y) +
-                   forces::linear_drag(s.spec.balloons.drag, v, s.spec.air.wind);
+                   forces::linear_drag(s.spec.balloons.drag, v, s.gusts.wind(s.spec.air.wind, x, s.time));
     body.applyCentralForce(to_bt(f));
   }
 }

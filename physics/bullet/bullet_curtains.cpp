@@ -102,7 +102,7 @@ void apply_curtain_forces(Scene& s) {
   const CurtainSpec& c = s.spec.curtains;
   const int rows = std::max(2, c.rows), cols = std::max(2, c.cols);
   const double cell = (c.width / (cols - 1)) * (c.height / (rows - 1));
-  const Vec3 w = s.spec.air.wind - house_velocity(s);
+  const Vec3 w = s.gusts.wind(s.spec.air.wind, house_base(s), s.time) - house_velocity(s);
   for (Curtain& cu : s.curtains) {
     btSoftBody& cloth = *cu.cloth;
     for (int r = 1; r < rows; ++r) {

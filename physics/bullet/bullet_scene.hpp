@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "air_gusts.hpp"
 #include "backend.hpp"
 #include "balloon_factory.hpp"
 #include "bullet_broadphase.hpp"
@@ -75,6 +76,7 @@ struct Scene {
 
   Vec3 thrust{0.0};
   double time = 0.0;
+  AirGusts gusts;  // follows spec.air and spec.seed, at each step; sampled at time
   // Sleeping (tuning.sleeping): whether the balloons were put to sleep, and where the house was.
   bool asleep = false;
   Vec3 asleep_at{0.0};

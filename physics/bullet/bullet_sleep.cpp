@@ -31,7 +31,8 @@ void update_sleep(Scene& s) {
   const Vec3 base = house_base(s);
   const bool house_moves = length(house_velocity(s)) > s.tuning.wake_house_speed ||
                            (s.asleep && length(base - s.asleep_at) > s.tuning.wake_house_drift);
-  const bool pushed = s.thrust.x != 0.0 || s.thrust.y != 0.0 || s.thrust.z != 0.0;
+  // Gusts blow on the canopy all the time: it never rests while they are on.
+  const bool pushed = s.thrust.x != 0.0 || s.thrust.y != 0.0 || s.thrust.z != 0.0 || s.gusts.on();
   if (s.wake_request || house_moves || pushed) {
     s.wake_request = false;
     wake_all(s);

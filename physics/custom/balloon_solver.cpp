@@ -196,7 +196,8 @@ void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& ho
   halves([&](int half, int lo, int hi) {
     double v_max2 = 0.0, worst = 0.0;
     for (int s = lo; s < hi; ++s) {
-      const Vec3 f = forces::balloon_buoyancy(spec, p_[s].y) + weight_wind;
+      Vec3 f = forces::balloon_buoyancy(spec, p_[s].y) + weight_wind;
+      if (gusts_) f += c * gusts_->at(p_[s], gust_t_);  // drag toward the gusts too: c (w + g - v)
       const Vec3 v = (v_[s] + hm * f) * damp;
       v_[s] = v;
       const Vec3 ls = -u_[s] * offset_[s];

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "air_gusts.hpp"
 #include "custom/balloon_set.hpp"
 #include "custom/contacts.hpp"
 #include "custom/worker.hpp"
@@ -58,6 +59,9 @@ class BalloonSolver {
   // The second thread to share the work with (nullptr: none). Not owned; the results do not
   // depend on it.
   void set_worker(Worker* worker) { worker_ = worker; }
+  // The gust field the forces sample (nullptr or off: none) and the time to sample it at, set
+  // before each step. Not owned.
+  void set_gusts(const AirGusts* gusts, double t) { gusts_ = gusts && gusts->on() ? gusts : nullptr, gust_t_ = t; }
   int64_t rebuilds() const { return rebuilds_; }
   // Everything that carries over from one step to the next (the slots' order, the contact list
   // and what it was built from), for CustomBackend::save_state; balloon_solver_state.cpp.
@@ -98,6 +102,8 @@ class BalloonSolver {
   void sweep(F&& group);
 
   Worker* worker_ = nullptr;
+  const AirGusts* gusts_ = nullptr;
+  double gust_t_ = 0.0;
   int n_ = 0;
   bool layout_valid_ = false;
   bool list_valid_ = false;

@@ -167,13 +167,16 @@ void CustomBackend::step(double dt, const Controls& controls) {
     n_attached_ = balloons_.attached_count();
     const int n = substeps(dt) * crossing_split(dt / substeps(dt));
     const double h = dt / n;
+    gusts_.follow(spec_.air, spec_.seed);
+    solver_.set_gusts(&gusts_, time_);
     solver_.begin_step(balloons_);
     for (int s = 0; s < n; ++s) substep(h, controls.thrust);
     solver_.end_step(balloons_);
     // Strings do not push back on their balloons, and backward Euler is stable at any step:
     // once per step, after the balloons.
     strings_.step(dt, spec_.gravity, house_, balloons_);
-    curtains_.step(dt, house_p0, house_.p, spec_.air.wind);
+    // The curtains hang in the gust at the house (one gust for both: they are a metre apart).
+    curtains_.step(dt, house_p0, house_.p, gusts_.wind(spec_.air.wind, house_.p, time_));
     for (int i = 0; i < balloons_.size(); ++i)
       if (!balloons_.attached[i]) balloons_.free_age[i] += dt;
     time_ += dt;

@@ -103,6 +103,7 @@ class CustomBackend : public Backend {
   custom::BalloonSet balloons_;
   std::unique_ptr<custom::Worker> worker_ = std::make_unique<custom::Worker>();
   custom::BalloonSolver solver_;
+  AirGusts gusts_;  // follows spec_.air and spec_.seed, at each step
   custom::StringSet strings_;
   custom::CurtainSet curtains_;
   std::vector<uint8_t> keep_;

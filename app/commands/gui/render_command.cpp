@@ -48,6 +48,7 @@ struct RenderOptions {
   int samples = 4;
   bool boost = false;
   bool no_cull = false;
+  bool no_latex = false;  // the balloons' flat sun glow of before, without the latex's rim
   std::vector<std::string> hide;  // of house, ground, sky
   std::vector<double> motor;  // X,Y,Z thrust held the whole run
 };
@@ -97,6 +98,7 @@ class Renderer {
       return std::find(o.hide.begin(), o.hide.end(), part) == o.hide.end();
     };
     scene_.set_parts({shown("house"), shown("ground"), shown("sky")});
+    if (o.no_latex) scene_.lighting().latex_transmission = 0.0f;
   }
 
   // Draws the snapshot and reads it back; returns the pixels. Times draw + resolve + readback.
@@ -260,6 +262,8 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--samples", opts->samples, "MSAA samples")->check(in_range(0, 16))->capture_default_str();
   cmd->add_flag("--no-cull", opts->no_cull,
                 "draw the balloons other balloons hide too (occlusion culling off: same picture, slower)");
+  cmd->add_flag("--no-latex", opts->no_latex,
+                "balloons without the sun's transmission through the latex (no rim glow when backlit; for comparison)");
   cmd->add_option("--hide", opts->hide, "leave these fixed parts out of the picture: house,ground,sky (any of them)")
       ->delimiter(',')
       ->check(CLI::IsMember({"house", "ground", "sky"}));
