@@ -80,11 +80,15 @@ void AirGusts::follow(const AirSpec& air, uint64_t seed) {
 
 Vec3 AirGusts::at(const Vec3& x, double t) const {
   if (!on_) return Vec3{0.0};
+  // Phases, then sines, then the sums, each its own loop: the first two vectorise (the sums keep
+  // their order, so the result is the same to the bit as one loop's).
+  alignas(32) double s[kModes];
+  for (int i = 0; i < kModes; ++i) s[i] = kx_[i] * x.x + ky_[i] * x.y + kz_[i] * x.z + w_[i] * t + phi_[i];
+  for (int i = 0; i < kModes; ++i) s[i] = sin_turns(s[i]);
   double ux = 0.0, uy = 0.0, uz = 0.0;
-  for (int i = 0; i < kModes; ++i) {
-    const double s = sin_turns(kx_[i] * x.x + ky_[i] * x.y + kz_[i] * x.z + w_[i] * t + phi_[i]);
-    ux += s * ax_[i], uy += s * ay_[i], uz += s * az_[i];
-  }
+  for (int i = 0; i < kModes; ++i) ux += s[i] * ax_[i];
+  for (int i = 0; i < kModes; ++i) uy += s[i] * ay_[i];
+  for (int i = 0; i < kModes; ++i) uz += s[i] * az_[i];
   return {ux, uy, uz};
 }
 

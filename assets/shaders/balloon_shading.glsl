@@ -33,11 +33,14 @@ vec4 shade_balloon(vec3 world, vec3 n, vec3 color, float local_y, float vis, flo
   // deeper in colour there (the light is filtered by more latex: albedo^2 at the edge), so a
   // back-lit balloon glows at its edges. u_latex = 0: the flat glow of before. Front lit (the sun
   // behind the camera), back = 0 and nothing changes.
-  float back = pow(max(dot(-v, u_towards_sun), 0.0), 4.0);
+  // The latex's forward lobe is broader than the flat glow's (cos^2 against cos^4): a canopy
+  // seen 30 degrees off the sun still glows.
+  float forward = max(dot(-v, u_towards_sun), 0.0);
+  float back = forward * forward;
   const float kTau = 0.25;
   float nv = max(dot(n, v), 0.0);
   vec3 latex = 1.2 * (1.0 - exp(-kTau / max(nv, 0.05))) * mix(albedo, vec3(1.0), nv);
-  vec3 through = albedo * u_sun_color * back * mix(vec3(0.35), latex, u_latex);
+  vec3 through = albedo * u_sun_color * mix(vec3(0.35 * back * back), back * latex, u_latex);
   vec3 h = normalize(v + u_towards_sun);
   float nh = max(dot(n, h), 0.0);
   float gloss = 1.0 - knot;

@@ -74,8 +74,8 @@ TEST(SceneKeys, AsManyKeysAsSceneSpecHasFields) {
   EXPECT_EQ(sizeof(BalloonSpec), 2 * sizeof(int) + 13 * d + vec);
   EXPECT_EQ(count["strings"], 10);
   EXPECT_EQ(sizeof(StringSpec), 8 * d + str + 8 /* int particles, padded */);
-  EXPECT_EQ(count["air"], 3);
-  EXPECT_EQ(sizeof(AirSpec), 2 * d + v);
+  EXPECT_EQ(count["air"], 6);
+  EXPECT_EQ(sizeof(AirSpec), 5 * d + v);
   EXPECT_EQ(count["curtains"], 14);
   EXPECT_EQ(sizeof(CurtainSpec), 16 /* 3 ints, padded */ + 10 * d + vec);
   EXPECT_EQ(count["thrust"], 2);
