@@ -147,6 +147,21 @@ TEST_P(GustsOn, SameSeedSameFlightAnotherSeedAnother) {
   EXPECT_NE(a, hash_after(GetParam(), up_with_gusts(0.0, 5), 2.0));  // the gusts change the flight
 }
 
+// The field is drawn from the restored scene's keys and seed: a saved state goes on with the same
+// gusts as the flight it was saved from.
+TEST_P(GustsOn, ARestoredStateGoesOnInTheSameGusts) {
+  const SceneSpec spec = up_with_gusts(kGust, 5);
+  auto a = make_backend(GetParam());
+  a->build(spec);
+  for (int i = 0; i < 30; ++i) a->step(spec.dt, {});
+  const std::vector<uint8_t> saved = a->save_state();
+  for (int i = 0; i < 30; ++i) a->step(spec.dt, {});
+  auto b = make_backend(GetParam());
+  b->restore_state(saved);
+  for (int i = 0; i < 30; ++i) b->step(spec.dt, {});
+  EXPECT_EQ(a->state_hash(), b->state_hash());
+}
+
 struct Flight {
   double canopy_energy = 0.0;  // mean over the last 10 s of sum 1/2 m |v - v_mean|^2, attached balloons
   double worst_overlap = 0.0;  // max_penetration_ratio over the whole flight
