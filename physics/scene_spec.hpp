@@ -29,12 +29,6 @@ struct HouseSpec {
   Vec3 chimney{-0.4, 2.9, 0.8};   // where the strings gather, house frame
   double drag = 1.0;              // linear drag: F = -drag * (v - wind)
   bool fixed = false;             // a fixed house does not move (test scenes)
-  // How the balloons lift the house. "tethers": each balloon's buoyancy, weight and drag (and
-  // its string's) reach the house through its tether and the house's motion follows from the
-  // canopy's. "seed": the original's formula, n * balloons.lift at the house's own altitude,
-  // whatever the balloons do (the default, as every default here is the seed's, so that its
-  // equilibria stay the original's; the named scenes built on it fly on "tethers").
-  std::string lift_model = "seed";
   bool chimney_in_mesh = false;   // see below
   // From a house mesh (app/commands/house_mesh_fit.cpp fills these from [meshes] house or
   // --house-mesh; the physics sees only numbers). hull: the collider's points, house frame, at
@@ -43,6 +37,12 @@ struct HouseSpec {
   // chimney_node: the mesh part whose top the strings are tied to (default: one named *chimney*).
   std::vector<Vec3> hull;
   std::string chimney_node;
+  // How the balloons lift the house. "tethers": each balloon's buoyancy, weight and drag (and
+  // its string's) reach the house through its tether and the house's motion follows from the
+  // canopy's. "seed": the original's formula, n * balloons.lift at the house's own altitude,
+  // whatever the balloons do (the default, as every default here is the seed's, so that its
+  // equilibria stay the original's; the named scenes built on it fly on "tethers").
+  std::string lift_model = "seed";
 };
 
 struct BalloonSpec {
@@ -91,6 +91,11 @@ struct AirSpec {
   double density = 1.0;        // rho0, density at the ground (lift and buoyancy scale with rho/rho0)
   double scale_height = 10.0;  // H; 0 means uniform air
   Vec3 wind{0.0, 0.0, 0.0};    // air velocity, world
+  // Gusts (air_gusts.hpp): a divergence-free curl-noise field added to the wind, drawn from the
+  // scene's seed. gusts is its rms speed (0: off); gust_length and gust_time its scales.
+  double gusts = 0.0;
+  double gust_length = 6.0;
+  double gust_time = 4.0;
 };
 
 struct CurtainSpec {

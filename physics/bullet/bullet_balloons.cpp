@@ -157,7 +157,7 @@ void apply_balloon_forces(Scene& s) {
     const Vec3 v = to_vec(body.getLinearVelocity());
     // Buoyancy acts at the big sphere's centre, which is the body origin: no torque.
     Vec3 f = forces::balloon_buoyancy(s.spec, x.y) +
-             forces::linear_drag(s.spec.balloons.drag, v, s.spec.air.wind);
+             forces::linear_drag(s.spec.balloons.drag, v, s.gusts.wind(s.spec.air.wind, x, s.time));
     // Under the tethers model a tied balloon also carries its string's weight and drag (at the
     // centre, as the custom solver takes it).
     if (strings_pull && bp->attached) f += forces::string_pull(s.spec, v);

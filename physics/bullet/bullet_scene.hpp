@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "air_gusts.hpp"
 #include "backend.hpp"
 #include "balloon_factory.hpp"
 #include "bullet_broadphase.hpp"
@@ -79,6 +80,7 @@ struct Scene {
   // The impulse the tethers gave the house in this step (house.lift_model "tethers"): the
   // solver's rows and the after-tick hold; stats.house_pull is it over the step.
   Vec3 pull_impulse{0.0};
+  AirGusts gusts;  // follows spec.air and spec.seed, at each step; sampled at time
   // Sleeping (tuning.sleeping): whether the balloons were put to sleep, and where the house was.
   bool asleep = false;
   Vec3 asleep_at{0.0};

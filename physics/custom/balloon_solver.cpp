@@ -207,6 +207,7 @@ void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& ho
     for (int s = lo; s < hi; ++s) {
       Vec3 f = forces::balloon_buoyancy(spec, p_[s].y) + weight_wind;
       if (strings_pull && attached_[s]) f += forces::string_pull(spec, v_[s]);
+      if (gusts_) f += c * gusts_->at(p_[s], gust_t_);  // drag toward the gusts too: c (w + g - v)
       const Vec3 v = keep * v_[s] + hm * f;
       v_[s] = v;
       const Vec3 ls = -u_[s] * offset_[s];
