@@ -4,8 +4,10 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
+#include "canopy_shape.hpp"
 #include "rng.hpp"
 #include "scene_spec.hpp"
 
@@ -32,11 +34,20 @@ struct BalloonInit {
 
 class BalloonFactory {
  public:
+  // Throws SceneError when the scene's canopy.shape is not a usable solid (CanopyShape).
   explicit BalloonFactory(const SceneSpec& spec);
+  // The scene's art-directed canopy shape (canopy.shape), nullptr when it has none: initial()
+  // fills it (canopy_layout.hpp), and the backends' shaper force (canopy_shaper.hpp) reads it.
+  const CanopyShape* canopy() const { return canopy_.get(); }
   // The scene's `balloons.count` balloons where buoyant tethered balloons come to rest: each as
   // high as its string and the others allow, none overlapping another, the house or the ground.
   // When the count is more than the scene's canopy holds, the canopy grows (see grown()).
+  // With a canopy shape, the balloons fill the shape instead (or SceneError: it holds too few).
   std::vector<BalloonInit> initial();
+  // The balloons a canopy shape's initial() lays out, drawn but not placed (sizes, anchors,
+  // colours), the random draws left where they were: to measure what a shape holds
+  // (pack_canopy) before choosing a count.
+  std::vector<BalloonInit> initial_draws();
   // How much the last initial() grew the canopy's outer size (1: the scene's own canopy).
   double growth() const { return growth_; }
   // How many of the last initial()'s balloons the grown canopy still had no room for, and went on
@@ -69,6 +80,7 @@ class BalloonFactory {
   // The balloons lay_out found no room for, above the canopy (free by construction).
   void place_above(std::vector<BalloonInit>& out, const std::vector<uint8_t>& placed);
   const SceneSpec& spec_;
+  std::unique_ptr<const CanopyShape> canopy_;
   Rng rng_;
   double growth_ = 1.0;
   int above_ = 0;

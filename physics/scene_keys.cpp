@@ -305,6 +305,14 @@ const std::vector<Key> kTable = {
     LAHAUT_KEY("meshes", "balloon", meshes.balloon, "-"),
     LAHAUT_KEY("meshes", "bird_up", meshes.bird_up, "-"),
     LAHAUT_KEY("meshes", "bird_down", meshes.bird_down, "-"),
+
+    // The art-directed canopy ([canopy], CanopySpec; docs/canopy.md). Not live: the shape is laid
+    // out at the build, and hold acts only with a shape (a live slider of it would move nothing
+    // on the scenes without one).
+    LAHAUT_KEY("canopy", "shape", canopy.shape, "-"),
+    LAHAUT_KEY("canopy", "size", canopy.size, "L", kPositive),
+    LAHAUT_KEY("canopy", "offset", canopy.offset, "L"),
+    LAHAUT_KEY("canopy", "hold", canopy.hold, "F/L", kNonNegative),
 };
 
 #undef LAHAUT_KEY

@@ -143,6 +143,20 @@ inline ExhaustSpec house_exhaust() {
   return e;
 }
 
+// An art-directed canopy ([canopy], docs/canopy.md): the balloons are laid out to fill a closed
+// mesh (`shape`, any file assimp reads), scaled so that its largest extent is `size` and centred
+// `offset` above the strings' anchor (house.chimney); `hold` > 0 is the stiffness of a soft
+// shaper force that pulls a balloon outside the shape back toward it in flight. The physics reads
+// no files: the app loads `shape` into `triangles` (app/commands/canopy_mesh.cpp) before a build.
+struct CanopySpec {
+  std::string shape;        // empty: no shape, the strings' length profile sets the canopy
+  double size = 16.0;       // the shape's largest extent
+  Vec3 offset{0.0, 12.0, 0.0};  // centre of the shape's bounds from the anchor, house frame
+  double hold = 0.0;        // shaper stiffness, F = hold * (nearest point inside - p); 0: none
+  // Not a key: the shape's triangles (3 corners each) in the mesh's own coordinates.
+  std::vector<Vec3> triangles;
+};
+
 struct SceneSpec {
   std::string name = "custom";
   std::string description;
@@ -166,6 +180,7 @@ struct SceneSpec {
   ExhaustSpec exhaust = house_exhaust();
   PipeLayout exhaust_pipes;
   MeshSpec meshes;
+  CanopySpec canopy;
 
   int balloon_capacity() const { return balloons.capacity > 0 ? balloons.capacity : balloons.count + 64; }
 };

@@ -333,6 +333,17 @@ void resolve_mesh_path(const Key& key, SceneSpec& spec, const fs::path& base_dir
   });
 }
 
+// canopy.shape, relative to the directory of the file that names it when it is there; else as
+// written, for the app's loader to find among the shipped meshes (assets/meshes/canopy/), so a
+// registered scene and its file name a shipped shape alike.
+void resolve_canopy_path(SceneSpec& spec, const fs::path& base_dir) {
+  std::string& member = spec.canopy.shape;
+  const fs::path p{member};
+  std::error_code ec;
+  if (!member.empty() && p.is_relative() && !base_dir.empty() && fs::is_regular_file(base_dir / p, ec))
+    member = (base_dir / p).lexically_normal().string();
+}
+
 SceneSpec load_base(const std::string& target, const std::string& where, const fs::path& base_dir,
                     LoadContext& ctx) {
   const SceneEntry* entry = find_scene(target);
@@ -406,6 +417,7 @@ SceneSpec load_text(std::string_view text, const std::string& source, const fs::
       assigner.assign(*key, *value, spec);
       ctx.origin[key->full_name()] = at(source, value->source());
       if (name == "meshes") resolve_mesh_path(*key, spec, base_dir);
+      if (name == "canopy" && sub->str() == "shape") resolve_canopy_path(spec, base_dir);
     }
   }
   ctx.ids.pop_back();

@@ -12,6 +12,7 @@
 #include <string>
 #include <type_traits>
 
+#include "commands/canopy_mesh.hpp"
 #include "physics/backend.hpp"
 #include "physics/scene_error.hpp"
 #include "physics/scene_keys.hpp"
@@ -164,6 +165,7 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, const std::string& defaul
 
 SceneSpec load_scene(const SceneOptions& o) {
   SceneSpec spec = resolve_scene(o.scene);
+  load_canopy_mesh(spec);  // the physics reads no files: canopy.shape's triangles, checked
   if (o.balloons) {
     if (spec.balloons.capacity > 0 && spec.balloons.capacity < *o.balloons) spec.balloons.capacity = 0;
     spec.balloons.count = *o.balloons;

@@ -4,6 +4,7 @@
 #include <exception>
 #include <string>
 
+#include "commands/canopy_mesh.hpp"
 #include "physics/backend.hpp"
 #include "physics/scene_toml.hpp"
 #include "sandbox/sandbox_state.hpp"
@@ -173,6 +174,7 @@ bool load_scene_into(SandboxState& s, const std::string& name_or_path) {
   try {
     SceneSpec spec = resolve_scene(name_or_path);
     validate_scene(spec, "scene " + name_or_path);
+    cli::load_canopy_mesh(spec);  // canopy.shape's triangles for the physics (it reads no files)
     RebuildRequest r{spec, s.sim->backend_name(), name_or_path,
                      "loaded " + spec.name + " (" + std::to_string(spec.balloons.count) + " balloons)"};
     if (builds_beside(spec)) {  // the app builds it and calls finish_rebuild or fail_rebuild

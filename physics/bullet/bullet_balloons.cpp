@@ -9,6 +9,7 @@
 #include "bullet_tether.hpp"
 #include "bullet_convert.hpp"
 #include "bullet_scene.hpp"
+#include "canopy_shaper.hpp"
 #include "forces.hpp"
 
 namespace lahaut::bullet {
@@ -156,6 +157,8 @@ void apply_balloon_forces(Scene& s) {
     const Vec3 f = forces::balloon_buoyancy(s.spec, x.y) +
                    forces::linear_drag(s.spec.balloons.drag, v, s.spec.air.wind);
     body.applyCentralForce(to_bt(f));
+    if (bp->attached && s.factory->canopy())
+      body.applyCentralForce(to_bt(forces::canopy_hold(s.factory->canopy(), s.spec.canopy.hold, house_base(s), x)));
   }
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <glm/common.hpp>
 
+#include "canopy_shaper.hpp"
 #include "forces.hpp"
 
 namespace lahaut::custom {
@@ -196,7 +197,8 @@ void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& ho
   halves([&](int half, int lo, int hi) {
     double v_max2 = 0.0, worst = 0.0;
     for (int s = lo; s < hi; ++s) {
-      const Vec3 f = forces::balloon_buoyancy(spec, p_[s].y) + weight_wind;
+      Vec3 f = forces::balloon_buoyancy(spec, p_[s].y) + weight_wind;
+      if (house.canopy && attached_[s]) f += forces::canopy_hold(house.canopy, spec.canopy.hold, house.position, p_[s]);
       const Vec3 v = (v_[s] + hm * f) * damp;
       v_[s] = v;
       const Vec3 ls = -u_[s] * offset_[s];

@@ -18,6 +18,7 @@
 #include "custom/balloon_set.hpp"
 #include "custom/contacts.hpp"
 #include "custom/worker.hpp"
+#include "canopy_shape.hpp"
 #include "scene_spec.hpp"
 #include "state_io.hpp"
 
@@ -28,6 +29,7 @@ struct HouseFrame {
   Vec3 velocity;
   Vec3 size;
   double ground;
+  const CanopyShape* canopy = nullptr;  // the art-directed shape, moving with the house (or none)
 };
 
 // What measure() finds in the slots.

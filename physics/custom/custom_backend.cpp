@@ -24,7 +24,7 @@ void CustomBackend::set_threads(int threads) {
 }
 
 custom::HouseFrame CustomBackend::house_frame() const {
-  return {house_.p, house_.v, spec_.house.size, spec_.ground.height};
+  return {house_.p, house_.v, spec_.house.size, spec_.ground.height, factory_ ? factory_->canopy() : nullptr};
 }
 
 void CustomBackend::build(const SceneSpec& spec) {

@@ -65,7 +65,7 @@ TEST(SceneKeys, AsManyKeysAsSceneSpecHasFields) {
   EXPECT_EQ(sizeof(SceneSpec) - sizeof(GroundSpec) - sizeof(HouseSpec) - sizeof(BalloonSpec) -
                 sizeof(StringSpec) - sizeof(AirSpec) - sizeof(CurtainSpec) - sizeof(ThrustSpec) -
                 sizeof(BirdsSpec) - sizeof(FlockSpec) - sizeof(ExhaustSpec) - sizeof(PipeLayout) -
-                sizeof(MeshSpec),
+                sizeof(MeshSpec) - sizeof(CanopySpec),
             3 * str + v + d + 8 /* int substeps, padded */ + sizeof(uint64_t) +
                 4 /* BirdsSpec's padding at the end */);
   EXPECT_EQ(count["house"], 6);
@@ -86,6 +86,8 @@ TEST(SceneKeys, AsManyKeysAsSceneSpecHasFields) {
   EXPECT_EQ(sizeof(BirdsSpec), sizeof(int));
   EXPECT_EQ(count["meshes"], 4);
   EXPECT_EQ(sizeof(MeshSpec), 4 * str);
+  EXPECT_EQ(count["canopy"], 4);  // shape size offset hold; triangles is no key (the app loads it)
+  EXPECT_EQ(sizeof(CanopySpec), str + 2 * d + v + vec);
   // FlockSpec: 34 float keys, 2 boolean keys (scale_with_count, steer_to_avoid) and the centre;
   // count (birds.count), threads and seed are no keys (anim_spec_for_scene sets them).
   constexpr size_t f = sizeof(float), fv = sizeof(glm::vec3), i = sizeof(int);
@@ -98,7 +100,7 @@ TEST(SceneKeys, AsManyKeysAsSceneSpecHasFields) {
   EXPECT_EQ(sizeof(ExhaustSpec), sizeof(std::vector<PipeSpec>) + 26 * f + 2 * i + 3 * fv +
                                      4 /* padding */ + sizeof(uint64_t));
   EXPECT_EQ(sizeof(PipeLayout), vec + 2 * d);
-  EXPECT_EQ(count.size(), 12u);
+  EXPECT_EQ(count.size(), 13u);
 }
 
 TEST(SceneKeys, RangesDescribeThemselves) {

@@ -1,0 +1,45 @@
+#include "commands/canopy_mesh.hpp"
+
+#include <filesystem>
+#include <string>
+
+#include "asset_io/asset_error.hpp"
+#include "asset_io/asset_paths.hpp"
+#include "asset_io/mesh_data.hpp"
+#include "physics/canopy_shape.hpp"
+#include "physics/scene_error.hpp"
+
+namespace lahaut::cli {
+
+namespace fs = std::filesystem;
+
+void load_canopy_mesh(SceneSpec& spec) {
+  CanopySpec& c = spec.canopy;
+  c.triangles.clear();
+  if (c.shape.empty()) return;
+  std::error_code ec;
+  fs::path file{c.shape};
+  if (!fs::is_regular_file(file, ec)) {
+    const fs::path shipped = assets::asset_path("meshes/canopy") / c.shape;
+    if (file.is_relative() && fs::is_regular_file(shipped, ec))
+      file = shipped;
+    else
+      throw SceneError("canopy.shape " + c.shape + ": no such file (nor in " +
+                       assets::asset_path("meshes/canopy").string() + ")");
+  }
+  assets::MeshData mesh;
+  try {
+    mesh = assets::load_mesh(file);
+  } catch (const assets::AssetError& e) {
+    throw SceneError(std::string("canopy.shape: ") + e.what());
+  }
+  c.triangles.reserve(mesh.indices.size());
+  for (const uint32_t i : mesh.indices) {
+    const glm::vec3& p = mesh.vertices[i].position;
+    c.triangles.push_back(Vec3{p.x, p.y, p.z});
+  }
+  CanopyShape check(spec);  // closed, manifold, with volume: SceneError else
+  (void)check;
+}
+
+}  // namespace lahaut::cli
