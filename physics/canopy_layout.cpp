@@ -49,7 +49,11 @@ CanopyPacking pack_canopy(const SceneSpec& spec, const CanopyShape& shape, const
     for (int j = -rows; j <= rows; ++j)
       for (int i = -cols; i <= cols; ++i) {
         const double x = mid.x + i * a + (j & 1) * 0.5 * a + sx, z = mid.z + j * row + sz;
-        if (!shape.contains(Vec3{x, y, z})) continue;
+        // In the shape's core, where the shaper leaves a balloon alone: one laid out nearer the
+        // surface would be pulled in at the first step and press on its neighbours (at the film's
+        // scale and hold 1000, overlaps of 10% of a radius at once).
+        const Vec3 p{x, y, z};
+        if (!shape.contains(p) || !shape.voxel_inside(p)) continue;
         layer.push_back({x, z, (x - mid.x) * (x - mid.x) + (z - mid.z) * (z - mid.z)});
       }
     // Nearest the shape's axis first: each layer fills evenly, not from one side.

@@ -1,6 +1,6 @@
 // The art-directed canopy's layout (canopy.shape): where the balloons start when a scene gives
 // a shape. Buoyant balloons in a closed shape rest packed against its top, so the layout packs
-// them top down: spots on a fine lattice inside the shape, visited from the highest layer down
+// them top down: spots on a fine lattice inside the shape's core (CanopyShape), visited from the highest layer down
 // (and, within a layer, from the shape's axis out), each taking the next balloon when its two
 // spheres (axis toward its anchor) clear those placed, the house and the ground. Each string is
 // cut to reach its balloon exactly, so the taut-string rest positions are the packing. Going on

@@ -91,12 +91,17 @@ ShapeFigures measure(const CanopyShape& shape, const std::vector<Vec3>& centres)
   return f;
 }
 
-// Centres in the house frame after `seconds` of flight.
-std::vector<Vec3> fly(const SceneSpec& s, const std::string& backend, double seconds) {
+// Centres in the house frame after `seconds` of flight, and the deepest overlap on the way (of a
+// radius).
+std::vector<Vec3> fly(const SceneSpec& s, const std::string& backend, double seconds, double& overlap) {
   auto b = make_backend(backend);
   b->build(s);
   const int steps = static_cast<int>(std::lround(seconds / s.dt));
-  for (int i = 0; i < steps; ++i) b->step(s.dt, {});
+  overlap = 0.0;
+  for (int i = 0; i < steps; ++i) {
+    b->step(s.dt, {});
+    overlap = std::max(overlap, b->stats().max_penetration_ratio);
+  }
   EXPECT_FALSE(b->stats().diverged) << b->stats().divergence;
   WorldSnapshot snap;
   b->snapshot(snap);
@@ -108,6 +113,8 @@ std::vector<Vec3> fly(const SceneSpec& s, const std::string& backend, double sec
 
 // The shaper's stiffness the shapes are flown with: a balloon pressed out by the canopy's
 // buoyancy (some 5 per balloon, a few balloons deep) comes back from a few hundredths of the shape.
+// Softer holds less: at 300 the ellipsoid's outline ends 11.5% off on custom (about what no
+// shaper gives).
 constexpr double kHoldForTests = 1000.0;
 
 const char* const kShapes[] = {"ellipsoid.obj", "box.obj", "heart.obj"};
@@ -141,23 +148,36 @@ TEST(CanopyShapes, TheLayoutFillsTheShapeOverlapFreeOnTautStrings) {
   }
 }
 
-// The shaper holds the shape through 20 s of flight.
+// The shaper holds the shape through 20 s of flight. On custom it presses the canopy no further
+// than the accuracy bound lets contacts go (5% of a radius); Bullet's softer contacts let the
+// pressed canopy overlap by about a third of a radius at this hold (docs/canopy.md), which is
+// measured and printed, not asserted.
 void expect_holds(const std::string& backend, double hold) {
   for (const char* name : kShapes) {
     SCOPED_TRACE(name);
     const SceneSpec s = shape_scene(name, hold);
-    const ShapeFigures f = measure(CanopyShape(s), fly(s, backend, 20.0));
-    std::printf("%s on %s, hold %g, after 20 s: %.1f%% inside, outline within %.1f%% (worst (%.2f %.2f %.2f))\n",
-                name, backend.c_str(), hold, 100.0 * f.inside, 100.0 * f.outline_error, f.worst.x, f.worst.y, f.worst.z);
+    double overlap = 0.0;
+    const ShapeFigures f = measure(CanopyShape(s), fly(s, backend, 20.0, overlap));
+    std::printf("%s on %s, hold %g, after 20 s: %.1f%% inside, outline within %.2f%% (worst (%.2f %.2f %.2f)), "
+                "overlaps up to %.3f of a radius\n",
+                name, backend.c_str(), hold, 100.0 * f.inside, 100.0 * f.outline_error, f.worst.x, f.worst.y,
+                f.worst.z, overlap);
     EXPECT_GE(f.inside, 0.90);
     EXPECT_LT(f.outline_error, 0.10);
+    if (backend == "custom") EXPECT_LT(overlap, 0.05);
   }
 }
 
 TEST(CanopyShapes, TheShaperHoldsEachShapeForTwentySecondsOnCustom) { expect_holds("custom", kHoldForTests); }
 
 // Bullet: the same shapes, the same shaper (canopy_shaper.hpp, applied in its tick callback).
-TEST(CanopyShapes, TheShaperHoldsEachShapeForTwentySecondsOnBullet) { expect_holds("bullet", kHoldForTests); }
+// A minute in a release build; under the sanitizers (ten times slower) left to the release suite.
+TEST(CanopyShapes, TheShaperHoldsEachShapeForTwentySecondsOnBullet) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "20 s of Bullet on three shapes: the release suite's";
+#endif
+  expect_holds("bullet", kHoldForTests);
+}
 
 // Without the shaper only the strings hold the balloons: each rests on the sphere of its string's
 // reach around its anchor, so the shape relaxes toward the caps of those spheres (a box's bottom
