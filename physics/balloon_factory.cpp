@@ -18,7 +18,7 @@ using layout::SphereGrid;
 
 BalloonFactory::BalloonFactory(const SceneSpec& spec)
     : spec_(spec),
-      canopy_(spec.canopy.shape.empty() ? nullptr : std::make_unique<const CanopyShape>(spec)),
+      canopy_(spec.canopy.shape.empty() ? nullptr : std::make_shared<const CanopyShape>(spec)),
       rng_(spec.seed ^ 0xB411005ull) {}
 
 // |p| - length for p uniform in the ball of diameter jitter centred length + jitter / 2 above

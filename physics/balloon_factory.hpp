@@ -80,7 +80,7 @@ class BalloonFactory {
   // The balloons lay_out found no room for, above the canopy (free by construction).
   void place_above(std::vector<BalloonInit>& out, const std::vector<uint8_t>& placed);
   const SceneSpec& spec_;
-  std::unique_ptr<const CanopyShape> canopy_;
+  std::shared_ptr<const CanopyShape> canopy_;  // immutable: a copied factory shares it
   Rng rng_;
   double growth_ = 1.0;
   int above_ = 0;
