@@ -33,7 +33,9 @@ foreach(src ${test_sources})
     target_sources(${stem} PRIVATE ${CMAKE_SOURCE_DIR}/app/sandbox/export_job.cpp)
     target_link_libraries(${stem} PRIVATE lahaut_commands)
   endif()
-  if(stem MATCHES "^canopy")  # the canopy's mesh loaded as the commands load it (load_canopy_mesh)
+  # The canopy's mesh loaded as the commands load it (load_canopy_mesh): the canopy tests, and
+  # sandbox_checkpoint, which compiles the sandbox's actions.cpp (its scene load) in.
+  if(stem MATCHES "^canopy|^sandbox_checkpoint")
     target_link_libraries(${stem} PRIVATE lahaut_commands)
   endif()
   if(stem MATCHES "^sandbox_gui")  # opens the sandbox's window under Xvfb
