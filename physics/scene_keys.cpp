@@ -327,6 +327,14 @@ const std::vector<Key> kTable = {
     LAHAUT_KEY("house", "chimney_in_mesh", house.chimney_in_mesh, "-"),
     LAHAUT_KEY("house", "chimney_node", house.chimney_node, "-"),
     LAHAUT_KEY("curtains", "rods_in_mesh", curtains.rods_in_mesh, "-"),
+
+    // The art-directed canopy ([canopy], CanopySpec; docs/canopy.md). Not live: the shape is laid
+    // out at the build, and hold acts only with a shape (a live slider of it would move nothing
+    // on the scenes without one).
+    LAHAUT_KEY("canopy", "shape", canopy.shape, "-"),
+    LAHAUT_KEY("canopy", "size", canopy.size, "L", kPositive),
+    LAHAUT_KEY("canopy", "offset", canopy.offset, "L"),
+    LAHAUT_KEY("canopy", "hold", canopy.hold, "F/L", kNonNegative),
 };
 
 #undef LAHAUT_KEY

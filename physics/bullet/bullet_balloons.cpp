@@ -9,6 +9,7 @@
 #include "bullet_tether.hpp"
 #include "bullet_convert.hpp"
 #include "bullet_scene.hpp"
+#include "canopy_shaper.hpp"
 #include "forces.hpp"
 
 namespace lahaut::bullet {
@@ -162,6 +163,8 @@ void apply_balloon_forces(Scene& s) {
     // centre, as the custom solver takes it).
     if (strings_pull && bp->attached) f += forces::string_pull(s.spec, v);
     body.applyCentralForce(to_bt(f));
+    if (bp->attached && s.factory->canopy())
+      body.applyCentralForce(to_bt(forces::canopy_hold(s.factory->canopy(), s.spec.canopy.hold, house_base(s), x)));
   }
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <glm/common.hpp>
 
+#include "canopy_shaper.hpp"
 #include "forces.hpp"
 
 namespace lahaut::custom {
@@ -208,6 +209,7 @@ void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& ho
       Vec3 f = forces::balloon_buoyancy(spec, p_[s].y) + weight_wind;
       if (strings_pull && attached_[s]) f += forces::string_pull(spec, v_[s]);
       if (gusts_) f += c * gusts_->at(p_[s], gust_t_);  // drag toward the gusts too: c (w + g - v)
+      if (house.canopy && attached_[s]) f += forces::canopy_hold(house.canopy, spec.canopy.hold, house.position, p_[s]);
       const Vec3 v = keep * v_[s] + hm * f;
       v_[s] = v;
       const Vec3 ls = -u_[s] * offset_[s];

@@ -19,6 +19,7 @@
 #include "custom/balloon_set.hpp"
 #include "custom/contacts.hpp"
 #include "custom/worker.hpp"
+#include "canopy_shape.hpp"
 #include "scene_spec.hpp"
 #include "state_io.hpp"
 
@@ -29,6 +30,7 @@ struct HouseFrame {
   Vec3 velocity;
   Vec3 size;
   double ground;
+  const CanopyShape* canopy = nullptr;  // the art-directed shape, moving with the house (or none)
 };
 
 // What measure() finds in the slots.

@@ -33,7 +33,10 @@ foreach(src ${test_sources})
     target_sources(${stem} PRIVATE ${CMAKE_SOURCE_DIR}/app/sandbox/export_job.cpp)
     target_link_libraries(${stem} PRIVATE lahaut_commands)
   endif()
-  if(stem MATCHES "^house_mesh")  # the house mesh's fit (app/commands/house_mesh_fit), called directly
+  # The canopy's mesh loaded as the commands load it (load_canopy_mesh): the canopy tests, and
+  # sandbox_checkpoint, which compiles the sandbox's actions.cpp (its scene load) in; the house
+  # mesh's fit (app/commands/house_mesh_fit), called directly.
+  if(stem MATCHES "^canopy|^sandbox_checkpoint|^house_mesh")
     target_link_libraries(${stem} PRIVATE lahaut_commands)
   endif()
   if(stem MATCHES "^sandbox_gui")  # opens the sandbox's window under Xvfb

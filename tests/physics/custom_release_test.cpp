@@ -82,9 +82,6 @@ TEST(CustomRelease, AFreeBalloonTurnsUprightGradually) {
   EXPECT_GT(b.balloons().u[0].y, 0.999);
 }
 
-}  // namespace
-}  // namespace lahaut
-
 // The film's canopy, a third let go at once (issue 15: free balloons among free balloons get
 // the same velocity treatment as tethered ones). 3,432 freed balloons rise out through the
 // 6,865 still tied and through each other: from the release to the end the overlaps stay under
@@ -104,3 +101,6 @@ TEST(CustomRelease, AThirdOfTheFilmCanopyLetGoStaysUnderTheBoundAmongEachOther) 
   EXPECT_FALSE(b.stats().diverged);
   RecordProperty("worst_overlap", std::to_string(worst));
 }
+
+}  // namespace
+}  // namespace lahaut
