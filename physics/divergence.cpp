@@ -7,14 +7,16 @@ namespace lahaut {
 std::string divergence_parameters(const SceneSpec& spec, double dt, int substeps,
                                   std::string_view part) {
   const bool curtain = part.substr(0, 7) == "curtain";
+  // What lifts the house: the seed's per-balloon lift, or (the tethers) each balloon's buoyancy.
+  const bool tethers = spec.house.lift_model == "tethers";
   char buf[256];
-  std::snprintf(buf, sizeof buf,
-                "%s.stiffness = %g, %s.damping = %g, dt = %g, substeps = %d, balloons.lift = %g",
+  std::snprintf(buf, sizeof buf, "%s.stiffness = %g, %s.damping = %g, dt = %g, substeps = %d, %s = %g",
                 curtain ? "curtains" : "strings",
                 curtain ? spec.curtains.stiffness : spec.strings.stiffness,
                 curtain ? "curtains" : "strings",
                 curtain ? spec.curtains.damping : spec.strings.damping, dt, substeps,
-                spec.balloons.lift);
+                tethers ? "balloons.buoyancy" : "balloons.lift",
+                tethers ? spec.balloons.buoyancy : spec.balloons.lift);
   return buf;
 }
 
@@ -65,8 +67,16 @@ SoundnessWatch::Finding SoundnessWatch::check(const SceneSpec& spec, const StepS
   overlap_steps = st.max_penetration_ratio > kGarbageOverlap ? overlap_steps + 1 : 0;
   stretch_steps = st.max_string_stretch > kGarbageStretch ? stretch_steps + 1 : 0;
   energy_steps = st.kinetic_energy > bound ? energy_steps + 1 : 0;
+  // Under the tethers the house's lift is the canopy's own pull, so it climbs no faster than its
+  // balloons rise, plus what the motor can add: at most its cap over the drag of everything it
+  // pushes (house, balloons and strings). Faster is a house thrown by garbage.
+  double can_rise = canopy_rise;
+  if (forces::lift_by_tethers(spec)) {
+    const double drag = spec.house.drag + st.balloons_attached * (spec.balloons.drag + spec.strings.drag);
+    can_rise += drag > 0.0 ? spec.thrust.max / drag : std::numeric_limits<double>::infinity();
+  }
   const bool lifted = !spec.house.fixed && st.balloons_attached > 0;
-  outrun_lag = lifted ? std::max(0.0, outrun_lag + (rise - canopy_rise) * spec.dt) : 0.0;
+  outrun_lag = lifted ? std::max(0.0, outrun_lag + (rise - can_rise) * spec.dt) : 0.0;
   char buf[200];
   if (overlap_steps > kGarbageSteps) {
     std::snprintf(buf, sizeof buf, "overlap %.0f%% of a radius, past the %.0f%% bound for %d steps",
@@ -88,7 +98,7 @@ SoundnessWatch::Finding SoundnessWatch::check(const SceneSpec& spec, const StepS
     std::snprintf(buf, sizeof buf,
                   "rises at %.3g, faster than its balloons can (%.3g at its altitude), and has left them "
                   "%.3g behind (past %.0f%% of their reach): the lift of %d balloons outruns the canopy it comes from",
-                  rise, canopy_rise, outrun_lag, 100.0 * kOutrunLag, st.balloons_attached);
+                  rise, can_rise, outrun_lag, 100.0 * kOutrunLag, st.balloons_attached);
     return {"house", buf};
   }
   return {};

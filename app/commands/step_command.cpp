@@ -41,15 +41,6 @@ void write_csv_row(std::ostream& out, const Simulation& sim) {
       << s.kinetic_energy << ',' << s.step_ms << '\n';
 }
 
-// Where the strings are tied and the collider's box, world: what a house mesh made of them.
-void add_house_geometry(nlohmann::json& j, const Simulation& sim) {
-  const Vec3 p(sim.snapshot().house_position), size = sim.spec().house.size;
-  const Vec3 anchor = p + sim.spec().house.chimney, lo = p - Vec3(size.x, 0.0, size.z) * 0.5,
-             hi = p + Vec3(size.x * 0.5, size.y, size.z * 0.5);
-  j["house_anchor"] = {anchor.x, anchor.y, anchor.z};
-  j["house_bounds"] = {{lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z}};
-}
-
 void print_summary(const nlohmann::json& j) {
   std::cout << std::fixed << std::setprecision(3);
   std::cout << "scene " << j["scene"].get<std::string>() << " on " << j["backend"].get<std::string>() << ": "
@@ -100,7 +91,6 @@ void add_step_command(CLI::App& app, int& exit_code) {
     if (csv) csv->commit();
     if (!opts->save_state.empty()) write_state_file(opts->save_state, sim.save_state());
     nlohmann::json j = summary.to_json(sim);
-    add_house_geometry(j, sim);
     if (opts->balloon_positions) {
       nlohmann::json list = nlohmann::json::array();
       for (const BalloonView& b : sim.snapshot().balloons) list.push_back({b.position.x, b.position.y, b.position.z});

@@ -30,6 +30,14 @@ nlohmann::json RunSummary::to_json(const Simulation& sim) const {
   j["house_altitude"] = snap.house_position.y;
   j["house_position"] = vec(snap.house_position);
   j["house_velocity"] = vec(snap.house_velocity);
+  {
+    // Where the strings are tied and the collider's box, world (what a house mesh made of them).
+    const Vec3 p(snap.house_position), size = sim.spec().house.size;
+    const Vec3 anchor = p + sim.spec().house.chimney, lo = p - Vec3(size.x, 0.0, size.z) * 0.5,
+               hi = p + Vec3(size.x * 0.5, size.y, size.z * 0.5);
+    j["house_anchor"] = {anchor.x, anchor.y, anchor.z};
+    j["house_bounds"] = {{lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z}};
+  }
   j["balloons_attached"] = st.balloons_attached;
   j["balloons_free"] = st.balloons_free;
   j["max_string_stretch"] = sim.maxima().string_stretch;

@@ -15,6 +15,9 @@ SceneSpec film_scene() {
   s.house.lift_model = "tethers";
   s.house.mass = 17000.0;               // the canopy's pull at y* = 10 (film.toml)
   s.house.drag = 5100.0;                // the seed's drag per unit mass (the canopy's own: 9,300)
+  // The motor at the seed's speeds: 1.2 for each unit of drag (5,100 + 10,297 x 0.99 = 15,300).
+  s.thrust.per_event = 6100.0;
+  s.thrust.max = 18300.0;
   s.air.scale_height = 20.0;            // the canopy is 19 units tall: H = 10 would thin by e^1.9 across it
   s.balloons.count = 10297;
   s.balloons.lift = 0.0006404666488103829;  // 4 e^(10/20) / 10297: n lift e^(-y*/H) = weight 4

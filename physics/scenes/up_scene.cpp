@@ -15,6 +15,10 @@ SceneSpec up_scene() {
   s.house.lift_model = "tethers";
   s.house.mass = 260.0;  // settles at 9.16 under the 400 balloons' pull (up.toml)
   s.house.drag = 26.0;   // the seed's drag per unit mass
+  // The motor moves the whole flying system at the seed's speeds: its cap over the drag of house,
+  // balloons and strings (26 + 400 x 0.99 = 422) is the seed's 1.2 over its house's 1.
+  s.thrust.per_event = 170.0;
+  s.thrust.max = 510.0;
   s.balloons.count = 400;
   s.balloons.capacity = 2000;
   s.balloons.lift = 0.025;  // 400 * 0.025 = 10 = 2.5 x the house's weight of 4

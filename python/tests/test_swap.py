@@ -10,7 +10,9 @@ import lahaut
 
 def climbing():
     scene = lahaut.Scene("up")
-    scene["balloons.lift"] = scene["balloons.lift"] * scene["balloons.count"] / 60
+    # A house as much lighter as the canopy (the tethers lift it): the same climb as up's.
+    scene["house.mass"] = scene["house.mass"] * 60 / scene["balloons.count"]
+    scene["house.drag"] = scene["house.drag"] * 60 / scene["balloons.count"]
     scene["balloons.count"] = 60
     return scene
 

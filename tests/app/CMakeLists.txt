@@ -34,9 +34,9 @@ foreach(src ${test_sources})
     target_link_libraries(${stem} PRIVATE lahaut_commands)
   endif()
   # The canopy's mesh loaded as the commands load it (load_canopy_mesh): the canopy tests, and
-  # sandbox_checkpoint, which compiles the sandbox's actions.cpp (its scene load) in; the house
+  # sandbox_checkpoint and sim_swap, which compile the sandbox's actions.cpp (its scene load) in; the house
   # mesh's fit (app/commands/house_mesh_fit), called directly.
-  if(stem MATCHES "^canopy|^sandbox_checkpoint|^house_mesh")
+  if(stem MATCHES "^canopy|^sandbox_checkpoint|^sim_swap|^house_mesh")
     target_link_libraries(${stem} PRIVATE lahaut_commands)
   endif()
   if(stem MATCHES "^sandbox_gui")  # opens the sandbox's window under Xvfb

@@ -80,6 +80,9 @@ SceneSpec base_for(const Key& k) {
     s.strings.sleep_speed = 1.0;
     s.strings.sleep_age = 100.0;
   }
+  // A string's drag acts on its balloon under the tethers model only (under the seed's the
+  // balloons' forces never reach the house, and the string's drag is not one of them).
+  if (k.full_name() == "strings.drag") s.house.lift_model = "tethers";
   return s;
 }
 

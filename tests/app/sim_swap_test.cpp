@@ -20,10 +20,12 @@ namespace {
 using namespace lahaut;
 using namespace lahaut::sandbox;
 
-// `up` at a test's size, with the lift of its 400 balloons (the same climb).
+// `up` at a test's size, with a house as much lighter as its canopy (the same climb: the tethers
+// lift it).
 SceneSpec small_up() {
   SceneSpec s = resolve_scene("up");
-  s.balloons.lift *= s.balloons.count / 80.0;
+  s.house.mass *= 80.0 / s.balloons.count;
+  s.house.drag *= 80.0 / s.balloons.count;
   s.balloons.count = 80;
   return s;
 }
@@ -32,8 +34,8 @@ void run(Simulation& sim, int steps) {
   for (int i = 0; i < steps; ++i) sim.step();
 }
 
-// Diverges the world on either backend: the lift slider pushed far too far shoots every balloon
-// off beyond any speed a backend takes for sound.
+// Diverges a seed world (its lift model is the seed's formula) on either backend: the lift slider
+// pushed far too far shoots the house off beyond any speed a backend takes for sound.
 void diverge(Simulation& sim) {
   SceneSpec live = sim.spec();
   live.balloons.lift = 1e6;

@@ -108,8 +108,11 @@ TEST(BulletRope, RopesKeepTheirLength) {
     std::printf("rope iterations %d: polyline/length - 1 in [%.4f, %.4f], worst mean |error| %.4f, "
                 "knot-anchor/length - 1 at most %.4f\n",
                 iterations, f.worst.poly_min, f.worst.poly_max, f.worst.mean, f.worst.chord_max);
-    EXPECT_NEAR(f.worst.poly_max, reference.worst.poly_max, 1e-3) << iterations << " iterations";
-    EXPECT_NEAR(f.worst.mean, reference.worst.mean, 1e-3) << iterations << " iterations";
+    // Within 1% of the default's (with up's motor at its cap the ropes bow by a third of their
+    // length; from 1 to 8 iterations that changes by 1.6%, a spread the per-iteration mapping
+    // keeps small but not nil).
+    EXPECT_NEAR(f.worst.poly_max, reference.worst.poly_max, 0.01 * reference.worst.poly_max) << iterations << " iterations";
+    EXPECT_NEAR(f.worst.mean, reference.worst.mean, 0.01 * reference.worst.mean) << iterations << " iterations";
   }
 }
 

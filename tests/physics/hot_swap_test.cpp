@@ -22,17 +22,18 @@
 namespace lahaut {
 namespace {
 
-// `up` at a test's size: 80 balloons with the lift of 400, so it climbs to the same altitude
-// (10 ln 2.5 = 9.2) with its curtains and 7-particle strings.
+// `up` at a test's size: 80 balloons under a house as much lighter (the tethers lift it), so it
+// climbs to about the same altitude with its curtains and 7-particle strings.
 SceneSpec scene() {
   SceneSpec s = up_scene();
-  s.balloons.lift *= s.balloons.count / 80.0;
+  s.house.mass *= 80.0 / s.balloons.count;
+  s.house.drag *= 80.0 / s.balloons.count;
   s.balloons.count = 80;
   return s;
 }
 
-constexpr int kReleased = 8;     // freed at t = 2 s, in the third moment
-constexpr int kReleaseStep = 120;
+constexpr int kReleased = 8;     // freed at t = 7 s, in the third moment
+constexpr int kReleaseStep = 420;
 
 void step_to(Backend& b, const SceneSpec& spec, long from, long to) {
   for (long i = from; i < to; ++i) {
@@ -116,8 +117,9 @@ TEST_P(HotSwap, NothingJumpsAndEverythingCarriesOver) {
   EXPECT_EQ(a->stats().balloons_free, b->stats().balloons_free);
 }
 
-// After the switch the house goes on climbing and comes to rest where the original model puts
-// it (y = H ln(n lift / M g) for the balloons still attached), as an uninterrupted run does.
+// After the switch the house goes on climbing and comes to rest where the tethers model puts it
+// (forces::tethers_equilibrium_altitude over the heights of the balloons still attached), as an
+// uninterrupted run does.
 TEST_P(HotSwap, TheFlightGoesOnToTheSameEquilibrium) {
   const Case& c = GetParam();
   const SceneSpec spec = scene();
@@ -137,7 +139,12 @@ TEST_P(HotSwap, TheFlightGoesOnToTheSameEquilibrium) {
   }
   const int attached = b->stats().balloons_attached;
   EXPECT_EQ(attached, spec.balloons.count - kReleased);  // released before or after the switch
-  const double expected = forces::equilibrium_altitude(spec, attached);
+  WorldSnapshot snap;
+  b->snapshot(snap);
+  std::vector<double> heights;
+  for (const BalloonView& v : snap.balloons)
+    if (v.attached) heights.push_back(v.position.y - snap.house_position.y);
+  const double expected = forces::tethers_equilibrium_altitude(spec, heights);
   const double y = b->export_state().house_position.y;
   EXPECT_NEAR(y, expected, 0.1 * expected) << "from y = " << y0 << " at the switch";
   EXPECT_GE(lowest, spec.ground.height - 0.01) << "below the ground after the switch";
@@ -147,9 +154,9 @@ TEST_P(HotSwap, TheFlightGoesOnToTheSameEquilibrium) {
 
 INSTANTIATE_TEST_SUITE_P(
     BothDirections, HotSwap,
-    testing::Values(Case{"custom", "bullet", 6, "ground"}, Case{"custom", "bullet", 90, "climbing"},
-                    Case{"custom", "bullet", 180, "freed"}, Case{"bullet", "custom", 6, "ground"},
-                    Case{"bullet", "custom", 90, "climbing"}, Case{"bullet", "custom", 180, "freed"}),
+    testing::Values(Case{"custom", "bullet", 6, "ground"}, Case{"custom", "bullet", 300, "climbing"},
+                    Case{"custom", "bullet", 480, "freed"}, Case{"bullet", "custom", 6, "ground"},
+                    Case{"bullet", "custom", 300, "climbing"}, Case{"bullet", "custom", 480, "freed"}),
     [](const testing::TestParamInfo<Case>& i) {
       return i.param.from + "_to_" + i.param.to + "_" + i.param.moment;
     });

@@ -26,7 +26,14 @@ struct Pinned {
   uint64_t hash;
 };
 
-// Last updated (issue 17, the count sweep): custom's three re-pinned when the split substeps of
+// Last updated (issue 15, the tethers lift the house): custom's three and Bullet's up re-pinned.
+// Custom: balloon drag became explicit where h c / m <= 0.5 (BalloonSolver::kExplicitDrag), so
+// that a balloon held still passes its whole lift on to its tether: every balloon's velocity moves
+// (seed, up, and the three balloons the script adds to curtain). up: house.lift_model = "tethers"
+// (the house is lifted by the tethers' pull, not the seed's formula), a house of mass 260, strings
+// that weigh and a motor scaled with them. Bullet's seed and curtain do not move: the seed model's
+// tether row and forces are what they were (the row's new type changes nothing in the solver).
+// Before (issue 17, the count sweep): custom's three re-pinned when the split substeps of
 // CustomBackend::crossing_split began to count attached balloons as well as free ones (no balloon
 // moves more than 5% of the smallest radius per substep relative to the house): the scripts' motor
 // swings the canopy past that. `up` at 1,000 balloons went from 15% overlaps to 2.9%; film's hash
@@ -40,11 +47,11 @@ struct Pinned {
 // (CustomBackend::crossing_split) and released strings became inextensible hanging chains
 // (StringSet::step_hanging): both act on the scripts' releases. Bullet as first pinned (issue 6).
 constexpr Pinned kPinned[] = {
-    {"custom", "seed", 300, 0x2cbc8cfff064a839ull},
-    {"custom", "up", 120, 0xd3d084e4e5e02cd8ull},
-    {"custom", "curtain", 120, 0xf818a6a0a2b9d1abull},
+    {"custom", "seed", 300, 0x18f0e83966fbf00aull},
+    {"custom", "up", 120, 0x5d0ee5dc02b9b40bull},
+    {"custom", "curtain", 120, 0xedfdeef0c25bd7b5ull},
     {"bullet", "seed", 300, 0x177a3212e0752c1cull},
-    {"bullet", "up", 120, 0x42bbd4c1d1e0b6c3ull},
+    {"bullet", "up", 120, 0x8172c0edf747b7dcull},
     {"bullet", "curtain", 120, 0xe7b0eeae1192a121ull},
 };
 

@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 #include <glm/geometric.hpp>
 
 #include "balloon_factory.hpp"
+#include "custom/custom_backend.hpp"
 #include "custom/spatial_hash.hpp"
 #include "forces.hpp"
 #include "scene_keys.hpp"
@@ -44,14 +46,28 @@ TEST(FilmScenes, TheFilmsCountsAndTheirLift) {
   EXPECT_EQ(liftoff.balloons.count, 20622);
   EXPECT_EQ(film.birds.count, 200);
   EXPECT_EQ(film.curtains.count, 2);
-  // 10,297 balloons hold the house where it starts: a stable height.
-  EXPECT_NEAR(forces::equilibrium_altitude(film, film.balloons.count), film.house.position.y, 1e-9);
+  // 10,297 balloons hold the house where it starts, through their tethers: the closed form of
+  // the tethers model over the heights they are laid out at is within 2% of its start (they
+  // settle a little lower, and the house with them: docs/physics.md).
+  EXPECT_EQ(film.house.lift_model, "tethers");
+  const auto hover = [](const SceneSpec& s) {
+    CustomBackend b;
+    b.build(s);
+    WorldSnapshot snap;
+    b.snapshot(snap);
+    std::vector<double> heights;
+    for (const BalloonView& v : snap.balloons) heights.push_back(v.position.y - snap.house_position.y);
+    return forces::tethers_equilibrium_altitude(s, heights);
+  };
+  EXPECT_NEAR(hover(film), film.house.position.y, 0.02 * film.house.position.y);
   EXPECT_GT(film.house.position.y, film.ground.height);
-  // The lift-off's 20,622 lift it off the ground, toward y* + H ln(20622 / 10297).
+  // The lift-off's 20,622 lift it off the ground (at the ground each pulls its net lift, twice
+  // the film's count more than three times the house's weight) and carry it above the film's
+  // height.
   EXPECT_DOUBLE_EQ(liftoff.house.position.y, liftoff.ground.height);
-  EXPECT_GT(liftoff.balloons.count * liftoff.balloons.lift, liftoff.house.mass * 0.4 * 3.0);
-  EXPECT_NEAR(forces::equilibrium_altitude(liftoff, liftoff.balloons.count),
-              10.0 + 20.0 * std::log(20622.0 / 10297.0), 1e-9);
+  EXPECT_GT(liftoff.balloons.count * forces::tether_lift(liftoff, liftoff.ground.height),
+            liftoff.house.mass * 0.4 * 3.0);
+  EXPECT_GT(hover(liftoff), film.house.position.y);
   // Every balloon stays buoyant up to well above the lift-off's canopy (house 24 + 24).
   EXPECT_GT(forces::balloon_buoyancy(film, 48.0).y, film.balloons.mass * 0.4);
 }

@@ -165,10 +165,14 @@ TEST(SoundnessWatch, AFiniteGarbageRunIsReportedDivergedAndStops) {
     ++steps;
   }
   ASSERT_TRUE(b.stats().diverged);
-  // Thrown into each other along their strings, they report the overlap or the energy first.
+  // Thrown into each other along their strings, they report the overlap or the energy first; or,
+  // as their tethers pull the house (house.lift_model "tethers"), the house yanked up faster than
+  // any balloon can rise.
   const std::string& why = b.stats().divergence;
-  EXPECT_TRUE(why.rfind("world: kinetic energy", 0) == 0 || why.rfind("balloons: overlap", 0) == 0) << why;
-  EXPECT_NE(why.find("past the"), std::string::npos) << why;
+  EXPECT_TRUE(why.rfind("world: kinetic energy", 0) == 0 || why.rfind("balloons: overlap", 0) == 0 ||
+              why.rfind("house: rises", 0) == 0)
+      << why;
+  EXPECT_NE(why.find("past "), std::string::npos) << why;
   EXPECT_NE(b.stats().divergence.find("strings.stiffness = "), std::string::npos) << b.stats().divergence;
   const uint64_t h = b.state_hash();
   b.step(s.dt, Controls{});
