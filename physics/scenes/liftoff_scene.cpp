@@ -1,7 +1,6 @@
 // `liftoff`: the film's lift-off: 20,622 balloons (its count at lift-off) burst out above the
-// house standing on its lawn; with twice the flying shots' lift it climbs toward
-// y* + H ln(20622 / 10297) = 23.9 under a ball of balloons twice the film's in volume (see
-// assets/scenes/liftoff.toml).
+// house standing on its lawn; pulled by twice the flying shots' balloons it climbs toward 14.3
+// under a ball of balloons twice the film's in volume (see assets/scenes/liftoff.toml).
 #include "scenes.hpp"
 
 namespace lahaut {

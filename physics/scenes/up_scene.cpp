@@ -1,7 +1,7 @@
 // `up`: the default scene. The house on its lawn under a canopy of a few hundred balloons in
 // the film's colours (saturated, one light tint), strings gathered at the chimney, ready to lift off.
 // The balloons lift the house through their tethers (house.lift_model = "tethers"); the house's
-// mass is set so that the 400 settle it near 9.2 units up, where the seed model's lift of 0.025
+// mass is set so that the 400 settle it near 9.16 units up, where the seed model's lift of 0.025
 // a balloon settled it (assets/scenes/up.toml gives the arithmetic).
 #include "scenes.hpp"
 
