@@ -12,7 +12,8 @@ find_package(Threads REQUIRED)
 file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
 add_library(lahaut_sim STATIC ${SIM_SOURCES})
 target_include_directories(lahaut_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lahaut_sim PUBLIC lahaut_physics lahaut_anim nlohmann_json::nlohmann_json)
+# lahaut_assets: the meshes a scene names that shape its physics (scene_files.hpp), read here.
+target_link_libraries(lahaut_sim PUBLIC lahaut_physics lahaut_anim lahaut_assets nlohmann_json::nlohmann_json)
 
 # lahaut_export: the baked glTF 2.0 flight (export/), GL-free: a Simulation's snapshots and
 # lahaut_assets' meshes written with Debian's tinygltf (libtinygltf-dev).

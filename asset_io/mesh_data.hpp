@@ -38,7 +38,7 @@ struct MeshPart {
 
 // A named node or mesh of the file (an OBJ's `o`/`g`, a glTF node, ...) and the bounds of the
 // triangles under it, transforms baked in: how a house mesh tells where its chimney and windows
-// are (app/commands/house_mesh_fit.cpp).
+// are (app/sim/house_mesh_fit.cpp).
 struct NamedPart {
   std::string name;
   glm::vec3 bounds_min{0.0f}, bounds_max{0.0f};

@@ -322,7 +322,7 @@ const std::vector<Key> kTable = {
     LAHAUT_KEY("meshes", "bird_up", meshes.bird_up, "-"),
     LAHAUT_KEY("meshes", "bird_down", meshes.bird_down, "-"),
 
-    // A house mesh's shape in the physics (app/commands/house_mesh_fit.cpp, docs/assets.md).
+    // A house mesh's shape in the physics (app/sim/house_mesh_fit.cpp, docs/assets.md).
     LAHAUT_KEY("house", "hull", house.hull, "L"),
     LAHAUT_KEY("house", "chimney_in_mesh", house.chimney_in_mesh, "-"),
     LAHAUT_KEY("house", "chimney_node", house.chimney_node, "-"),

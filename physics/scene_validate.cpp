@@ -174,7 +174,7 @@ void scene_keys::validate(const SceneSpec& s,
            "'curtains.rods' must give a rod for each of the " + std::to_string(c.count) +
                " curtains (curtains.count), got " + std::to_string(c.rods.size()));
   }
-  // A house mesh's collider (app/commands/house_mesh_fit.cpp): a solid needs four points.
+  // A house mesh's collider (app/sim/house_mesh_fit.cpp): a solid needs four points.
   if (!s.house.hull.empty() && (s.house.hull.size() < 4 || s.house.hull.size() > 64))
     fail(where_of("house.hull"), "'house.hull' must hold 4 to 64 points (or none: the box of house.size), got " +
                                      std::to_string(s.house.hull.size()));

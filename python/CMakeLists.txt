@@ -11,7 +11,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
 find_package(pybind11 CONFIG REQUIRED)
 
 # Static libraries linked into a shared module must be position-independent.
-set_target_properties(lahaut_physics_core lahaut_custom lahaut_bullet lahaut_physics lahaut_anim
+set_target_properties(lahaut_physics_core lahaut_custom lahaut_bullet lahaut_physics lahaut_anim lahaut_assets
                       lahaut_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
@@ -58,7 +58,7 @@ endif()
 # _lahaut_render: lahaut.render's drawing, a module apart so that `lahaut` links no GL; only
 # where the renderer is built (LAHAUT_GUI).
 if(TARGET lahaut_render)
-  set_target_properties(lahaut_render lahaut_assets PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set_target_properties(lahaut_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
   pybind11_add_module(lahaut_python_render MODULE NO_EXTRAS ${CMAKE_CURRENT_SOURCE_DIR}/render/render_binding.cpp
                       ${CMAKE_CURRENT_SOURCE_DIR}/src/arguments.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/errors.cpp)
   set_target_properties(lahaut_python_render PROPERTIES OUTPUT_NAME _lahaut_render

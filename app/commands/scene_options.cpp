@@ -9,16 +9,16 @@
 #include <cstdio>
 #include <cstring>
 #include <cmath>
+#include <iostream>
 #include <string>
 #include <type_traits>
 
-#include "commands/canopy_mesh.hpp"
-#include "commands/house_mesh_fit.hpp"
 #include "commands/scene_meshes.hpp"
 #include "physics/backend.hpp"
 #include "physics/scene_error.hpp"
 #include "physics/scene_keys.hpp"
 #include "physics/scene_toml.hpp"
+#include "sim/scene_files.hpp"
 
 namespace lahaut::cli {
 
@@ -172,7 +172,6 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o, const std::string& defaul
 
 SceneSpec load_scene(const SceneOptions& o) {
   SceneSpec spec = resolve_scene(o.scene);
-  load_canopy_mesh(spec);  // the physics reads no files: canopy.shape's triangles, checked
   if (o.balloons) {
     if (spec.balloons.capacity > 0 && spec.balloons.capacity < *o.balloons) spec.balloons.capacity = 0;
     spec.balloons.count = *o.balloons;
@@ -180,11 +179,13 @@ SceneSpec load_scene(const SceneOptions& o) {
   if (o.birds) spec.birds.count = *o.birds;
   if (o.seed) spec.seed = *o.seed;
   if (o.dt) spec.dt = *o.dt;
-  // The house mesh shapes the physics: fitted here, before the estimate and the build.
+  // The files that shape the physics (canopy.shape, the house mesh), read before the estimate
+  // and the build. --house-mesh replaces the scene's house, fitted afresh (its hull too).
   const SceneMeshes meshes(o.house_mesh, o.balloon_mesh, {}, spec, o.scene);
-  if (!o.house_mesh.empty()) spec.meshes.house = o.house_mesh;
+  if (!o.house_mesh.empty()) spec.meshes.house = o.house_mesh, spec.house.hull.clear();
   if (!o.balloon_mesh.empty()) spec.meshes.balloon = o.balloon_mesh;
-  if (!meshes.house.path.empty()) apply_house_mesh(spec, meshes.house.path, meshes.house.named_by);
+  for (const std::string& notice : read_scene_files(spec, meshes.house.named_by))
+    std::cerr << "lahaut: notice: " << notice << "\n";
   // The options are range-checked already; what is left is how they combine with the scene
   // (a count too large for memory), so the message names the options given.
   std::string given;

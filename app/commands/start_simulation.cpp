@@ -1,9 +1,7 @@
 #include "commands/start_simulation.hpp"
 
-#include <iostream>
 
 #include "physics/scene_error.hpp"
-#include "physics/scene_notices.hpp"
 #include "physics/state_io.hpp"
 #include "sim/state_file.hpp"
 
@@ -13,7 +11,6 @@ std::unique_ptr<Simulation> start_simulation(const SceneOptions& scene, const st
                                              const CLI::App& cmd) {
   if (load_state.empty()) {
     SceneSpec spec = load_scene(scene);
-    for (const std::string& notice : scene_notices(spec)) std::cerr << "lahaut: notice: " << notice << "\n";
     limit_memory(scene);  // after the up-front refusal: a later allocation fails with one line
     return std::make_unique<Simulation>(std::move(spec), scene.backend);
   }

@@ -5,11 +5,11 @@
 #include <exception>
 #include <string>
 
-#include "commands/canopy_mesh.hpp"
 #include "physics/backend.hpp"
 #include "physics/scene_toml.hpp"
 #include "sandbox/sandbox_state.hpp"
 #include "sandbox/world_builder.hpp"
+#include "sim/scene_files.hpp"
 
 namespace lahaut::sandbox {
 
@@ -194,9 +194,11 @@ bool load_scene_into(SandboxState& s, const std::string& name_or_path) {
   try {
     SceneSpec spec = resolve_scene(name_or_path);
     validate_scene(spec, "scene " + name_or_path);
-    cli::load_canopy_mesh(spec);  // canopy.shape's triangles for the physics (it reads no files)
-    RebuildRequest r{spec, s.sim->backend_name(), name_or_path,
-                     "loaded " + spec.name + " (" + std::to_string(spec.balloons.count) + " balloons)"};
+    // The files that shape its physics (canopy.shape, the house mesh), read as the commands do;
+    // its notices go on the status line after the load's own.
+    std::string loaded = "loaded " + spec.name + " (" + std::to_string(spec.balloons.count) + " balloons)";
+    for (const std::string& notice : read_scene_files(spec)) loaded += "; notice: " + notice;
+    RebuildRequest r{spec, s.sim->backend_name(), name_or_path, loaded};
     if (builds_beside(spec)) {  // the app builds it and calls finish_rebuild or fail_rebuild
       s.load_error.clear();
       s.rebuild_request = std::move(r);

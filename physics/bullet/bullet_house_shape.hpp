@@ -1,5 +1,5 @@
 // The house's collision shape on Bullet: the box of house.size, or, for a house mesh, the convex
-// hull of house.hull (at most 64 of the fitted mesh's extreme points; app/commands/house_mesh_fit)
+// hull of house.hull (at most 64 of the fitted mesh's extreme points; app/sim/house_mesh_fit)
 // so that it lands on its own footprint and the balloons rest on its roof.
 #pragma once
 

@@ -9,6 +9,7 @@
 #include "physics/backend.hpp"
 #include "physics/scene_key_set.hpp"
 #include "sim/run_summary.hpp"
+#include "sim/scene_files.hpp"
 #include "sim/state_file.hpp"
 
 namespace lahaut::python {
@@ -45,6 +46,10 @@ std::unique_ptr<PySimulation> make(const PyScene& scene, py::handle backend, py:
   const std::string where = "scene " + spec.name;
   if (!seed.is_none()) set_key_value(spec, "seed", seed, where);
   if (!birds.is_none()) set_key_value(spec, "birds.count", birds, where);
+  // The files that shape its physics (canopy.shape, the house mesh), read as the CLI reads them;
+  // a notice is a UserWarning, a file that does not load a SceneError.
+  for (const std::string& n : read_scene_files(spec))
+    if (PyErr_WarnEx(PyExc_UserWarning, (where + ": " + n).c_str(), 1) != 0) throw py::error_already_set();
   auto s = std::make_unique<PySimulation>();
   s->sim = std::make_unique<Simulation>(std::move(spec), name);
   return s;

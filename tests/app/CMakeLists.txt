@@ -35,7 +35,7 @@ foreach(src ${test_sources})
   endif()
   # The canopy's mesh loaded as the commands load it (load_canopy_mesh): the canopy tests, and
   # sandbox_checkpoint and sim_swap, which compile the sandbox's actions.cpp (its scene load) in; the house
-  # mesh's fit (app/commands/house_mesh_fit), called directly.
+  # mesh's fit (app/sim/house_mesh_fit), called directly.
   if(stem MATCHES "^canopy|^sandbox_checkpoint|^sim_swap|^house_mesh")
     target_link_libraries(${stem} PRIVATE lahaut_commands)
   endif()

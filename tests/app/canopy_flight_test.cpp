@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "commands/canopy_mesh.hpp"
+#include "sim/canopy_mesh.hpp"
 #include "physics/backend.hpp"
 #include "physics/balloon_factory.hpp"
 #include "physics/canopy_layout.hpp"
@@ -35,7 +35,7 @@ SceneSpec shape_scene(const std::string& shape, double hold) {
   s.canopy.offset = {0.0, 8.0, 0.0};
   s.canopy.hold = hold;
   s.balloons.count = 1;
-  cli::load_canopy_mesh(s);
+  load_canopy_mesh(s);
   s.balloons.count = 2000;  // the draws the factory makes, to measure what the shape holds
   std::vector<BalloonInit> drawn = BalloonFactory(s).initial_draws();
   const int holds = static_cast<int>(pack_canopy(s, CanopyShape(s), drawn).spots.size());
@@ -164,7 +164,9 @@ void expect_holds(const std::string& backend, double hold) {
                 f.worst.z, overlap);
     EXPECT_GE(f.inside, 0.90);
     EXPECT_LT(f.outline_error, 0.10);
-    if (backend == "custom") EXPECT_LT(overlap, 0.05);
+    if (backend == "custom") {
+      EXPECT_LT(overlap, 0.05);
+    }
   }
 }
 

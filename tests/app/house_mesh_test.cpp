@@ -1,4 +1,4 @@
-// A user's house mesh in the physics (app/commands/house_mesh_fit): the collider's bounds are the
+// A user's house mesh in the physics (app/sim/house_mesh_fit): the collider's bounds are the
 // fitted mesh's, the strings' anchor lies on the mesh's top surface (its chimney's top, or its
 // highest point), windows hold the curtains, and on both backends the house lands on its own
 // footprint and the balloons rest on its roof without sinking into it. Models nobody here made:
@@ -16,7 +16,7 @@
 #include "asset_io/asset_paths.hpp"
 #include "asset_io/mesh_data.hpp"
 #include "asset_io/mesh_fit.hpp"
-#include "commands/house_mesh_fit.hpp"
+#include "sim/house_mesh_fit.hpp"
 #include "physics/backend.hpp"
 #include "physics/scene_error.hpp"
 #include "physics/scene_toml.hpp"
@@ -73,7 +73,7 @@ Fitted fit(const fs::path& file, SceneSpec spec = resolve_scene("seed")) {
   Fitted f;
   f.mesh = assets::load_mesh(file);
   f.vertices = fitted_vertices(f.mesh, spec.house.size);
-  cli::fit_house_mesh(spec, f.mesh, f.notices);
+  fit_house_mesh(spec, f.mesh, f.notices);
   f.spec = spec;
   return f;
 }
@@ -91,7 +91,7 @@ void expect_shape_follows(const Fitted& f, const std::string& what) {
     EXPECT_NEAR(lo[a], a == 1 ? 0.0 : -0.5 * f.spec.house.size[a], tol) << what << " axis " << a;
   }
   ASSERT_GE(f.spec.house.hull.size(), 4u) << what;
-  EXPECT_LE(f.spec.house.hull.size(), cli::kMaxHullPoints) << what;
+  EXPECT_LE(f.spec.house.hull.size(), kMaxHullPoints) << what;
   bounds_of(f.spec.house.hull, hlo, hhi);
   for (int a = 0; a < 3; ++a) {
     EXPECT_NEAR(hlo[a], lo[a], tol) << what;
@@ -124,7 +124,7 @@ TEST(HouseMesh, OurHousesChimneyHoldsTheStrings) {
   expect_shape_follows(f, "house.obj");
   // The top of the parts named chimney (chimney, chimney_cap), at their centre.
   Vec3 lo(INFINITY), hi(-INFINITY);
-  const cli::HouseFit k = cli::house_fit(f.mesh, resolve_scene("seed").house.size);
+  const HouseFit k = house_fit(f.mesh, resolve_scene("seed").house.size);
   for (const assets::NamedPart& p : f.mesh.named)
     if (p.name.find("chimney") != std::string::npos)
       lo = glm::min(lo, k.apply(Vec3(p.bounds_min))),
@@ -188,7 +188,7 @@ TEST(HouseMesh, ChimneyAndRodsInMeshCoordinates) {
     LAHAUT_SKIP_OR_FAIL_IN_CI("needs Debian's assimp-testmodels (" << kModels << ")");
   SceneSpec spec = resolve_scene("seed");
   const assets::MeshData mesh = assets::load_mesh(kModels / "OBJ/box.obj");
-  const cli::HouseFit k = cli::house_fit(mesh, spec.house.size);
+  const HouseFit k = house_fit(mesh, spec.house.size);
   const Vec3 chimney{0.1, 0.5, 0.2}, rod{0.0, 0.3, 0.45};  // box.obj spans -0.5..0.5
   spec.house.chimney = chimney;
   spec.house.chimney_in_mesh = true;
@@ -197,7 +197,7 @@ TEST(HouseMesh, ChimneyAndRodsInMeshCoordinates) {
   spec.curtains.rods = {rod};
   spec.curtains.rods_in_mesh = true;
   std::vector<std::string> notices;
-  cli::fit_house_mesh(spec, mesh, notices);
+  fit_house_mesh(spec, mesh, notices);
   EXPECT_TRUE(notices.empty());
   for (int a = 0; a < 3; ++a) {
     EXPECT_NEAR(spec.house.chimney[a], k.apply(chimney)[a], 1e-9);
@@ -212,13 +212,13 @@ TEST(HouseMesh, AChimneyNodeNotInTheMeshIsRefused) {
   spec.house.chimney_node = "flue";
   std::vector<std::string> notices;
   try {
-    cli::fit_house_mesh(spec, assets::load_mesh(write_named_house(dir)), notices);
+    fit_house_mesh(spec, assets::load_mesh(write_named_house(dir)), notices);
     ADD_FAILURE() << "no error";
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("'flue' is not a part"), std::string::npos) << e.what();
   }
   spec.house.chimney_node = "CHIMNEY";  // any case
-  EXPECT_NO_THROW(cli::fit_house_mesh(spec, assets::load_mesh(write_named_house(dir)), notices));
+  EXPECT_NO_THROW(fit_house_mesh(spec, assets::load_mesh(write_named_house(dir)), notices));
   fs::remove_all(dir);
 }
 

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <thread>
@@ -60,6 +61,38 @@ TEST_F(SandboxBadInput, ABadSceneFileShowsItsErrorAndKeepsTheRunningScene) {
   EXPECT_TRUE(load_scene_into(s_, "balloon"));
   EXPECT_EQ(s_.load_error, "");
   EXPECT_EQ(s_.sim->spec().name, "balloon");
+}
+
+// A scene's house mesh shapes its physics in the sandbox as in the commands (read_scene_files):
+// fitted into the house box, the strings tied to its highest point with a notice on the status
+// line; one that is not there is refused with its error and the running scene kept.
+TEST_F(SandboxBadInput, ASceneHouseMeshIsFittedOrItsErrorShown) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "lahaut_sandbox_house_mesh";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream mesh(dir / "slab.obj");  // a closed 2 x 1 x 1.5 box: its top is at y = 1
+    mesh << "v -1 0 -0.75\nv 1 0 -0.75\nv 1 0 0.75\nv -1 0 0.75\n"
+            "v -1 1 -0.75\nv 1 1 -0.75\nv 1 1 0.75\nv -1 1 0.75\n"
+            "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n"
+            "f 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+    std::ofstream(dir / "slab.toml") << "extends = \"seed\"\n[meshes]\nhouse = \"slab.obj\"\n";
+    std::ofstream(dir / "missing.toml") << "extends = \"seed\"\n[meshes]\nhouse = \"missing.obj\"\n";
+  }
+  ASSERT_TRUE(load_scene_into(s_, (dir / "slab.toml").string())) << s_.load_error;
+  const SceneSpec& spec = s_.sim->spec();
+  const Vec3 box = resolve_scene("seed").house.size;
+  const double scale = std::min(box.x / 2.0, box.z / 1.5);  // its footprint fills the box
+  EXPECT_NEAR(spec.house.size.y, scale, 1e-9);
+  EXPECT_FALSE(spec.house.hull.empty());
+  EXPECT_NEAR(spec.house.chimney.y, scale, 1e-9);  // its highest point
+  EXPECT_NE(s_.status.find("notice: house mesh"), std::string::npos) << s_.status;
+  expect_still_stepping();
+
+  EXPECT_FALSE(load_scene_into(s_, (dir / "missing.toml").string()));
+  EXPECT_NE(s_.load_error.find("missing.obj"), std::string::npos) << s_.load_error;
+  EXPECT_EQ(s_.load_error.find('\n'), std::string::npos);
+  EXPECT_NEAR(s_.sim->spec().house.size.y, scale, 1e-9);  // the slab house still runs
+  std::filesystem::remove_all(dir);
 }
 
 TEST_F(SandboxBadInput, ASceneTooLargeForMemoryIsRefusedBeforeItIsBuilt) {
@@ -145,7 +178,9 @@ TEST(SandboxAddBalloons, AHundredPressesAreSoundOrSaidAndAFullCanopySaysSo) {
     // summary's within_bounds read) hold the worst it reached. (On the tethers, with the house
     // climbing slowly, one step at about 770 balloons reaches 18% as ten new ones crowd in, and
     // the next two steps take it back under 1%: noticed in docs/physics.md.)
-    if (worst >= kAccuracyOverlap) EXPECT_GE(s.sim->maxima().penetration_ratio, worst);
+    if (worst >= kAccuracyOverlap) {
+      EXPECT_GE(s.sim->maxima().penetration_ratio, worst);
+    }
     EXPECT_LT(worst, 0.5) << "far past the bound";
   }
 

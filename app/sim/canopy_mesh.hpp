@@ -6,11 +6,11 @@
 
 #include "physics/scene_spec.hpp"
 
-namespace lahaut::cli {
+namespace lahaut {
 
 // Where a canopy.shape is looked for: as given (a scene file resolves it against its own folder
 // when it is there), else among the shipped shapes (assets/meshes/canopy/). Nothing to do when
 // the scene has no shape. Throws SceneError (one line naming canopy.shape and the file).
 void load_canopy_mesh(SceneSpec& spec);
 
-}  // namespace lahaut::cli
+}  // namespace lahaut

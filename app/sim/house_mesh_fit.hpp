@@ -1,5 +1,5 @@
 // The house mesh's shape in the physics. A user's house mesh (--house-mesh, or a scene's
-// [meshes] house) is fitted as the renderer draws it (scaled uniformly until its footprint fills
+// [meshes] house; read with the scene's other files by scene_files.hpp) is fitted as the renderer draws it (scaled uniformly until its footprint fills
 // the scene's house.size in x or z, its footprint centred on the house position, its base on it)
 // and the physics then takes its shape from the fitted mesh, as plain SceneSpec numbers:
 // house.size = the fitted bounds (the custom backend's box), house.hull = at most 64 of its
@@ -13,7 +13,7 @@
 #include "asset_io/mesh_data.hpp"
 #include "physics/scene_spec.hpp"
 
-namespace lahaut::cli {
+namespace lahaut {
 
 inline constexpr size_t kMaxHullPoints = 64;
 
@@ -35,9 +35,10 @@ void fit_house_mesh(SceneSpec& spec, const assets::MeshData& mesh,
 // The highest point of the mesh's triangles over (x, z), or nothing when no triangle covers it.
 bool surface_top(const assets::MeshData& mesh, double x, double z, double& y);
 
-// Loads the house mesh `path` and fits it (fit_house_mesh), its notices on stderr. `named_by`:
-// the scene key that named it, added to a load error's message, or empty. Throws AssetError (the
-// file does not load) or SceneError (it does not fit).
-void apply_house_mesh(SceneSpec& spec, const std::string& path, const std::string& named_by);
+// Loads the house mesh `path` and fits it (fit_house_mesh), its notices added to `notices`.
+// `named_by`: the scene key that named it, added to a load error's message, or empty. Throws
+// AssetError (the file does not load) or SceneError (it does not fit).
+void apply_house_mesh(SceneSpec& spec, const std::string& path, const std::string& named_by,
+                      std::vector<std::string>& notices);
 
-}  // namespace lahaut::cli
+}  // namespace lahaut

@@ -1,4 +1,4 @@
-#include "commands/canopy_mesh.hpp"
+#include "sim/canopy_mesh.hpp"
 
 #include <filesystem>
 #include <string>
@@ -9,7 +9,7 @@
 #include "physics/canopy_shape.hpp"
 #include "physics/scene_error.hpp"
 
-namespace lahaut::cli {
+namespace lahaut {
 
 namespace fs = std::filesystem;
 
@@ -42,4 +42,4 @@ void load_canopy_mesh(SceneSpec& spec) {
   (void)check;
 }
 
-}  // namespace lahaut::cli
+}  // namespace lahaut

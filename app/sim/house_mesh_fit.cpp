@@ -1,6 +1,6 @@
 // fit_house_mesh: a house mesh's fitted vertices into the scene's house numbers (size, hull,
 // chimney, curtain rods), by the rules of docs/assets.md "A house mesh in the physics".
-#include "commands/house_mesh_fit.hpp"
+#include "sim/house_mesh_fit.hpp"
 
 #include <LinearMath/btConvexHullComputer.h>
 
@@ -10,12 +10,11 @@
 #include <cstdio>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
-#include <iostream>
 
 #include "asset_io/asset_error.hpp"
 #include "physics/scene_error.hpp"
 
-namespace lahaut::cli {
+namespace lahaut {
 
 namespace {
 
@@ -277,7 +276,8 @@ void fit_house_mesh(SceneSpec& spec, const assets::MeshData& mesh,
   place_curtains(spec, mesh, fit, notices);
 }
 
-void apply_house_mesh(SceneSpec& spec, const std::string& path, const std::string& named_by) {
+void apply_house_mesh(SceneSpec& spec, const std::string& path, const std::string& named_by,
+                      std::vector<std::string>& notices) {
   assets::MeshData mesh;
   try {
     mesh = assets::load_mesh(path);
@@ -287,9 +287,7 @@ void apply_house_mesh(SceneSpec& spec, const std::string& path, const std::strin
     while (!m.empty() && m.back() == '.') m.pop_back();
     throw assets::AssetError(m + " (" + named_by + ")");
   }
-  std::vector<std::string> notices;
   fit_house_mesh(spec, mesh, notices);
-  for (const std::string& n : notices) std::cerr << "lahaut: notice: " << n << "\n";
 }
 
-}  // namespace lahaut::cli
+}  // namespace lahaut
