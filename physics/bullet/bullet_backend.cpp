@@ -22,7 +22,7 @@ BulletBackend::BulletBackend(const bullet::Tuning& tuning, std::string name)
     : tuning_(tuning), name_(std::move(name)) {}
 BulletBackend::~BulletBackend() = default;
 
-void BulletBackend::build(const SceneSpec& spec) {
+std::unique_ptr<bullet::Scene> BulletBackend::new_scene(const SceneSpec& spec) {
   scene_.reset();  // frees the previous world completely before the next one is made
   auto s = std::make_unique<bullet::Scene>();
   s->spec = spec;
@@ -30,6 +30,11 @@ void BulletBackend::build(const SceneSpec& spec) {
   s->h = spec.dt / std::max(1, spec.substeps);
   s->factory = std::make_unique<BalloonFactory>(s->spec);
   bullet::create_world(*s);
+  return s;
+}
+
+void BulletBackend::build(const SceneSpec& spec) {
+  auto s = new_scene(spec);
   for (const BalloonInit& b : s->factory->initial()) bullet::add_balloon(*s, b);
   bullet::create_curtains(*s);
   bullet::compute_stats(*s);

@@ -42,6 +42,10 @@ class BulletBackend : public Backend {
   void build_from(const SceneSpec& spec, const WorldState& state) override;
 
  private:
+  // The start of build() and build_from(): the previous world freed, a new scene for `spec`
+  // (its tuning, tick and balloon factory) with its world, ground and house.
+  std::unique_ptr<bullet::Scene> new_scene(const SceneSpec& spec);
+
   bullet::Tuning tuning_;
   std::string name_;
   std::unique_ptr<bullet::Scene> scene_;  // null until build()

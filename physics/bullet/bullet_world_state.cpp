@@ -123,14 +123,8 @@ WorldState BulletBackend::export_state() const {
 
 void BulletBackend::build_from(const SceneSpec& spec, const WorldState& state) {
   if (!state.consistent()) throw StateError("world state malformed: its arrays disagree with its counts");
-  scene_.reset();  // frees the previous world completely before the next one is made
-  auto s = std::make_unique<bullet::Scene>();
-  s->spec = spec;
-  s->tuning = tuning_;
-  s->h = spec.dt / std::max(1, spec.substeps);
-  s->factory = std::make_unique<BalloonFactory>(s->spec);
-  s->factory->set_rng_state(state.spawn_rng);
-  bullet::create_world(*s);
+  auto s = new_scene(spec);
+  s->factory->set_rng_state(state.spawn_rng);  // new_scene draws nothing from it
   bullet::place_house(*s, state);
   for (size_t i = 0; i < state.balloons.size(); ++i) {
     const BalloonState& b = state.balloons[i];

@@ -50,6 +50,10 @@ void CustomBackend::build(const SceneSpec& spec) {
     strings_.add(balloons_.anchor_world(i, house_.p), balloons_.knot(i), house_.v, balloons_.v[i]);
   }
   curtains_.build(spec_.curtains, house_.p);
+  start_fresh();
+}
+
+void CustomBackend::start_fresh() {
   stats_ = StepStats{};
   watch_ = SoundnessWatch{};
   watch_finding_.clear();

@@ -95,6 +95,7 @@ class CustomBackend : public Backend {
   void release_balloon();
   void remove_expired();
   void measure(double step_ms);
+  void start_fresh();  // the end of build() and build_from(): no stats, no findings, a new step
   void watch();  // after measure() in step(): the garbage-while-finite bounds
   std::string find_divergence() const;
   std::string find_overstretched() const;

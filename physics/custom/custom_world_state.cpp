@@ -119,12 +119,7 @@ void CustomBackend::build_from(const SceneSpec& spec, const WorldState& state) {
     std::copy(state.curtain_x.begin(), state.curtain_x.begin() + common, curtains_.x.begin());
     std::copy(state.curtain_v.begin(), state.curtain_v.begin() + common, curtains_.v.begin());
   }
-  stats_ = StepStats{};
-  watch_ = SoundnessWatch{};
-  watch_finding_.clear();
-  solver_.invalidate();
-  solver_.begin_step(balloons_);
-  measure(0.0);
+  start_fresh();
 }
 
 }  // namespace lahaut

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -56,18 +57,26 @@ struct Case {
 };
 void PrintTo(const Case& c, std::ostream* os) { *os << c.from << "->" << c.to << " at " << c.moment; }
 
-class HotSwap : public testing::TestWithParam<Case> {};
+class HotSwap : public testing::TestWithParam<Case> {
+ protected:
+  // The case's `from` backend flown to its moment (a) and the `to` backend built from its state (b).
+  void SetUp() override {
+    const Case& c = GetParam();
+    a = make_backend(c.from);
+    a->build(spec);
+    step_to(*a, spec, 0, c.step);
+    before = a->export_state();
+    b = make_backend(c.to);
+    b->build_from(spec, before);
+  }
+  const SceneSpec spec = scene();
+  std::unique_ptr<Backend> a, b;
+  WorldState before;
+};
 
 TEST_P(HotSwap, NothingJumpsAndEverythingCarriesOver) {
   const Case& c = GetParam();
-  const SceneSpec spec = scene();
-  auto a = make_backend(c.from);
-  a->build(spec);
-  step_to(*a, spec, 0, c.step);
-  const WorldState before = a->export_state();
   ASSERT_FALSE(a->stats().diverged) << a->stats().divergence;
-  auto b = make_backend(c.to);
-  b->build_from(spec, before);
   const WorldState after = b->export_state();
 
   // The moment is what it says.
@@ -122,12 +131,6 @@ TEST_P(HotSwap, NothingJumpsAndEverythingCarriesOver) {
 // uninterrupted run does.
 TEST_P(HotSwap, TheFlightGoesOnToTheSameEquilibrium) {
   const Case& c = GetParam();
-  const SceneSpec spec = scene();
-  auto a = make_backend(c.from);
-  a->build(spec);
-  step_to(*a, spec, 0, c.step);
-  auto b = make_backend(c.to);
-  b->build_from(spec, a->export_state());
   const double y0 = b->export_state().house_position.y;
   const long end = std::lround(40.0 / spec.dt);
   double lowest = y0;
