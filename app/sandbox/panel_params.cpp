@@ -24,6 +24,8 @@ void slider(const ParamRow& r, SandboxState& s) {
   const double lo = slider_low(r, s.defaults), hi = slider_high(r, s.defaults);
   ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp;
   if (r.logarithmic) flags |= ImGuiSliderFlags_Logarithmic;
+  const char* inert = inert_reason(r, s.tunables.scene);
+  ImGui::BeginDisabled(inert != nullptr);
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.62f);
   bool changed = false;
   switch (r.widget) {
@@ -45,11 +47,12 @@ void slider(const ParamRow& r, SandboxState& s) {
                                     flags);
       break;
   }
-  if (ImGui::IsItemHovered()) {
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
     const std::string where =
         r.key ? "scene key " + r.key_name() : std::string("sandbox setting");
-    ImGui::SetTooltip("%s\n\n%s, scene value %g. Ctrl+click to type a value.", r.tooltip,
-                      where.c_str(), def);
+    ImGui::SetTooltip("%s\n\n%s, scene value %g. Ctrl+click to type a value.%s%s", r.tooltip,
+                      where.c_str(), def, inert ? "\n\n" : "", inert ? inert : "");
   }
   if (changed) set_param(s, r, v);
 }

@@ -49,6 +49,16 @@ struct ParamRow {
 const std::vector<std::string_view>& param_panels();
 const std::vector<ParamRow>& param_rows();
 
+// Why a row moves nothing in `scene`, or nullptr when it acts: balloons.lift is the seed model's
+// lift on the house, which house.lift_model = "tethers" does not use (buoyancy lifts there). The
+// panel draws such a row greyed out with the reason, so that a slider never silently does nothing.
+inline const char* inert_reason(const ParamRow& r, const SceneSpec& scene) {
+  if (r.key_name() == "balloons.lift" && scene.house.lift_model == "tethers")
+    return "No effect here: under house.lift_model = \"tethers\" the balloons lift the house "
+           "through their strings (balloons.buoyancy), not by this lift.";
+  return nullptr;
+}
+
 // Copies the panel's values from `defaults` (the scene as loaded) into `t`.
 void reset_panel(std::string_view panel, Tunables& t, const Tunables& defaults);
 // True when any of the panel's values differs from its default.

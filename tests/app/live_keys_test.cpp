@@ -205,6 +205,26 @@ uint64_t fly_anim(const SceneSpec& base, const SceneSpec* changed) {
   return anim_hash(sim.anim_snapshot());
 }
 
+// A row the sandbox greys out as inert (sandbox::inert_reason) truly moves nothing: under the
+// tethers model, changing it live leaves both backends' runs exactly as they were; and the same
+// key acts under the seed model (the test above), so the grey is the scene's, not the key's.
+TEST(LiveKeys, ARowThePanelGreysOutAsInertMovesNothing) {
+  SceneSpec base = test_scene();
+  base.house.lift_model = "tethers";
+  int inert = 0;
+  for (const sandbox::ParamRow& r : sandbox::param_rows()) {
+    if (!r.key || !sandbox::inert_reason(r, base)) continue;
+    ++inert;
+    EXPECT_EQ(sandbox::inert_reason(r, test_scene()), nullptr) << r.key_name() << " under the seed model";
+    SceneSpec changed = base;
+    perturb(*r.key, changed);
+    for (const std::string& backend : backend_names())
+      EXPECT_EQ(fly(backend, base, &changed).hash, fly(backend, base, nullptr).hash)
+          << r.key_name() << " on " << backend;
+  }
+  EXPECT_GE(inert, 1);  // balloons.lift
+}
+
 TEST(LiveKeys, EveryLiveFlockAndExhaustKeyChangesWhatIsDrawn) {
   const SceneSpec seed = seed_scene(), up = up_scene();
   ASSERT_EQ(seed.birds.count, 20);
