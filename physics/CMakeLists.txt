@@ -18,5 +18,8 @@ file(GLOB BULLET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bullet/*.
 add_library(lahaut_bullet STATIC ${BULLET_SOURCES})
 target_link_libraries(lahaut_bullet PUBLIC lahaut_physics_core PkgConfig::BULLET)
 
-add_library(lahaut_physics STATIC backend_factory.cpp)
+# The fidelity cases (fidelity/): small scenes against closed forms, run on any backend by name,
+# so they sit above both solvers, beside the factory.
+file(GLOB FIDELITY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fidelity/*.cpp)
+add_library(lahaut_physics STATIC backend_factory.cpp ${FIDELITY_SOURCES})
 target_link_libraries(lahaut_physics PUBLIC lahaut_custom lahaut_bullet)

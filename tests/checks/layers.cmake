@@ -1,6 +1,6 @@
 # ctest script (tests/CMakeLists.txt): every #include of the project's own headers points down the
 # layers docs/architecture.md draws, and the GL-free layers include no GL or window header.
-#   physics   physics/ only (and its bullet/, custom/, scenes/)                asset_io  asset_io/ only
+#   physics   physics/ only (bullet/, custom/, scenes/, fidelity/)             asset_io  asset_io/ only
 #   anim      anim/, physics/               render    render/, anim/, asset_io/, physics/
 #   app/sim, app/export, app/commands (not gui/): no render/, sandbox/, commands/gui/ (they link no GL)
 #   python    sim/, physics/, anim/ (the module links no GL); python/render also render/
@@ -39,7 +39,7 @@ if(NOT "#include <epoxy/gl.h>" MATCHES "${kGlHeaders}")
   message(FATAL_ERROR "layers.cmake: the GL pattern no longer matches <epoxy/gl.h>")
 endif()
 
-check_folder(physics "" "physics|bullet|custom|scenes" ON)  # its backends' subfolders
+check_folder(physics "" "physics|bullet|custom|scenes|fidelity" ON)  # its backends' subfolders
 check_folder(asset_io "" "asset_io" ON)
 check_folder(anim "" "anim|physics" ON)
 check_folder(render "" "render|anim|asset_io|physics" OFF)

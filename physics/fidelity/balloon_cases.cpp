@@ -1,0 +1,220 @@
+// The fidelity cases of one balloon and of the house it lifts: a tethered balloon's small
+// oscillation about the vertical (an inverted pendulum under its net lift, damped by its drag),
+// its energy with no drag at all, a freed balloon's terminal rise speed, and the house's climb
+// when one balloon is added (the seed's model: H ln((n + 1) / n); the tethers' closed form).
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <vector>
+
+#include "fidelity/fidelity_cases.hpp"
+#include "forces.hpp"
+#include "fidelity/fidelity_support.hpp"
+
+namespace lahaut::fidelity {
+
+namespace {
+
+bool bullet(std::string_view backend) { return backend.substr(0, 6) == "bullet"; }
+
+// One balloon tilted by theta about the z axis at rest (its centre at its full reach).
+std::unique_ptr<Backend> tilted(std::string_view backend, const SceneSpec& s, double theta, Tie& tie) {
+  tie = tie_in(backend, s);
+  const Vec3 u{std::sin(theta), std::cos(theta), 0.0};
+  return build_placed(backend, s, tie.anchor + tie.reach * u, u);
+}
+
+}  // namespace
+
+Result pendulum_period(std::string_view backend) {
+  SceneSpec s = one_balloon();
+  s.balloons.drag = 0.1;  // lightly damped: several periods before it dies out
+  Tie tie;
+  std::unique_ptr<Backend> b = tilted(backend, s, 0.1, tie);
+  const double m = s.balloons.mass, c = s.balloons.drag;
+  const double w0sq = net_lift(s) / (m * tie.reach), gamma = c / (2.0 * m);
+  Result r;
+  r.quantity = "small-oscillation period of a tethered balloon, 0.1 rad, drag 0.1";
+  r.formula = "T = 2 pi / sqrt((B - m g) / (m l) - (c / 2m)^2)";
+  r.expected = 2.0 * kPi / std::sqrt(w0sq - gamma * gamma);
+  // The period from the crossings of the vertical (linear between steps) over 30 s.
+  std::vector<double> crossings;
+  WorldSnapshot snap;
+  double prev = std::sin(0.1), t = 0.0;
+  for (int i = 0; i < steps_for(s, 30.0); ++i) {
+    b->step(s.dt, Controls{});
+    b->snapshot(snap);
+    const double x = snap.balloons.at(0).position.x - tie.anchor.x;
+    t += s.dt;
+    if ((prev > 0.0) != (x > 0.0)) crossings.push_back(t - s.dt * x / (x - prev));
+    prev = x;
+  }
+  r.diverged = b->stats().diverged || crossings.size() < 3;
+  r.value = crossings.size() >= 3 ? 2.0 * (crossings.back() - crossings.front()) / (crossings.size() - 1) : 0.0;
+  r.error = std::abs(r.value - r.expected) / r.expected;
+  r.note = "relative; l = string + knot offset, the centre's reach";
+  r.bound = 0.01;
+  if (bullet(backend)) {
+    r.bound = 0.02;
+    r.note += "; Bullet's balloon is a rigid body tied at its knot, a compound pendulum whose turn about "
+              "its centre lags the string";
+  }
+  return r;
+}
+
+Result pendulum_energy(std::string_view backend) {
+  SceneSpec s = one_balloon();
+  s.balloons.drag = 0.0;
+  const double theta = 0.3;
+  Tie tie;
+  std::unique_ptr<Backend> b = tilted(backend, s, theta, tie);
+  const double m = s.balloons.mass, f = net_lift(s);
+  // The mechanical energy: kinetic plus the net lift's potential, -F y (uniform air).
+  auto energy = [&](const WorldSnapshot& w) {
+    const Vec3 v = to_d(w.balloons.at(0).velocity);
+    return 0.5 * m * glm::dot(v, v) - f * (w.balloons.at(0).position.y - tie.anchor.y);
+  };
+  WorldSnapshot snap;
+  b->snapshot(snap);
+  const double e0 = energy(snap);
+  const double swing = f * tie.reach * (1.0 - std::cos(theta));  // what the swing holds
+  double gain = 0.0;
+  for (int i = 0; i < steps_for(s, 60.0); ++i) {
+    b->step(s.dt, Controls{});
+    b->snapshot(snap);
+    gain = std::max(gain, energy(snap) - e0);
+  }
+  const double drift = (energy(snap) - e0) / swing;
+  Result r;
+  r.quantity = "energy gained by a tethered balloon swinging 0.3 rad with no drag, 60 s";
+  r.formula = "E = m v^2 / 2 - (B - m g) y: no gain";
+  r.expected = 0.0;
+  r.value = gain / swing;
+  r.error = r.value;
+  r.diverged = b->stats().diverged;
+  std::ostringstream said;
+  said << std::setprecision(3) << "the most E(t) - E(0) over the swing's energy F l (1 - cos 0.3); E(60 s) - E(0) "
+       << "was " << 100.0 * drift << "% of it (a loss is not bounded)";
+  r.note = said.str();
+  r.bound = 0.01;
+  if (bullet(backend))
+    r.note += "; on Bullet the balloon's spin is damped (kBalloonAngularDamping), which takes energy, never "
+              "adds it";
+  return r;
+}
+
+Result terminal_speed(std::string_view backend) {
+  SceneSpec s = one_balloon();
+  s.balloons.free_lifetime = 100.0;
+  std::unique_ptr<Backend> b = make_backend(backend);
+  b->build(s);
+  Controls release;
+  release.release_balloons = 1;
+  b->step(s.dt, release);
+  // m / c = 1.1 s: after 10 s the transient is e^-9 of the speed.
+  for (int i = 1; i < steps_for(s, 10.0); ++i) b->step(s.dt, Controls{});
+  WorldSnapshot snap;
+  b->snapshot(snap);
+  Result r;
+  r.quantity = "terminal rise speed of a freed balloon, uniform air";
+  r.formula = "v = (B - m g) / c";
+  r.expected = net_lift(s) / s.balloons.drag;
+  r.diverged = b->stats().diverged || snap.balloons.empty() || snap.balloons[0].attached;
+  r.value = snap.balloons.empty() ? 0.0 : snap.balloons[0].velocity.y;
+  r.error = std::abs(r.value - r.expected) / r.expected;
+  r.note = "relative, after 10 s (9 time constants m / c)";
+  r.bound = 0.005;
+  return r;
+}
+
+Result altitude_step(std::string_view backend) {
+  SceneSpec s = seed_scene();
+  s.curtains.count = 0;
+  s.birds.count = 0;
+  s.strings.mass = 0.0;
+  s.house.drag = 4.0;  // near critical damping of the bob, so that a minute settles it
+  std::unique_ptr<Backend> b = make_backend(backend);
+  b->build(s);
+  WorldSnapshot snap;
+  // The house's altitude, the mean over the last 10 of 60 s.
+  auto settle = [&](Controls first) {
+    double sum = 0.0;
+    const int steps = steps_for(s, 60.0), mean_over = steps_for(s, 10.0);
+    for (int i = 0; i < steps; ++i) {
+      b->step(s.dt, i == 0 ? first : Controls{});
+      if (i >= steps - mean_over) {
+        b->snapshot(snap);
+        sum += snap.house_position.y;
+      }
+    }
+    return sum / mean_over;
+  };
+  const int n = s.balloons.count;
+  const double y1 = settle(Controls{});
+  Controls add;
+  add.add_balloons = 1;
+  const double y2 = settle(add);
+  Result r;
+  r.quantity = "the house's climb when a sixth balloon is added (seed model)";
+  r.formula = "dy = H ln((n + 1) / n)";
+  r.expected = s.air.scale_height * std::log((n + 1.0) / n);
+  r.value = y2 - y1;
+  r.error = std::abs(r.value - r.expected) / r.expected;
+  r.diverged = b->stats().diverged || b->stats().balloons_attached != n + 1;
+  r.note = "relative; each altitude the mean over the last 10 s of a minute";
+  r.bound = 0.01;
+  return r;
+}
+
+Result altitude_step_tethers(std::string_view backend) {
+  // tether_lift_test's small `up`: 24 balloons lifting a house of 20 to about 9 units.
+  SceneSpec s = up_scene();
+  s.balloons.count = 24;
+  s.balloons.capacity = 0;
+  s.house.mass = 20.0;
+  s.house.drag = 2.0;
+  s.curtains.count = 0;
+  s.birds.count = 0;
+  s.strings.mass = 0.0;
+  s.strings.drag = 0.0;
+  std::unique_ptr<Backend> b = make_backend(backend);
+  b->build(s);
+  WorldSnapshot snap;
+  // The house's altitude (the mean over the last 10 of 120 s) and the closed form for where the
+  // balloons then are, each at its own height over the house.
+  auto settle = [&](Controls first, double& closed_form) {
+    double sum = 0.0;
+    const int steps = steps_for(s, 120.0), mean_over = steps_for(s, 10.0);
+    for (int i = 0; i < steps; ++i) {
+      b->step(s.dt, i == 0 ? first : Controls{});
+      if (i >= steps - mean_over) {
+        b->snapshot(snap);
+        sum += snap.house_position.y;
+      }
+    }
+    std::vector<double> heights;
+    for (const auto& balloon : snap.balloons)
+      if (balloon.attached) heights.push_back(balloon.position.y - snap.house_position.y);
+    closed_form = forces::tethers_equilibrium_altitude(s, heights);
+    return sum / mean_over;
+  };
+  double before = 0.0, after = 0.0;
+  const double y1 = settle(Controls{}, before);
+  Controls add;
+  add.add_balloons = 1;
+  const double y2 = settle(add, after);
+  Result r;
+  r.quantity = "the house's climb when a 25th balloon is added (tethers model)";
+  r.formula = "dy = y(n + 1) - y(n), y(n) = H ln(B sum_i e^(-h_i/H) / ((M + n m) g)); about H ln((n + 1) / n) - "
+              "H ln(W(n + 1) / W(n))";
+  r.expected = after - before;
+  r.value = y2 - y1;
+  r.error = std::abs(r.value - r.expected) / r.expected;
+  r.diverged = b->stats().diverged || b->stats().balloons_attached != s.balloons.count + 1;
+  r.note = "relative; the balloons' heights h_i over the house as they rest at the end of each settling";
+  r.bound = 0.05;
+  return r;
+}
+
+}  // namespace lahaut::fidelity
