@@ -3,7 +3,9 @@
 // steps interleaved so that both see the same machine load. Writes DIR/compare.csv (one row per
 // step and backend), DIR/summary.md (speed, accuracy, stability and how far the trajectories
 // part, side by side) and DIR/compare.png (tools/plot_compare.py through Debian's python3 with
-// matplotlib; skipped, and said so, where that is missing).
+// matplotlib; skipped, and said so, where that is missing). With --fidelity it also runs the
+// closed-form cases on both backends (compare_fidelity.hpp): alone, it prints their table (text
+// or --json) and flies nothing; with --out, summary.md gains their section beside the speed.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +18,7 @@
 
 #include "commands/child_process.hpp"
 #include "commands/commands.hpp"
+#include "commands/compare_fidelity.hpp"
 #include "commands/pending_file.hpp"
 #include "commands/scene_options.hpp"
 #include "physics/forces.hpp"
@@ -33,6 +36,8 @@ struct CompareOptions {
   std::string out;
   bool with_plain = false;
   bool no_plot = false;
+  bool fidelity = false;
+  bool json = false;
   std::string python = "/usr/bin/python3";
   std::string plot_script;
 };
@@ -141,7 +146,8 @@ Difference difference(const Run& a, const Run& b) {
 }
 
 void write_summary(std::ostream& out, const SceneSpec& spec, const ScriptedControls& script, double seconds,
-                   const std::vector<Run>& runs, const std::string& plot_note) {
+                   const std::vector<Run>& runs, const std::string& plot_note,
+                   const std::vector<fidelity::Result>* closed_forms) {
   const double dt = spec.dt;
   const double t1 = script.boost_step() * dt, t2 = script.release_step() * dt;
   out << "# lahaut compare: scene `" << spec.name << "`\n\n";
@@ -191,6 +197,7 @@ void write_summary(std::ostream& out, const SceneSpec& spec, const ScriptedContr
   ratio_line(offered[1], offered[0]);  // bullet/custom
   for (const std::string& ref : reference_backend_names()) ratio_line(ref, reference_of(ref));
   out << "\n";
+  if (closed_forms) write_fidelity_section(out, *closed_forms);
 
   head("Accuracy");
   metric(out, runs, "max string stretch (bound 2%)",
@@ -310,13 +317,30 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--seconds", o->seconds, "simulated seconds T (lift-off to T/3, boost to 2T/3, then release)")
       ->check(in_range(0.1, 1e6))
       ->capture_default_str();
-  cmd->add_option("--out", o->out, "directory for compare.csv, summary.md and compare.png")->required();
+  cmd->add_option("--out", o->out, "directory for compare.csv, summary.md and compare.png (required but with --fidelity)");
   cmd->add_flag("--with-plain", o->with_plain,
                 "also fly " + join(reference_backend_names()) + ", Bullet used with its defaults");
   cmd->add_flag("--no-plot", o->no_plot, "write the CSV and the summary only");
+  CLI::Option* fid = cmd->add_flag("--fidelity", o->fidelity,
+                                   "run the closed-form cases on both backends: alone, print their table; with "
+                                   "--out, add it to summary.md (exit 1 when one is outside its bound)");
+  cmd->add_flag("--json", o->json, "with --fidelity alone: print the table as one JSON object")->needs(fid);
   cmd->add_option("--python", o->python, "python with matplotlib, for the plot")->capture_default_str();
   cmd->add_option("--plot-script", o->plot_script, "plot script (default: the repository's tools/plot_compare.py)");
   cmd->callback([o, &exit_code] {
+    if (o->out.empty() && !o->fidelity) throw CLI::RequiredError("--out");
+    if (o->json && !o->out.empty())
+      throw CLI::ValidationError("--json", "prints the fidelity table alone, without --out");
+    std::vector<fidelity::Result> closed_forms;
+    if (o->out.empty()) {  // --fidelity alone: the table, no flight
+      closed_forms = run_fidelity();
+      if (o->json)
+        std::cout << fidelity_json(closed_forms).dump(2) << "\n";
+      else
+        print_fidelity(std::cout, closed_forms);
+      if (!all_pass(closed_forms)) exit_code = kFailure;
+      return;
+    }
     o->scene.estimate_for = "";  // both backends at once
     const SceneSpec spec = load_scene(o->scene);
     limit_memory(o->scene);  // after the up-front refusal: a later allocation fails with one line
@@ -329,6 +353,10 @@ void add_compare_command(CLI::App& app, int& exit_code) {
     csv << std::setprecision(9);
     write_csv_header(csv);
 
+    if (o->fidelity) {
+      closed_forms = run_fidelity();
+      if (!all_pass(closed_forms)) exit_code = kFailure;
+    }
     const ScriptedControls script(o->seconds, spec.dt, spec.thrust);
     std::vector<Run> runs;
     std::vector<std::string> names = backend_names();
@@ -363,7 +391,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
       if (const std::string why = png.commit(); !why.empty())
         plot_note = "Plot not written (" + png.path().string() + ": " + why + ").";
     PendingStream md(dir / "summary.md");
-    write_summary(md.out(), spec, script, o->seconds, runs, plot_note);
+    write_summary(md.out(), spec, script, o->seconds, runs, plot_note, o->fidelity ? &closed_forms : nullptr);
     md.commit();
     out_dir.keep();
 
@@ -379,6 +407,9 @@ void add_compare_command(CLI::App& app, int& exit_code) {
                 << (s.diverged ? "  DIVERGED: " + s.divergence : "") << "\n";
       if (s.diverged) exit_code = kDiverged;
     }
+    if (o->fidelity)
+      std::cout << "  fidelity: " << fidelity::case_names().size() << " closed forms on each backend, "
+                << (all_pass(closed_forms) ? "all within their bounds" : "SOME OUTSIDE THEIR BOUNDS") << " (summary.md)\n";
     std::cout << "  wrote " << csv_path.string() << ", " << (dir / "summary.md").string() << "; " << plot_note
               << "\n";
   });

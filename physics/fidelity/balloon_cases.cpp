@@ -87,15 +87,15 @@ Result pendulum_energy(std::string_view backend) {
   }
   const double drift = (energy(snap) - e0) / swing;
   Result r;
-  r.quantity = "energy gained by a tethered balloon swinging 0.3 rad with no drag, 60 s";
+  r.quantity = "energy change of a tethered balloon swinging 0.3 rad with no drag over 60 s, of the swing's";
   r.formula = "E = m v^2 / 2 - (B - m g) y: no gain";
   r.expected = 0.0;
-  r.value = gain / swing;
-  r.error = r.value;
+  r.value = drift;
+  r.error = gain / swing;
   r.diverged = b->stats().diverged;
   std::ostringstream said;
-  said << std::setprecision(3) << "the most E(t) - E(0) over the swing's energy F l (1 - cos 0.3); E(60 s) - E(0) "
-       << "was " << 100.0 * drift << "% of it (a loss is not bounded)";
+  said << std::setprecision(3) << "the error is the most E(t) - E(0), the value E(60 s) - E(0), both over the "
+       << "swing's energy F l (1 - cos 0.3); the most gained was " << 100.0 * gain / swing << "%; a loss is not bounded";
   r.note = said.str();
   r.bound = 0.01;
   if (bullet(backend))
@@ -213,7 +213,7 @@ Result altitude_step_tethers(std::string_view backend) {
   r.error = std::abs(r.value - r.expected) / r.expected;
   r.diverged = b->stats().diverged || b->stats().balloons_attached != s.balloons.count + 1;
   r.note = "relative; the balloons' heights h_i over the house as they rest at the end of each settling";
-  r.bound = 0.05;
+  r.bound = 0.02;
   return r;
 }
 

@@ -84,8 +84,6 @@ Result string_sag(std::string_view backend) {
       expected[k] = p[0] + c[k].x * h - Vec3{0.0, c[k].y - end.y * c[k].x / span, 0.0};
       sag_expected = std::max(sag_expected, c[k].y);
     }
-    r.quantity = "sag of a string pinned at one height, chord 0.8 of its length (a chain of links)";
-    r.formula = "discrete catenary: slopes (w / H)(j - (N - 1) / 2), links spanning the chord";
   } else {
     const double w = s.strings.particle_mass * g;
     for (int k = 0; k < n; ++k) {
@@ -93,9 +91,11 @@ Result string_sag(std::string_view backend) {
       expected[k] = p[0] + end * (static_cast<double>(k) / links) - Vec3{0.0, d, 0.0};
       sag_expected = std::max(sag_expected, d);
     }
-    r.quantity = "sag of a string pinned at one height, chord 0.8 of its length (zero-rest-length springs)";
-    r.formula = "parabola: d_k = m g k (N - k) / (2 K)";
   }
+  // Each backend against its own string model's closed form (docs/physics.md says why they differ).
+  r.quantity = "sag of a string pinned at one height, chord 0.8 of its length, K = 3000";
+  r.formula = "custom, zero-rest-length springs: the parabola d_k = m g k (N - k) / (2 K); bullet, links of "
+              "fixed length: the discrete catenary, slopes (m g / H)(j - (N - 1) / 2)";
   // The sag: the deepest particle below the chord, straight down.
   const double span2 = end.x * end.x + end.z * end.z;
   double worst = 0.0, sag = 0.0;
@@ -151,7 +151,8 @@ Result curtain_stretch(std::string_view backend) {
   if (bullet(backend)) {
     r.bound = 0.6;
     r.note += "; Bullet's links are position constraints whose stiffness (bullet_materials.hpp) matches one "
-              "spring's correction in a tick, not a chain's under a steady load";
+              "spring's correction in a tick between two free particles, not a chain's under a steady load: the "
+              "link to the pinned row stretches 0.82 of the spring's, the others about 1.5 times";
   }
   return r;
 }

@@ -11,8 +11,12 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "app/bad_input_runner.hpp"
 #include "app/cli_runner.hpp"
+#include "physics/backend.hpp"
+#include "physics/fidelity/fidelity.hpp"
 #include "skip_or_fail.hpp"
 
 namespace {
@@ -152,6 +156,60 @@ TEST(CompareCommand, AMissingPlotIsSaid) {
   fs::remove_all(dir2);
 }
 
+// --fidelity alone: every closed-form case on every offered backend, each within its bound, the
+// numbers the library's own run gives (the command runs the cases, it does not restate them).
+TEST(CompareCommand, FidelityJsonHasEveryCaseOnEveryBackend) {
+  const CliResult r = run_lahaut("compare --fidelity --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j.at("all_pass").get<bool>());
+  const auto& cases = j.at("cases");
+  const std::vector<std::string> names = lahaut::fidelity::case_names();
+  const std::vector<std::string> backends = lahaut::backend_names();
+  ASSERT_EQ(cases.size(), names.size() * backends.size());
+  size_t i = 0;
+  for (const std::string& name : names)
+    for (const std::string& backend : backends) {
+      const auto& c = cases.at(i++);
+      SCOPED_TRACE(name + " on " + backend);
+      EXPECT_EQ(c.at("case"), name);
+      EXPECT_EQ(c.at("backend"), backend);
+      EXPECT_TRUE(c.at("pass").get<bool>());
+      EXPECT_LE(c.at("error").get<double>(), c.at("bound").get<double>());
+      for (const char* k : {"quantity", "formula", "note"}) EXPECT_FALSE(c.at(k).get<std::string>().empty()) << k;
+    }
+  // The same figure as the library's (deterministic: same case, same backend, same numbers).
+  const lahaut::fidelity::Result lib = lahaut::fidelity::run_case(names[0], backends[1]);
+  EXPECT_DOUBLE_EQ(cases.at(1).at("value").get<double>(), lib.value);
+  EXPECT_DOUBLE_EQ(cases.at(1).at("expected").get<double>(), lib.expected);
+}
+
+TEST(CompareCommand, FidelityTextAndBesideTheSpeedInTheSummary) {
+  const CliResult text = run_lahaut("compare --fidelity");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  for (const std::string& name : lahaut::fidelity::case_names()) EXPECT_NE(text.out.find(name + ": "), std::string::npos) << name;
+  EXPECT_NE(text.out.find("all within their bounds"), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("OVER"), std::string::npos) << text.out;
+
+  const fs::path dir = fresh_dir("fidelity");
+  const CliResult r = run_lahaut("compare --scene seed --seconds 1 --no-plot --fidelity --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("fidelity: "), std::string::npos) << r.out;
+  const std::string md = slurp(dir / "summary.md");
+  const size_t speed = md.find("## Speed"), fidelity = md.find("## Fidelity"), accuracy = md.find("## Accuracy");
+  ASSERT_NE(fidelity, std::string::npos) << md;
+  EXPECT_LT(speed, fidelity);
+  EXPECT_LT(fidelity, accuracy);
+  EXPECT_NE(md.find("terminal rise speed"), std::string::npos) << md;
+  EXPECT_EQ(md.find("**over**"), std::string::npos) << md;
+  // Without --fidelity the summary has no such section.
+  const fs::path plain = fresh_dir("nofidelity");
+  ASSERT_EQ(run_lahaut("compare --scene seed --seconds 1 --no-plot --out " + plain.string()).exit_code, 0);
+  EXPECT_EQ(slurp(plain / "summary.md").find("## Fidelity"), std::string::npos);
+  fs::remove_all(dir);
+  fs::remove_all(plain);
+}
+
 // Bad input: exit 2, one stderr line naming the option or the scene, and nothing left in the
 // case's own directory (bad_input_runner.hpp).
 class CompareBadInput : public lahaut::test::BadInput {};
@@ -162,6 +220,9 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, CompareBadInput,
     testing::Values(
         lahaut::test::BadCase{"out_is_required", "compare --scene seed", {"--out", "required"}},
+        lahaut::test::BadCase{"json_needs_fidelity", "compare --json", {"--json", "--fidelity"}},
+        lahaut::test::BadCase{"json_is_the_table_alone", "compare --fidelity --json --out {tmp}/cmp",
+                              {"--json", "without --out"}},
         lahaut::test::BadCase{"unknown_scene", "compare --scene nosuchscene --out {tmp}/cmp",
                               {"unknown scene 'nosuchscene'"}},
         lahaut::test::BadCase{"negative_seconds", "compare --scene seed --seconds -1 --out {tmp}/cmp",
