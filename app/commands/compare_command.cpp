@@ -5,7 +5,8 @@
 // part, side by side) and DIR/compare.png (tools/plot_compare.py through Debian's python3 with
 // matplotlib; skipped, and said so, where that is missing). With --fidelity it also runs the
 // closed-form cases on both backends (compare_fidelity.hpp): alone, it prints their table (text
-// or --json) and flies nothing; with --out, summary.md gains their section beside the speed.
+// or --json) and flies nothing; with --out, it prints the table too and summary.md gains their
+// section beside the speed.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -322,8 +323,8 @@ void add_compare_command(CLI::App& app, int& exit_code) {
                 "also fly " + join(reference_backend_names()) + ", Bullet used with its defaults");
   cmd->add_flag("--no-plot", o->no_plot, "write the CSV and the summary only");
   CLI::Option* fid = cmd->add_flag("--fidelity", o->fidelity,
-                                   "run the closed-form cases on both backends: alone, print their table; with "
-                                   "--out, add it to summary.md (exit 1 when one is outside its bound)");
+                                   "run the closed-form cases on both backends and print their table; with "
+                                   "--out, add it to summary.md too (exit 1 when one is outside its bound)");
   cmd->add_flag("--json", o->json, "with --fidelity alone: print the table as one JSON object")->needs(fid);
   cmd->add_option("--python", o->python, "python with matplotlib, for the plot")->capture_default_str();
   cmd->add_option("--plot-script", o->plot_script, "plot script (default: the repository's tools/plot_compare.py)");
@@ -407,9 +408,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
                 << (s.diverged ? "  DIVERGED: " + s.divergence : "") << "\n";
       if (s.diverged) exit_code = kDiverged;
     }
-    if (o->fidelity)
-      std::cout << "  fidelity: " << fidelity::case_names().size() << " closed forms on each backend, "
-                << (all_pass(closed_forms) ? "all within their bounds" : "SOME OUTSIDE THEIR BOUNDS") << " (summary.md)\n";
+    if (o->fidelity) print_fidelity(std::cout, closed_forms);  // and in summary.md
     std::cout << "  wrote " << csv_path.string() << ", " << (dir / "summary.md").string() << "; " << plot_note
               << "\n";
   });

@@ -181,11 +181,11 @@ Result altitude_step_tethers(std::string_view backend) {
   std::unique_ptr<Backend> b = make_backend(backend);
   b->build(s);
   WorldSnapshot snap;
-  // The house's altitude (the mean over the last 10 of 120 s) and the closed form for where the
+  // The house's altitude (the mean over the last 10 s of the settling) and the closed form for where the
   // balloons then are, each at its own height over the house.
-  auto settle = [&](Controls first, double& closed_form) {
+  auto settle = [&](Controls first, double seconds, double& closed_form) {
     double sum = 0.0;
-    const int steps = steps_for(s, 120.0), mean_over = steps_for(s, 10.0);
+    const int steps = steps_for(s, seconds), mean_over = steps_for(s, 10.0);
     for (int i = 0; i < steps; ++i) {
       b->step(s.dt, i == 0 ? first : Controls{});
       if (i >= steps - mean_over) {
@@ -200,10 +200,10 @@ Result altitude_step_tethers(std::string_view backend) {
     return sum / mean_over;
   };
   double before = 0.0, after = 0.0;
-  const double y1 = settle(Controls{}, before);
+  const double y1 = settle(Controls{}, 120.0, before);
   Controls add;
   add.add_balloons = 1;
-  const double y2 = settle(add, after);
+  const double y2 = settle(add, 120.0, after);  // (60 s leaves it 1.8% short)
   Result r;
   r.quantity = "the house's climb when a 25th balloon is added (tethers model)";
   r.formula = "dy = y(n + 1) - y(n), y(n) = H ln(B sum_i e^(-h_i/H) / ((M + n m) g)); about H ln((n + 1) / n) - "

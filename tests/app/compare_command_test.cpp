@@ -185,16 +185,14 @@ TEST(CompareCommand, FidelityJsonHasEveryCaseOnEveryBackend) {
 }
 
 TEST(CompareCommand, FidelityTextAndBesideTheSpeedInTheSummary) {
-  const CliResult text = run_lahaut("compare --fidelity");
-  ASSERT_EQ(text.exit_code, 0) << text.err;
-  for (const std::string& name : lahaut::fidelity::case_names()) EXPECT_NE(text.out.find(name + ": "), std::string::npos) << name;
-  EXPECT_NE(text.out.find("all within their bounds"), std::string::npos) << text.out;
-  EXPECT_EQ(text.out.find("OVER"), std::string::npos) << text.out;
-
+  // With --out: the flight, the table on stdout and in summary.md.
   const fs::path dir = fresh_dir("fidelity");
   const CliResult r = run_lahaut("compare --scene seed --seconds 1 --no-plot --fidelity --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("fidelity: "), std::string::npos) << r.out;
+  for (const std::string& name : lahaut::fidelity::case_names()) EXPECT_NE(r.out.find(name + ": "), std::string::npos) << name;
+  EXPECT_NE(r.out.find("all within their bounds"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("OVER"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("median"), std::string::npos) << r.out;  // the flight's own lines
   const std::string md = slurp(dir / "summary.md");
   const size_t speed = md.find("## Speed"), fidelity = md.find("## Fidelity"), accuracy = md.find("## Accuracy");
   ASSERT_NE(fidelity, std::string::npos) << md;
