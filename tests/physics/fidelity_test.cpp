@@ -19,6 +19,11 @@ class Fidelity : public ::testing::TestWithParam<Param> {};
 
 TEST_P(Fidelity, WithinItsClosedFormsBound) {
   const auto& [name, backend] = GetParam();
+#if defined(__SANITIZE_ADDRESS__)
+  // Four minutes of 25 balloons on Bullet: 1.3 to 2 s in a release build, ten times that under the
+  // sanitizers; the release suite runs it, the custom backend's runs here too.
+  if (name == "altitude_step_tethers" && backend == "bullet") GTEST_SKIP() << "the release suite's";
+#endif
   const fidelity::Result r = fidelity::run_case(name, backend);
   ASSERT_FALSE(r.diverged) << name << " on " << backend;
   EXPECT_LE(r.error, r.bound) << r.quantity << ": " << r.value << " against " << r.expected << " (" << r.formula
