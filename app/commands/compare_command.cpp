@@ -318,7 +318,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--seconds", o->seconds, "simulated seconds T (lift-off to T/3, boost to 2T/3, then release)")
       ->check(in_range(0.1, 1e6))
       ->capture_default_str();
-  cmd->add_option("--out", o->out, "directory for compare.csv, summary.md and compare.png (required but with --fidelity)");
+  cmd->add_option("--out", o->out, "directory for compare.csv, summary.md and compare.png (required unless --fidelity)");
   cmd->add_flag("--with-plain", o->with_plain,
                 "also fly " + join(reference_backend_names()) + ", Bullet used with its defaults");
   cmd->add_flag("--no-plot", o->no_plot, "write the CSV and the summary only");

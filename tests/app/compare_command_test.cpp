@@ -160,8 +160,8 @@ TEST(CompareCommand, AMissingPlotIsSaid) {
 // numbers the library's own run gives (the command runs the cases, it does not restate them).
 TEST(CompareCommand, FidelityJsonHasEveryCaseOnEveryBackend) {
 #if defined(__SANITIZE_ADDRESS__)
-  // The whole table twice (the command's and the library's first case) is 4 s in a release build and
-  // ten times that under the sanitizers, which run it in the test below and in fidelity_test.
+  // The whole table is 4 s in a release build and ten times that under the sanitizers, which run
+  // it in the test below (and the cases in fidelity_test).
   GTEST_SKIP() << "the release suite's";
 #endif
   const CliResult r = run_lahaut("compare --fidelity --json");
