@@ -130,15 +130,20 @@ Result curtain_stretch(std::string_view backend) {
   auto extension = [&](int row) { return (c.rows - 1 - row) * w / c.stiffness; };
   Result r;
   r.quantity = "stretch of a curtain hanging still (structural springs only)";
-  r.formula = "spring r's extension = (rows - 1 - r) m g / K; the bottom row's drop the rest plus their sum";
+  r.formula = "each column straight under its pin, spring r's extension (rows - 1 - r) m g / K; the bottom row's "
+              "drop the rest plus their sum";
   r.diverged = b->stats().diverged || snap.curtains.empty();
   if (r.diverged) return r;
   const CurtainView& v = snap.curtains[0];
   double worst = 0.0, drop = 0.0;
   for (int k = 0; k < v.cols; ++k) {
+    const Vec3 pin = to_d(v.points[k]);
     for (int row = 0; row + 1 < v.rows; ++row) {
-      const Vec3 d = to_d(v.points[row * v.cols + k]) - to_d(v.points[(row + 1) * v.cols + k]);
+      const Vec3 p = to_d(v.points[(row + 1) * v.cols + k]);
+      const Vec3 d = to_d(v.points[row * v.cols + k]) - p;
       worst = std::max(worst, std::abs(glm::length(d) - rest - extension(row)));
+      // The rest shape: each column hangs straight down from its pin.
+      worst = std::max(worst, std::hypot(p.x - pin.x, p.z - pin.z));
     }
     drop += (v.points[k].y - v.points[(v.rows - 1) * v.cols + k].y) / v.cols;
   }
@@ -146,7 +151,8 @@ Result curtain_stretch(std::string_view backend) {
   for (int row = 0; row + 1 < c.rows; ++row) r.expected += extension(row);
   r.value = drop;
   r.error = worst / extension(0);
-  r.note = "the worst spring's extension error over the top spring's extension";
+  r.note = "the worst spring's extension error, or particle's distance from the vertical under its pin, over "
+           "the top spring's extension";
   r.bound = 0.01;
   if (bullet(backend)) {
     r.bound = 0.6;
