@@ -1,7 +1,8 @@
 // The fidelity cases of one balloon and of the house it lifts: a tethered balloon's small
-// oscillation about the vertical (an inverted pendulum under its net lift, damped by its drag),
-// its energy with no drag at all, a freed balloon's terminal rise speed, and the house's climb
-// when one balloon is added (the seed's model: H ln((n + 1) / n); the tethers' closed form).
+// oscillation about the vertical (an inverted pendulum under its net lift: its period and its
+// decay under its drag), its energy with no drag at all, a freed balloon's terminal rise speed,
+// and the house's climb when one balloon is added (the seed's model: H ln((n + 1) / n); the
+// tethers' closed form).
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -27,31 +28,54 @@ std::unique_ptr<Backend> tilted(std::string_view backend, const SceneSpec& s, do
 
 }  // namespace
 
-Result pendulum_period(std::string_view backend) {
-  SceneSpec s = one_balloon();
-  s.balloons.drag = 0.1;  // lightly damped: several periods before it dies out
+// One tethered balloon, drag 0.1 (lightly damped: several periods before it dies out), let go
+// at 0.1 rad and watched for 30 s: when it crosses the vertical (linear between steps) and how
+// far it swings out between crossings.
+struct Swing {
+  SceneSpec spec;
   Tie tie;
-  std::unique_ptr<Backend> b = tilted(backend, s, 0.1, tie);
+  std::vector<double> crossings;
+  std::vector<double> peaks, peak_times;  // the most |x| between two crossings, and when
+  bool diverged = false;
+};
+
+Swing swing(std::string_view backend) {
+  Swing w;
+  w.spec = one_balloon();
+  w.spec.balloons.drag = 0.1;
+  const SceneSpec& s = w.spec;
+  std::unique_ptr<Backend> b = tilted(backend, s, 0.1, w.tie);
+  WorldSnapshot snap;
+  double prev = std::sin(0.1), t = 0.0, peak = 0.0, peak_t = 0.0;
+  for (int i = 0; i < steps_for(s, 30.0); ++i) {
+    b->step(s.dt, Controls{});
+    b->snapshot(snap);
+    const double x = snap.balloons.at(0).position.x - w.tie.anchor.x;
+    t += s.dt;
+    if ((prev > 0.0) != (x > 0.0)) {
+      if (!w.crossings.empty()) w.peaks.push_back(peak), w.peak_times.push_back(peak_t);
+      w.crossings.push_back(t - s.dt * x / (x - prev));
+      peak = 0.0;
+    }
+    if (std::abs(x) > peak) peak = std::abs(x), peak_t = t;
+    prev = x;
+  }
+  w.diverged = b->stats().diverged || w.crossings.size() < 3;
+  return w;
+}
+
+Result pendulum_period(std::string_view backend) {
+  const Swing w = swing(backend);
+  const SceneSpec& s = w.spec;
   const double m = s.balloons.mass, c = s.balloons.drag;
-  const double w0sq = net_lift(s) / (m * tie.reach), gamma = c / (2.0 * m);
+  const double w0sq = net_lift(s) / (m * w.tie.reach), gamma = c / (2.0 * m);
   Result r;
   r.quantity = "small-oscillation period of a tethered balloon, 0.1 rad, drag 0.1";
   r.formula = "T = 2 pi / sqrt((B - m g) / (m l) - (c / 2m)^2)";
   r.expected = 2.0 * kPi / std::sqrt(w0sq - gamma * gamma);
-  // The period from the crossings of the vertical (linear between steps) over 30 s.
-  std::vector<double> crossings;
-  WorldSnapshot snap;
-  double prev = std::sin(0.1), t = 0.0;
-  for (int i = 0; i < steps_for(s, 30.0); ++i) {
-    b->step(s.dt, Controls{});
-    b->snapshot(snap);
-    const double x = snap.balloons.at(0).position.x - tie.anchor.x;
-    t += s.dt;
-    if ((prev > 0.0) != (x > 0.0)) crossings.push_back(t - s.dt * x / (x - prev));
-    prev = x;
-  }
-  r.diverged = b->stats().diverged || crossings.size() < 3;
-  r.value = crossings.size() >= 3 ? 2.0 * (crossings.back() - crossings.front()) / (crossings.size() - 1) : 0.0;
+  r.diverged = w.diverged;
+  const auto& x = w.crossings;
+  r.value = x.size() >= 3 ? 2.0 * (x.back() - x.front()) / (x.size() - 1) : 0.0;
   r.error = std::abs(r.value - r.expected) / r.expected;
   r.note = "relative; l = string + knot offset, the centre's reach";
   r.bound = 0.01;
@@ -59,6 +83,27 @@ Result pendulum_period(std::string_view backend) {
     r.bound = 0.02;
     r.note += "; Bullet's balloon is a rigid body tied at its knot, a compound pendulum whose turn about "
               "its centre lags the string";
+  }
+  return r;
+}
+
+Result pendulum_decay(std::string_view backend) {
+  const Swing w = swing(backend);
+  const SceneSpec& s = w.spec;
+  Result r;
+  r.quantity = "the same swing's decay rate under its drag";
+  r.formula = "amplitude ~ e^(-gamma t), gamma = c / (2 m)";
+  r.expected = s.balloons.drag / (2.0 * s.balloons.mass);
+  const auto& a = w.peaks;
+  r.diverged = w.diverged || a.size() < 3 || a.back() <= 0.0;
+  if (r.diverged) return r;
+  r.value = std::log(a.front() / a.back()) / (w.peak_times.back() - w.peak_times.front());
+  r.error = std::abs(r.value - r.expected) / r.expected;
+  r.note = "relative; from the first and last full swings' amplitudes";
+  r.bound = 0.02;
+  if (bullet(backend)) {
+    r.bound = 0.25;
+    r.note += "; on Bullet the balloon's damped spin takes energy besides the drag (the energy case)";
   }
   return r;
 }

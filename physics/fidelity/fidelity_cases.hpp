@@ -8,6 +8,7 @@
 namespace lahaut::fidelity {
 
 Result pendulum_period(std::string_view backend);
+Result pendulum_decay(std::string_view backend);
 Result pendulum_energy(std::string_view backend);
 Result terminal_speed(std::string_view backend);
 Result altitude_step(std::string_view backend);
