@@ -325,15 +325,20 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   CLI::Option* fid = cmd->add_flag("--fidelity", o->fidelity,
                                    "run the closed-form cases on both backends and print their table; with "
                                    "--out, add it to summary.md too (exit 1 when one is outside its bound)");
-  cmd->add_flag("--json", o->json, "with --fidelity alone: print the table as one JSON object")->needs(fid);
+  CLI::Option* json = cmd->add_flag("--json", o->json, "with --fidelity alone: print the table as one JSON object");
+  json->needs(fid);
   cmd->add_option("--python", o->python, "python with matplotlib, for the plot")->capture_default_str();
   cmd->add_option("--plot-script", o->plot_script, "plot script (default: the repository's tools/plot_compare.py)");
-  cmd->callback([o, &exit_code] {
+  cmd->callback([o, &exit_code, cmd, fid, json] {
     if (o->out.empty() && !o->fidelity) throw CLI::RequiredError("--out");
     if (o->json && !o->out.empty())
       throw CLI::ValidationError("--json", "prints the fidelity table alone, without --out");
     std::vector<fidelity::Result> closed_forms;
     if (o->out.empty()) {  // --fidelity alone: the table, no flight
+      // The cases build their own scenes: an option of the flight would be silently ignored.
+      for (const CLI::Option* opt : cmd->get_options())
+        if (opt->count() > 0 && opt != fid && opt != json)
+          throw CLI::ValidationError(opt->get_name(), "an option of the flight, and --fidelity without --out flies none");
       closed_forms = run_fidelity();
       if (o->json)
         std::cout << fidelity_json(closed_forms).dump(2) << "\n";

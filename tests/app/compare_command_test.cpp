@@ -224,6 +224,8 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(
         lahaut::test::BadCase{"out_is_required", "compare --scene seed", {"--out", "required"}},
         lahaut::test::BadCase{"json_needs_fidelity", "compare --json", {"--json", "--fidelity"}},
+        lahaut::test::BadCase{"fidelity_alone_takes_no_scene", "compare --fidelity --scene film",
+                              {"--scene", "--fidelity without --out"}},
         lahaut::test::BadCase{"json_is_the_table_alone", "compare --fidelity --json --out {tmp}/cmp",
                               {"--json", "without --out"}},
         lahaut::test::BadCase{"unknown_scene", "compare --scene nosuchscene --out {tmp}/cmp",
