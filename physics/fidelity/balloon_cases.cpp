@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "fidelity/fidelity_cases.hpp"
-#include "forces.hpp"
 #include "fidelity/fidelity_support.hpp"
+#include "forces.hpp"
 
 namespace lahaut::fidelity {
 
@@ -20,7 +20,8 @@ namespace {
 bool bullet(std::string_view backend) { return backend.substr(0, 6) == "bullet"; }
 
 // One balloon tilted by theta about the z axis at rest (its centre at its full reach).
-std::unique_ptr<Backend> tilted(std::string_view backend, const SceneSpec& s, double theta, Tie& tie) {
+std::unique_ptr<Backend> tilted(std::string_view backend, const SceneSpec& s, double theta,
+                                Tie& tie) {
   tie = tie_in(backend, s);
   const Vec3 u{std::sin(theta), std::cos(theta), 0.0};
   return build_placed(backend, s, tie.anchor + tie.reach * u, u);
@@ -81,8 +82,9 @@ Result pendulum_period(std::string_view backend) {
   r.bound = 0.01;
   if (bullet(backend)) {
     r.bound = 0.02;
-    r.note += "; Bullet's balloon is a rigid body tied at its knot, a compound pendulum whose turn about "
-              "its centre lags the string";
+    r.note +=
+        "; Bullet's balloon is a rigid body tied at its knot, a compound pendulum whose turn about "
+        "its centre lags the string";
   }
   return r;
 }
@@ -103,7 +105,8 @@ Result pendulum_decay(std::string_view backend) {
   r.bound = 0.02;
   if (bullet(backend)) {
     r.bound = 0.25;
-    r.note += "; on Bullet the balloon's damped spin takes energy besides the drag (the energy case)";
+    r.note +=
+        "; on Bullet the balloon's damped spin takes energy besides the drag (the energy case)";
   }
   return r;
 }
@@ -132,20 +135,25 @@ Result pendulum_energy(std::string_view backend) {
   }
   const double drift = (energy(snap) - e0) / swing;
   Result r;
-  r.quantity = "energy change of a tethered balloon swinging 0.3 rad with no drag over 60 s, of the swing's";
+  r.quantity =
+      "energy change of a tethered balloon swinging 0.3 rad with no drag over 60 s, of the swing's";
   r.formula = "E = m v^2 / 2 - (B - m g) y: no gain";
   r.expected = 0.0;
   r.value = drift;
   r.error = gain / swing;
   r.diverged = b->stats().diverged;
   std::ostringstream said;
-  said << std::setprecision(3) << "the error is the most E(t) - E(0), the value E(60 s) - E(0), both over the "
-       << "swing's energy F l (1 - cos 0.3); the most gained was " << 100.0 * gain / swing << "%; a loss is not bounded";
+  said << std::setprecision(3)
+       << "the error is the most E(t) - E(0), the value E(60 s) - E(0), both over the "
+       << "swing's energy F l (1 - cos 0.3); the most gained was " << 100.0 * gain / swing
+       << "%; a loss is not bounded";
   r.note = said.str();
   r.bound = 0.01;
   if (bullet(backend))
-    r.note += "; on Bullet the balloon's spin is damped (kBalloonAngularDamping), which takes energy, never "
-              "adds it";
+    r.note +=
+        "; on Bullet the balloon's spin is damped (kBalloonAngularDamping), which takes energy, "
+        "never "
+        "adds it";
   return r;
 }
 
@@ -226,8 +234,8 @@ Result altitude_step_tethers(std::string_view backend) {
   std::unique_ptr<Backend> b = make_backend(backend);
   b->build(s);
   WorldSnapshot snap;
-  // The house's altitude (the mean over the last 10 s of the settling) and the closed form for where the
-  // balloons then are, each at its own height over the house.
+  // The house's altitude (the mean over the last 10 s of the settling) and the closed form for
+  // where the balloons then are, each at its own height over the house.
   auto settle = [&](Controls first, double seconds, double& closed_form) {
     double sum = 0.0;
     const int steps = steps_for(s, seconds), mean_over = steps_for(s, 10.0);
@@ -251,13 +259,16 @@ Result altitude_step_tethers(std::string_view backend) {
   const double y2 = settle(add, 120.0, after);  // (60 s leaves it 1.8% short)
   Result r;
   r.quantity = "the house's climb when a 25th balloon is added (tethers model)";
-  r.formula = "dy = y(n + 1) - y(n), y(n) = H ln(B sum_i e^(-h_i/H) / ((M + n m) g)); about H ln((n + 1) / n) - "
-              "H ln(W(n + 1) / W(n))";
+  r.formula =
+      "dy = y(n + 1) - y(n), y(n) = H ln(B sum_i e^(-h_i/H) / ((M + n m) g)); about H ln((n + 1) / "
+      "n) - "
+      "H ln(W(n + 1) / W(n))";
   r.expected = after - before;
   r.value = y2 - y1;
   r.error = std::abs(r.value - r.expected) / r.expected;
   r.diverged = b->stats().diverged || b->stats().balloons_attached != s.balloons.count + 1;
-  r.note = "relative; the balloons' heights h_i over the house as they rest at the end of each settling";
+  r.note =
+      "relative; the balloons' heights h_i over the house as they rest at the end of each settling";
   r.bound = 0.02;
   return r;
 }

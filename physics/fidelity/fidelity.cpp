@@ -18,10 +18,9 @@ struct Case {
 
 constexpr Case kCases[] = {
     {"pendulum_period", pendulum_period}, {"pendulum_decay", pendulum_decay},
-    {"terminal_speed", terminal_speed},
-    {"string_sag", string_sag},           {"altitude_step", altitude_step},
-    {"altitude_step_tethers", altitude_step_tethers}, {"pendulum_energy", pendulum_energy},
-    {"curtain_stretch", curtain_stretch},
+    {"terminal_speed", terminal_speed},   {"string_sag", string_sag},
+    {"altitude_step", altitude_step},     {"altitude_step_tethers", altitude_step_tethers},
+    {"pendulum_energy", pendulum_energy}, {"curtain_stretch", curtain_stretch},
 };
 
 }  // namespace

@@ -13,15 +13,15 @@
 namespace lahaut::fidelity {
 
 struct Result {
-  std::string name;      // the case's id (case_names())
+  std::string name;  // the case's id (case_names())
   std::string backend;
-  std::string quantity;  // what is measured, in words
-  std::string formula;   // the closed form it is checked against
-  double expected = 0.0; // the formula's value
-  double value = 0.0;    // the backend's
-  double error = 0.0;    // the case's error measure (relative unless `note` says otherwise)
-  double bound = 0.0;    // what `error` is held to on this backend
-  std::string note;      // the error measure, and why the bound is what it is
+  std::string quantity;   // what is measured, in words
+  std::string formula;    // the closed form it is checked against
+  double expected = 0.0;  // the formula's value
+  double value = 0.0;     // the backend's
+  double error = 0.0;     // the case's error measure (relative unless `note` says otherwise)
+  double bound = 0.0;     // what `error` is held to on this backend
+  std::string note;       // the error measure, and why the bound is what it is
   bool diverged = false;
   bool pass() const { return !diverged && error <= bound; }
 };

@@ -3,9 +3,8 @@
 // the same numbers), and the balloon's mechanics in closed form.
 #pragma once
 
-#include <glm/gtc/quaternion.hpp>
-
 #include <cmath>
+#include <glm/gtc/quaternion.hpp>
 #include <memory>
 #include <string_view>
 
@@ -36,8 +35,8 @@ inline double net_lift(const SceneSpec& s) {
 // Where the first balloon is tied (world) and how far its centre can be from there.
 struct Tie {
   Vec3 anchor{0.0};
-  double reach = 0.0;        // string + offset + small radius: the pendulum's length
-  double knot_below = 0.0;   // knot below the centre along the axis
+  double reach = 0.0;       // string + offset + small radius: the pendulum's length
+  double knot_below = 0.0;  // knot below the centre along the axis
   double string_length = 0.0;
 };
 

@@ -55,7 +55,8 @@ Result string_sag(std::string_view backend) {
   const double chord = 0.8 * tie.string_length;
   const Vec3 along{1.0, 0.0, 0.0};
   const Vec3 knot = tie.anchor + chord * along;
-  std::unique_ptr<Backend> b = build_placed(backend, s, knot + Vec3{0.0, tie.knot_below, 0.0}, {0.0, 1.0, 0.0});
+  std::unique_ptr<Backend> b =
+      build_placed(backend, s, knot + Vec3{0.0, tie.knot_below, 0.0}, {0.0, 1.0, 0.0});
   // A thrust on the fixed house moves nothing, but it keeps Bullet from putting the balloon, and
   // with it the rope still settling, to sleep (bullet_sleep.cpp): the custom solver ignores it.
   Controls awake;
@@ -94,8 +95,10 @@ Result string_sag(std::string_view backend) {
   }
   // Each backend against its own string model's closed form (docs/physics.md says why they differ).
   r.quantity = "sag of a string pinned at one height, chord 0.8 of its length, K = 3000";
-  r.formula = "custom, zero-rest-length springs: the parabola d_k = m g k (N - k) / (2 K); bullet, links of "
-              "fixed length: the discrete catenary, slopes (m g / H)(j - (N - 1) / 2)";
+  r.formula =
+      "custom, zero-rest-length springs: the parabola d_k = m g k (N - k) / (2 K); bullet, links "
+      "of "
+      "fixed length: the discrete catenary, slopes (m g / H)(j - (N - 1) / 2)";
   // The sag: the deepest particle below the chord, straight down.
   const double span2 = end.x * end.x + end.z * end.z;
   double worst = 0.0, sag = 0.0;
@@ -110,7 +113,9 @@ Result string_sag(std::string_view backend) {
   r.error = worst / sag_expected;
   r.note = "the farthest particle from its place in the closed form, over the deepest sag";
   r.bound = bullet(backend) ? 0.02 : 0.001;
-  if (bullet(backend)) r.note += "; the links stretch a little under the tension, which the inextensible form leaves out";
+  if (bullet(backend))
+    r.note +=
+        "; the links stretch a little under the tension, which the inextensible form leaves out";
   return r;
 }
 
@@ -130,8 +135,10 @@ Result curtain_stretch(std::string_view backend) {
   auto extension = [&](int row) { return (c.rows - 1 - row) * w / c.stiffness; };
   Result r;
   r.quantity = "stretch of a curtain hanging still (structural springs only)";
-  r.formula = "each column straight under its pin, spring r's extension (rows - 1 - r) m g / K; the bottom row's "
-              "drop the rest plus their sum";
+  r.formula =
+      "each column straight under its pin, spring r's extension (rows - 1 - r) m g / K; the bottom "
+      "row's "
+      "drop the rest plus their sum";
   r.diverged = b->stats().diverged || snap.curtains.empty();
   if (r.diverged) return r;
   const CurtainView& v = snap.curtains[0];
@@ -151,14 +158,19 @@ Result curtain_stretch(std::string_view backend) {
   for (int row = 0; row + 1 < c.rows; ++row) r.expected += extension(row);
   r.value = drop;
   r.error = worst / extension(0);
-  r.note = "the worst spring's extension error, or particle's distance from the vertical under its pin, over "
-           "the top spring's extension";
+  r.note =
+      "the worst spring's extension error, or particle's distance from the vertical under its pin, "
+      "over "
+      "the top spring's extension";
   r.bound = 0.01;
   if (bullet(backend)) {
     r.bound = 0.6;
-    r.note += "; Bullet's links are position constraints whose stiffness (bullet_materials.hpp) matches one "
-              "spring's correction in a tick between two free particles, not a chain's under a steady load: the "
-              "link to the pinned row stretches 0.82 of the spring's, the others about 1.5 times";
+    r.note +=
+        "; Bullet's links are position constraints whose stiffness (bullet_materials.hpp) matches "
+        "one "
+        "spring's correction in a tick between two free particles, not a chain's under a steady "
+        "load: the "
+        "link to the pinned row stretches 0.82 of the spring's, the others about 1.5 times";
   }
   return r;
 }

@@ -1,14 +1,14 @@
 // The fidelity cases (physics/fidelity/) on both backends: each measured value within its
 // closed form's stated bound, and the bounds are real ones (the formula's value is not what the
 // backend reports by construction: each case also checks the outcome is of the formula's size).
+#include "fidelity/fidelity.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <tuple>
-
-#include "fidelity/fidelity.hpp"
 
 namespace lahaut {
 namespace {
@@ -26,8 +26,8 @@ TEST_P(Fidelity, WithinItsClosedFormsBound) {
 #endif
   const fidelity::Result r = fidelity::run_case(name, backend);
   ASSERT_FALSE(r.diverged) << name << " on " << backend;
-  EXPECT_LE(r.error, r.bound) << r.quantity << ": " << r.value << " against " << r.expected << " (" << r.formula
-                              << "; " << r.note << ")";
+  EXPECT_LE(r.error, r.bound) << r.quantity << ": " << r.value << " against " << r.expected << " ("
+                              << r.formula << "; " << r.note << ")";
   EXPECT_TRUE(std::isfinite(r.value));
   // Energy expects 0; every other case a non-trivial value the backend could have missed.
   if (name != "pendulum_energy") {
