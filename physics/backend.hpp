@@ -65,6 +65,10 @@ class Backend {
   // StateError (state_io.hpp) on bytes it cannot take, leaving the backend as it was.
   virtual std::vector<uint8_t> save_state() const = 0;
   virtual void restore_state(const std::vector<uint8_t>& state) = 0;
+  // Whether restore_state replays the steps since the build (taking as long as they took) instead
+  // of copying the state back: Bullet's does. Where it does, the sandbox's checkpoints restore by
+  // build_from instead (Simulation::restore_state's `instant`): at once, not bit for bit.
+  virtual bool restore_replays() const { return false; }
   // The hot swap (Simulation::switch_backend): the world's state in backend-neutral numbers
   // (world_state.hpp), and a world of `spec` built as that state has it instead of at t = 0.
   // Any backend's export builds on any backend: positions carry over to float precision (Bullet

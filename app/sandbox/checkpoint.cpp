@@ -10,6 +10,7 @@ namespace lahaut::sandbox {
 Checkpoint take_checkpoint(const SandboxState& s) {
   Checkpoint c;
   c.state = s.sim->save_state();
+  if (s.sim->backend().restore_replays()) c.world = s.sim->world_state();
   c.tunables = s.tunables;
   c.tunables.scene = s.sim->spec();  // the flock's and exhaust's parameters with it
   c.time = s.sim->time();
@@ -22,7 +23,7 @@ bool restore_checkpoint(SandboxState& s, const Checkpoint& c) {
     return false;
   }
   try {
-    s.sim->restore_state(c.state);
+    s.sim->restore_state(c.state, c.world ? &*c.world : nullptr);
   } catch (const std::exception& e) {
     s.status = std::string("checkpoint not restored: ") + e.what();
     return false;

@@ -2,10 +2,16 @@
 // they were. The Checkpoint section saves and restores one by hand; another is kept before every
 // parameter change (one slider drag is one change), so that the divergence dialog can undo the
 // change that blew the world up: the parameters before it and the state from just before it.
+// Restoring is instant on every backend: where the exact restore replays the run (Bullet), the
+// world is built from its state instead (Simulation::restore_state's `instant`), continuing from
+// the same positions and velocities within a hot swap's jump rather than bit for bit.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
+
+#include "physics/world_state.hpp"
 
 #include "sandbox/param_table.hpp"
 
@@ -15,6 +21,7 @@ struct SandboxState;
 
 struct Checkpoint {
   std::vector<uint8_t> state;  // Simulation::save_state
+  std::optional<WorldState> world;  // where restoring `state` replays (Backend::restore_replays)
   Tunables tunables;           // what the sliders showed (the parameters the world ran with)
   double time = 0.0;           // simulated seconds when it was taken
   bool valid() const { return !state.empty(); }

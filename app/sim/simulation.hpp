@@ -13,6 +13,7 @@
 #include "physics/scene_keys.hpp"
 #include "physics/scene_spec.hpp"
 #include "physics/snapshot.hpp"
+#include "physics/world_state.hpp"
 #include "sim/run_maxima.hpp"
 
 namespace lahaut {
@@ -70,8 +71,14 @@ class Simulation {
   // The animation layer's parameters are in it (they are the scene's [flock] and [exhaust]); its
   // birds and particles are not: they start again. restore_state
   // throws StateError on bytes it cannot take and leaves the simulation as it was.
+  // `instant`: the world's state when `state` was saved (world_state()); the backend is then built
+  // from it (Backend::build_from) instead of restored from the bytes, at once where the bytes'
+  // restore replays the run (Backend::restore_replays: Bullet), continuing from the same positions
+  // and velocities but not bit for bit (a hot swap's jump). The sandbox's checkpoints use it.
   std::vector<uint8_t> save_state() const;
-  void restore_state(const std::vector<uint8_t>& state);
+  void restore_state(const std::vector<uint8_t>& state, const WorldState* instant = nullptr);
+  // The world as a backend-neutral state (Backend::export_state) at the Simulation's step count.
+  WorldState world_state() const;
 
   const SceneSpec& spec() const { return spec_; }
   const Backend& backend() const { return *backend_; }

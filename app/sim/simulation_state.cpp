@@ -26,7 +26,7 @@ std::vector<uint8_t> Simulation::save_state() const {
   return std::move(w.bytes());
 }
 
-void Simulation::restore_state(const std::vector<uint8_t>& bytes) {
+void Simulation::restore_state(const std::vector<uint8_t>& bytes, const WorldState* instant) {
   StateReader r(bytes);
   r.expect("LHSM");
   if (r.get<uint32_t>() != kVersion) throw StateError("state of another version of lahaut");
@@ -49,7 +49,11 @@ void Simulation::restore_state(const std::vector<uint8_t>& bytes) {
   } catch (const std::exception&) {
     throw StateError("state of an unknown backend '" + name + "'");
   }
-  backend->restore_state(backend_bytes);  // throws before anything here has changed
+  // Either throws before anything here has changed.
+  if (instant)
+    backend->build_from(spec, *instant);
+  else
+    backend->restore_state(backend_bytes);
 
   spec_ = std::move(spec);
   backend_name_ = std::move(name);

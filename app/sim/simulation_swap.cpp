@@ -20,12 +20,16 @@ void Simulation::switch_backend(const std::string& name) {
                     " diverged" + (why.empty() ? std::string() : " (" + why + ")") +
                     "; reset it first");
   }
-  WorldState state = backend_->export_state();
-  state.steps = steps_;
-  next->build_from(spec_, state);
+  next->build_from(spec_, world_state());
   backend_ = std::move(next);
   backend_name_ = name;
   backend_->snapshot(snapshot_);
+}
+
+WorldState Simulation::world_state() const {
+  WorldState state = backend_->export_state();
+  state.steps = steps_;
+  return state;
 }
 
 }  // namespace lahaut

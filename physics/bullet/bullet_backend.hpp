@@ -37,6 +37,7 @@ class BulletBackend : public Backend {
   // (bullet_replay_log.hpp says why): it takes as long as those steps took.
   std::vector<uint8_t> save_state() const override;
   void restore_state(const std::vector<uint8_t>& state) override;
+  bool restore_replays() const override { return true; }
   // The hot swap (bullet_world_state.cpp).
   WorldState export_state() const override;
   void build_from(const SceneSpec& spec, const WorldState& state) override;

@@ -4,6 +4,8 @@
 // GL-free sandbox sources are compiled in here.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "app/sandbox/actions.cpp"
 #include "app/sandbox/checkpoint.cpp"
 #include "physics/scene_toml.hpp"
@@ -67,14 +69,33 @@ TEST_P(SandboxCheckpointBackends, SaveThenRestoreContinuesAsFromTheSave) {
   s.sim->add_balloons(4);
   run(s, 20);
   s.checkpoint = take_checkpoint(s);
+  const WorldState at_checkpoint = s.sim->world_state();
   run(s, 40);
   const uint64_t later = s.sim->backend().state_hash();
+  const WorldState later_world = s.sim->world_state();
   s.sim->release_balloons(10);
   run(s, 10);
   ASSERT_TRUE(restore_checkpoint(s, s.checkpoint));
   EXPECT_EQ(s.sim->steps(), 20);
+  EXPECT_DOUBLE_EQ(s.sim->time(), s.checkpoint.time);
+  // A hot swap's bound: 1% of the smallest sphere's radius.
+  double smallest = 1e9;
+  for (const BalloonState& b : at_checkpoint.balloons) smallest = std::min(smallest, b.small_radius);
+  const double bound = 0.01 * smallest;
+  if (s.sim->backend().restore_replays()) {
+    // Restored at once by building the world from its state: where it was, within the bound.
+    ASSERT_TRUE(s.checkpoint.world.has_value());
+    EXPECT_LE(state_jump(at_checkpoint, s.sim->world_state()).max(), bound);
+  } else {
+    EXPECT_FALSE(s.checkpoint.world.has_value());  // the exact restore is a copy: it is used
+    EXPECT_EQ(state_jump(at_checkpoint, s.sim->world_state()).max(), 0.0);
+  }
   run(s, 40);
-  EXPECT_EQ(s.sim->backend().state_hash(), later);
+  if (s.sim->backend().restore_replays()) {
+    EXPECT_LE(state_jump(later_world, s.sim->world_state()).max(), bound);  // goes on as it went
+  } else {
+    EXPECT_EQ(s.sim->backend().state_hash(), later);  // bit for bit
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(BothBackends, SandboxCheckpointBackends, testing::ValuesIn(lahaut::backend_names()));
