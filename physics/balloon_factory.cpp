@@ -51,6 +51,18 @@ BalloonInit BalloonFactory::draw_balloon(double jitter) {
   return out;
 }
 
+double height_scale(const SceneSpec& spec, double t) {
+  const double r = spec.canopy.size_by_height;
+  if (!(r > 0.0)) return 1.0;
+  return r + (1.0 - r) * std::clamp(t, 0.0, 1.0);
+}
+
+void scale_balloon(BalloonInit& b, double m) {
+  b.radius *= m;
+  b.small_radius *= m;
+  b.offset *= m;
+}
+
 // The layout is where buoyant, tethered balloons come to rest: each as high as its string and
 // the others let it be. Candidate spots on a fine lattice inside the reach of the longest string
 // are visited from the highest down; each takes the balloon with the shortest string that
@@ -59,7 +71,8 @@ BalloonInit BalloonFactory::draw_balloon(double jitter) {
 // ground. For a few balloons that is a bunch above the chimney; for thousands, a canopy whose
 // shape is set by the spread of string lengths (equal strings give a dome with a flat bottom,
 // like a buoyant liquid in an upturned bowl). Strings start taut or within a lattice step of it.
-int BalloonFactory::lay_out(std::vector<BalloonInit>& out, std::vector<uint8_t>& placed) const {
+int BalloonFactory::lay_out(std::vector<BalloonInit>& out, std::vector<uint8_t>& placed, double scale_lo,
+                            double scale_hi) const {
   const int n = static_cast<int>(out.size());
   placed.assign(n, 0);
   if (n == 0) return 0;
@@ -76,6 +89,9 @@ int BalloonFactory::lay_out(std::vector<BalloonInit>& out, std::vector<uint8_t>&
     r_big = std::max(r_big, out[i].radius);
     eff_max = std::max(eff_max, eff[i]);
   }
+  // canopy.size_by_height: the spot's height sets the balloon's scale, up to height_scale_max.
+  const bool by_height = scale_hi > scale_lo;
+  if (by_height) r_big *= height_scale_max(spec_);
   // Balloons by usable reach (ties by index: deterministic); next_[k] skips those placed already.
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
@@ -132,7 +148,8 @@ int BalloonFactory::lay_out(std::vector<BalloonInit>& out, std::vector<uint8_t>&
       const int slot = find(k0);
       if (slot >= n) continue;  // no string left that reaches this far
       const int i = order[slot];
-      BalloonInit& b = out[i];
+      BalloonInit b = out[i];
+      if (by_height) scale_balloon(b, height_scale(spec_, (chimney.y + h - scale_lo) / (scale_hi - scale_lo)));
       // Free: the balloon's two spheres, axis along its string, clear the others, the house and
       // the ground, and the string reaches.
       auto fits = [&](const Vec3& p, Vec3& q) {
@@ -181,6 +198,7 @@ int BalloonFactory::lay_out(std::vector<BalloonInit>& out, std::vector<uint8_t>&
       grid.add(q, b.small_radius);
       b.position = p;
       b.velocity = Vec3{0.0};
+      out[i] = b;
       placed[i] = 1;
       next[slot] = slot + 1;
       --left;
@@ -230,6 +248,24 @@ std::vector<BalloonInit> BalloonFactory::initial() {
     f *= got > 0 ? 1.05 * std::cbrt(static_cast<double>(n) / got) : 2.0;
   }
   growth_ = f;
+  if (spec_.canopy.size_by_height > 0.0) {
+    // Smaller (or larger) balloons by height: the canopy's extent is the one laid out at equal
+    // sizes, and the same draws are laid out again, each balloon scaled by its spot's height in it.
+    double lo = 0.0, hi = 0.0;
+    bool any = false;
+    for (int i = 0; i < n; ++i) {
+      if (!placed[i]) continue;
+      const double y = out[i].position.y;
+      lo = any ? std::min(lo, y) : y, hi = any ? std::max(hi, y) : y, any = true;
+    }
+    if (any && hi > lo) {
+      rng_.set_state(start);
+      const double jitter = st.length_jitter + (f - 1.0) * size;
+      out.clear();
+      for (int i = 0; i < n; ++i) out.push_back(draw_balloon(jitter));
+      lay_out(out, placed, lo, hi);
+    }
+  }
   place_above(out, placed);
   return out;
 }

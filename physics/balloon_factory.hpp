@@ -3,6 +3,7 @@
 // from here, so they start from the same state and spawn the same balloons.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -31,6 +32,16 @@ struct BalloonInit {
   // Largest distance from the anchor to the big sphere centre: string + offset + small radius.
   double reach() const { return string_length + offset + small_radius; }
 };
+
+// canopy.size_by_height: the scale of a balloon at height fraction t of the canopy (0 its bottom,
+// 1 its top), r + (1 - r) t with r the key, t clamped to [0, 1]; 1 when the key is off.
+double height_scale(const SceneSpec& spec, double t);
+// b's two spheres and their offset times m (its string is not touched).
+void scale_balloon(BalloonInit& b, double m);
+// The largest height_scale over the canopy: what the layouts' lattices and grids must allow for.
+inline double height_scale_max(const SceneSpec& spec) {
+  return spec.canopy.size_by_height > 0.0 ? std::max(1.0, spec.canopy.size_by_height) : 1.0;
+}
 
 class BalloonFactory {
  public:
@@ -75,8 +86,11 @@ class BalloonFactory {
  private:
   BalloonInit draw_balloon(double jitter);
   double ball_length_offset(double jitter);
-  // Places what it can of `out` (fills .position/.velocity); returns how many it placed.
-  int lay_out(std::vector<BalloonInit>& out, std::vector<uint8_t>& placed) const;
+  // Places what it can of `out` (fills .position/.velocity); returns how many it placed. With
+  // scale_lo < scale_hi (world heights), each balloon is scaled by height_scale at the height
+  // fraction of its spot between them (canopy.size_by_height).
+  int lay_out(std::vector<BalloonInit>& out, std::vector<uint8_t>& placed, double scale_lo = 0.0,
+              double scale_hi = 0.0) const;
   // The balloons lay_out found no room for, above the canopy (free by construction).
   void place_above(std::vector<BalloonInit>& out, const std::vector<uint8_t>& placed);
   const SceneSpec& spec_;

@@ -26,6 +26,10 @@ CanopyPacking pack_canopy(const SceneSpec& spec, const CanopyShape& shape, const
   double r = 0.0, reach_below = 0.0;
   for (const BalloonInit& b : balloons)
     r = std::max(r, b.radius), reach_below = std::max(reach_below, b.offset + b.small_radius);
+  // canopy.size_by_height: a balloon takes the scale of its spot's height in the shape's bounds.
+  const bool by_height = spec.canopy.size_by_height > 0.0;
+  const double grow = height_scale_max(spec);
+  r *= grow, reach_below *= grow;
   const Vec3 house = spec.house.position;
   // The factory's kind of lattice (hexagonal layers stacked ABC) and its 2% clearance.
   const double a = kShapeLatticeStep * r;
@@ -60,7 +64,9 @@ CanopyPacking pack_canopy(const SceneSpec& spec, const CanopyShape& shape, const
     std::stable_sort(layer.begin(), layer.end(), [](const Spot& p, const Spot& q) { return p.d2 < q.d2; });
     for (const Spot& s : layer) {
       if (most >= 0 && static_cast<int>(out.spots.size()) >= most) break;
-      const BalloonInit& b = balloons[out.spots.size() % n];
+      BalloonInit b = balloons[out.spots.size() % n];
+      const double m = by_height ? height_scale(spec, (y - lo.y) / (hi.y - lo.y)) : 1.0;
+      if (by_height) scale_balloon(b, m);
       const Vec3 p = house + Vec3{s.x, y, s.z};
       const Vec3 d = p - (house + b.anchor);
       const double l = std::sqrt(dot(d, d));
@@ -74,6 +80,7 @@ CanopyPacking pack_canopy(const SceneSpec& spec, const CanopyShape& shape, const
       grid.add(p, b.radius);
       grid.add(q, b.small_radius);
       out.spots.push_back(p);
+      out.scales.push_back(m);
     }
   }
   return out;
@@ -89,6 +96,7 @@ void lay_out_in_shape(const SceneSpec& spec, const CanopyShape& shape, std::vect
                      "balloons.count smaller)");
   for (size_t k = 0; k < n; ++k) {
     BalloonInit& b = out[k];
+    if (spec.canopy.size_by_height > 0.0) scale_balloon(b, packing.scales[k]);
     b.position = packing.spots[k];
     b.velocity = Vec3{0.0};
     const Vec3 d = b.position - (spec.house.position + b.anchor);

@@ -17,6 +17,7 @@ namespace lahaut {
 
 struct CanopyPacking {
   std::vector<Vec3> spots;  // big sphere centres, world: spot k holds balloons[k % n]
+  std::vector<double> scales;  // ... scaled by this (canopy.size_by_height; else 1)
 };
 
 // Packs `balloons` (their sizes and anchors; cycled when the shape holds more) into the shape, top

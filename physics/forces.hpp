@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "scene_spec.hpp"
 
@@ -20,10 +21,28 @@ inline Vec3 balloon_buoyancy(const SceneSpec& s, double y) {
   return {0.0, s.balloons.buoyancy * density_ratio(s.air, s.ground.height, y), 0.0};
 }
 
-// Net lift that n tethered balloons pass on to the house through their strings, evaluated at
+// canopy.size_by_height: a balloon's lift follows its volume, (s / s_mean)^3, s = radius /
+// balloons.radius its scale and s_mean = (scale_min + scale_max) / 2 the scene's mean drawn
+// scale, so balloons.buoyancy (and balloons.lift) is a balloon of the mean size's. Off (the
+// default), 1 for every balloon, as the original: its lift did not follow the drawn scale. A
+// function of the radius alone, so that a restored or added balloon lifts as it did.
+inline double balloon_lift_factor(const SceneSpec& s, double radius) {
+  if (!(s.canopy.size_by_height > 0.0)) return 1.0;
+  const double q = radius / (s.balloons.radius * 0.5 * (s.balloons.scale_min + s.balloons.scale_max));
+  return q * q * q;
+}
+
+// The same for a balloon of big-sphere radius `radius`.
+inline Vec3 balloon_buoyancy(const SceneSpec& s, double y, double radius) {
+  return {0.0, s.balloons.buoyancy * balloon_lift_factor(s, radius) * density_ratio(s.air, s.ground.height, y), 0.0};
+}
+
+// Net lift that the tethered balloons pass on to the house through their strings, evaluated at
 // the house's height (the original's model: settles where n * lift * rho(y)/rho0 = weight).
-inline Vec3 house_lift(const SceneSpec& s, int n_attached, double house_y) {
-  return {0.0, n_attached * s.balloons.lift * density_ratio(s.air, s.ground.height, house_y), 0.0};
+// lift_units: the attached balloons' lift factors added up (their count when
+// canopy.size_by_height is off).
+inline Vec3 house_lift(const SceneSpec& s, double lift_units, double house_y) {
+  return {0.0, lift_units * s.balloons.lift * density_ratio(s.air, s.ground.height, house_y), 0.0};
 }
 
 inline Vec3 weight(const SceneSpec& s, double mass) { return mass * s.gravity; }
@@ -45,8 +64,8 @@ inline Vec3 string_pull(const SceneSpec& s, const Vec3& balloon_v) {
 
 // The force on one balloon of the tethers model at rest, straight up: its buoyancy at its own
 // height, its weight and its string's. Its tether passes this on to the house.
-inline double tether_lift(const SceneSpec& s, double balloon_y) {
-  return s.balloons.buoyancy * density_ratio(s.air, s.ground.height, balloon_y) +
+inline double tether_lift(const SceneSpec& s, double balloon_y, double lift_factor = 1.0) {
+  return s.balloons.buoyancy * lift_factor * density_ratio(s.air, s.ground.height, balloon_y) +
          (s.balloons.mass + s.strings.mass) * s.gravity.y;
 }
 
@@ -64,9 +83,10 @@ inline Vec3 cloth_wind(double area, const Vec3& w, const Vec3& n) {
 // Altitude equilibrium of the original model: n * lift * exp(-y/H) = M g + n w_s  =>  y = H ln(n
 // lift / (M g + n w_s)), w_s the weight of a string (0 in the seed).
 // Returns the ground height when the balloons cannot lift the house.
-inline double equilibrium_altitude(const SceneSpec& s, int n_attached) {
+// lift_units: the attached balloons' lift factors added up (balloon_lift_factor; < 0: n_attached).
+inline double equilibrium_altitude(const SceneSpec& s, int n_attached, double lift_units = -1.0) {
   const double w = (s.house.mass + n_attached * s.strings.mass) * std::abs(s.gravity.y);
-  const double l = n_attached * s.balloons.lift;
+  const double l = (lift_units < 0.0 ? n_attached : lift_units) * s.balloons.lift;
   if (l <= w || s.air.scale_height <= 0.0) return s.ground.height;
   return s.ground.height + s.air.scale_height * std::log(l / w);
 }
@@ -76,14 +96,18 @@ inline double equilibrium_altitude(const SceneSpec& s, int n_attached) {
 // weight: sum_i (B rho(y + h_i) / rho0 - (m + m_s) g) = M g, which with rho = rho0 exp(-(y -
 // ground) / H) is y = ground + H ln(B sum_i exp(-h_i / H) / ((M + n (m + m_s)) g)). The ground
 // height when they cannot lift it (or in uniform air, where no height balances).
+// factors: each balloon's lift factor (balloon_lift_factor), in the order of heights; empty: 1.
 template <class Heights>
-double tethers_equilibrium_altitude(const SceneSpec& s, const Heights& heights) {
+double tethers_equilibrium_altitude(const SceneSpec& s, const Heights& heights,
+                                    const std::vector<double>& factors = {}) {
   const double g = std::abs(s.gravity.y);
   double lift = 0.0;
   double n = 0.0;
+  size_t i = 0;
   for (double h : heights) {
-    lift += s.balloons.buoyancy * std::exp(-h / s.air.scale_height);
-    n += 1.0;
+    const double f = i < factors.size() ? factors[i] : 1.0;
+    lift += s.balloons.buoyancy * f * std::exp(-h / s.air.scale_height);
+    n += 1.0, ++i;
   }
   const double w = (s.house.mass + n * (s.balloons.mass + s.strings.mass)) * g;
   if (lift <= w || s.air.scale_height <= 0.0) return s.ground.height;

@@ -335,6 +335,7 @@ const std::vector<Key> kTable = {
     LAHAUT_KEY("canopy", "size", canopy.size, "L", kPositive),
     LAHAUT_KEY("canopy", "offset", canopy.offset, "L"),
     LAHAUT_KEY("canopy", "hold", canopy.hold, "F/L", kNonNegative),
+    LAHAUT_KEY("canopy", "size_by_height", canopy.size_by_height, "-", closed(0.0, 4.0)),
 };
 
 #undef LAHAUT_KEY

@@ -178,6 +178,11 @@ struct CanopySpec {
   double size = 16.0;       // the shape's largest extent
   Vec3 offset{0.0, 12.0, 0.0};  // centre of the shape's bounds from the anchor, house frame
   double hold = 0.0;        // shaper stiffness, F = hold * (nearest point inside - p); 0: none
+  // Balloon scale by height in the canopy (Pixar's smaller bottom balloons): a balloon laid out
+  // at height fraction t (0 at the canopy's bottom, 1 at its top) is scaled by r + (1 - r) t, r
+  // this ratio, and its buoyancy (and the seed model's lift) follows its volume, (s / s_mean)^3
+  // with s_mean = (scale_min + scale_max) / 2 (forces::balloon_lift_factor). 0: off.
+  double size_by_height = 0.0;
   // Not a key: the shape's triangles (3 corners each) in the mesh's own coordinates.
   std::vector<Vec3> triangles;
 };

@@ -109,7 +109,7 @@ void BulletBackend::step(double dt, const Controls& controls) {
   bullet::compute_stats(s);
   s.stats.house_pull = forces::lift_by_tethers(s.spec)
                            ? s.pull_impulse / dt
-                           : forces::house_lift(s.spec, bullet::attached_count(s), bullet::house_base(s).y) +
+                           : forces::house_lift(s.spec, bullet::attached_lift_units(s), bullet::house_base(s).y) +
                                  forces::seed_string_weight(s.spec, bullet::attached_count(s));
   bullet::watch_soundness(s);
   s.stats.step_ms = clock.wall_ms();

@@ -29,6 +29,13 @@ int attached_count(const Scene& s) {
   return n;
 }
 
+double attached_lift_units(const Scene& s) {
+  double units = 0.0;
+  for (const auto& b : s.balloons)
+    if (b->attached) units += forces::balloon_lift_factor(s.spec, b->init.radius);
+  return units;
+}
+
 // Bullet multiplies the two restitutions of a contact: sqrt makes balloon on balloon = restitution.
 static btScalar balloon_restitution(const SceneSpec& spec) {
   return static_cast<btScalar>(std::sqrt(std::clamp(spec.balloons.restitution, 0.0, 1.0)));
@@ -152,19 +159,35 @@ void remove_expired_balloons(Scene& s) {
 void apply_balloon_forces(Scene& s) {
   const bool strings_pull =
       forces::lift_by_tethers(s.spec) && (s.spec.strings.mass > 0.0 || s.spec.strings.drag > 0.0);
-  for (auto& bp : s.balloons) {
+  // The shaper (canopy.hold) is internal to the canopy, as on the custom backend: its mean over
+  // the attached balloons is taken off each, so its tethers pass no net shaper force to the house.
+  const CanopyShape* shape = s.factory->canopy();
+  std::vector<Vec3> hold;
+  Vec3 hold_mean{0.0};
+  if (shape && s.spec.canopy.hold > 0.0) {
+    hold.assign(s.balloons.size(), Vec3{0.0});
+    int tied = 0;
+    for (size_t i = 0; i < s.balloons.size(); ++i) {
+      const Balloon& b = *s.balloons[i];
+      if (!b.attached) continue;
+      hold[i] = forces::canopy_hold(shape, s.spec.canopy.hold, house_base(s), to_vec(b.body->getWorldTransform().getOrigin()));
+      hold_mean += hold[i], ++tied;
+    }
+    if (tied > 0) hold_mean /= static_cast<double>(tied);
+  }
+  for (size_t i = 0; i < s.balloons.size(); ++i) {
+    Balloon* bp = s.balloons[i].get();
     btRigidBody& body = *bp->body;
     const Vec3 x = to_vec(body.getWorldTransform().getOrigin());
     const Vec3 v = to_vec(body.getLinearVelocity());
     // Buoyancy acts at the big sphere's centre, which is the body origin: no torque.
-    Vec3 f = forces::balloon_buoyancy(s.spec, x.y) +
+    Vec3 f = forces::balloon_buoyancy(s.spec, x.y, bp->init.radius) +
              forces::linear_drag(s.spec.balloons.drag, v, s.gusts.wind(s.spec.air.wind, x, s.time));
     // Under the tethers model a tied balloon also carries its string's weight and drag (at the
     // centre, as the custom solver takes it).
     if (strings_pull && bp->attached) f += forces::string_pull(s.spec, v);
     body.applyCentralForce(to_bt(f));
-    if (bp->attached && s.factory->canopy())
-      body.applyCentralForce(to_bt(forces::canopy_hold(s.factory->canopy(), s.spec.canopy.hold, house_base(s), x)));
+    if (bp->attached && !hold.empty()) body.applyCentralForce(to_bt(hold[i] - hold_mean));
   }
 }
 

@@ -112,6 +112,9 @@ void apply_balloon_forces(Scene& s);
 void enforce_tethers(Scene& s);
 void add_tether_pull(Scene& s);  // the last tick's rows, into pull_impulse
 int attached_count(const Scene& s);
+// The attached balloons' lift factors added up (forces::balloon_lift_factor; the count when
+// canopy.size_by_height is off).
+double attached_lift_units(const Scene& s);
 btVector3 balloon_axis(const Balloon& b);
 btVector3 knot_position(const Balloon& b);
 void apply_balloon_materials(Scene& s);

@@ -188,12 +188,13 @@ void apply_house_forces(Scene& s) {
   if (s.spec.house.fixed) return;
   const Vec3 base = house_base(s);
   const Vec3 v = house_velocity(s);
-  Vec3 f = forces::linear_drag(s.spec.house.drag, v, s.spec.air.wind) + s.thrust;
+  // The house's drag sees the gust where it is (air.gusts), as its curtains and balloons do.
+  Vec3 f = forces::linear_drag(s.spec.house.drag, v, s.gusts.wind(s.spec.air.wind, base, s.time)) + s.thrust;
   // Under the tethers model the lift comes through the tether constraints; under the seed's, by
   // its formula, with the strings' weight on the house.
   if (!forces::lift_by_tethers(s.spec)) {
     const int n = attached_count(s);
-    f += forces::house_lift(s.spec, n, base.y) + forces::seed_string_weight(s.spec, n);
+    f += forces::house_lift(s.spec, attached_lift_units(s), base.y) + forces::seed_string_weight(s.spec, n);
   }
   s.house->applyCentralForce(to_bt(f));  // weight: world gravity
 }

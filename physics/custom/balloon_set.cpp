@@ -1,6 +1,8 @@
 // The balloons' arrays: adding, releasing, compacting.
 #include "custom/balloon_set.hpp"
 
+#include "forces.hpp"
+
 #include <cmath>
 
 
@@ -65,6 +67,13 @@ int BalloonSet::attached_count() const {
   int n = 0;
   for (uint8_t a : attached) n += a;
   return n;
+}
+
+double BalloonSet::attached_lift_units(const SceneSpec& spec) const {
+  double units = 0.0;
+  for (size_t i = 0; i < attached.size(); ++i)
+    if (attached[i]) units += forces::balloon_lift_factor(spec, radius[i]);
+  return units;
 }
 
 int BalloonSet::last_attached() const {

@@ -26,6 +26,9 @@ class BalloonSet {
   int size() const { return static_cast<int>(p.size()); }
   int capacity() const { return capacity_; }
   int attached_count() const;
+  // The attached balloons' lift factors added up (forces::balloon_lift_factor; their count when
+  // canopy.size_by_height is off).
+  double attached_lift_units(const SceneSpec& spec) const;
   int last_attached() const;  // -1 when none is attached
 
   Vec3 anchor_world(int i, const Vec3& house_p) const { return house_p + anchor[i]; }

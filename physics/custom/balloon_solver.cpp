@@ -202,14 +202,33 @@ void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& ho
   const double keep = explicit_drag ? 1.0 - k : 1.0 / (1.0 + k);
   const double hm = explicit_drag ? h / m : h / m / (1.0 + k);
   const bool check = list_valid_;
+  // The shaper (canopy.hold) is internal to the canopy: its mean over the attached balloons is
+  // taken off each of them, so it shapes the canopy without a net force that its tethers would
+  // pass on to the house (a shaper that pulls pressed balloons down would otherwise weigh on the
+  // house's flight; docs/canopy.md). Summed in slot order: the same with one thread or two.
+  const bool shaping = house.canopy && spec.canopy.hold > 0.0;
+  if (shaping) {
+    hold_.assign(n_, Vec3{0.0});
+    halves([&](int, int lo, int hi) {
+      for (int s = lo; s < hi; ++s)
+        if (attached_[s]) hold_[s] = forces::canopy_hold(house.canopy, spec.canopy.hold, house.position, p_[s]);
+    });
+    Vec3 sum{0.0};
+    int tied = 0;
+    for (int s = 0; s < n_; ++s)
+      if (attached_[s]) sum += hold_[s], ++tied;
+    const Vec3 mean = tied > 0 ? sum / static_cast<double>(tied) : Vec3{0.0};
+    for (int s = 0; s < n_; ++s)
+      if (attached_[s]) hold_[s] -= mean;
+  }
   double v_max2_half[2] = {0.0, 0.0}, worst_half[2] = {0.0, 0.0};
   halves([&](int half, int lo, int hi) {
     double v_max2 = 0.0, worst = 0.0;
     for (int s = lo; s < hi; ++s) {
-      Vec3 f = forces::balloon_buoyancy(spec, p_[s].y) + weight_wind;
+      Vec3 f = forces::balloon_buoyancy(spec, p_[s].y, big_[s]) + weight_wind;
       if (strings_pull && attached_[s]) f += forces::string_pull(spec, v_[s]);
       if (gusts_) f += c * gusts_->at(p_[s], gust_t_);  // drag toward the gusts too: c (w + g - v)
-      if (house.canopy && attached_[s]) f += forces::canopy_hold(house.canopy, spec.canopy.hold, house.position, p_[s]);
+      if (shaping && attached_[s]) f += hold_[s];
       const Vec3 v = keep * v_[s] + hm * f;
       v_[s] = v;
       const Vec3 ls = -u_[s] * offset_[s];

@@ -142,6 +142,7 @@ class BalloonSolver {
   SpatialHash grid_;
   // Scratch.
   std::vector<Vec3> centres_;
+  std::vector<Vec3> hold_;  // the shaper's force per slot (canopy.hold), less its mean
   std::vector<double> radii_;
   std::vector<SpherePair> found_;
   std::vector<int32_t> order_, renumber_;

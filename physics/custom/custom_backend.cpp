@@ -143,7 +143,7 @@ int CustomBackend::crossing_split(double h) const {
 void CustomBackend::substep(double h, const Vec3& thrust) {
   // Velocities first, everything at its old position: the house, then the balloons' forces,
   // then their constraints against each other and the world (the house's new velocity).
-  custom::house_update_velocity(house_, spec_, n_attached_, thrust, h);
+  custom::house_update_velocity(house_, spec_, n_attached_, lift_units_, house_wind_, thrust, h);
   solver_.solve_velocities(spec_, house_frame(), h);
   custom::house_move(house_, spec_, h);
   // Whatever overlap is left is projected away; the velocity loses the approach that made it.
@@ -167,9 +167,12 @@ void CustomBackend::step(double dt, const Controls& controls) {
   if (dt > 0.0) {
     const Vec3 house_p0 = house_.p;
     n_attached_ = balloons_.attached_count();
+    lift_units_ = balloons_.attached_lift_units(spec_);
     const int n = substeps(dt) * crossing_split(dt / substeps(dt));
     const double h = dt / n;
     gusts_.follow(spec_.air, spec_.seed);
+    // The house's drag sees the gust where it is at the step's start, as the curtains do.
+    house_wind_ = gusts_.wind(spec_.air.wind, house_.p, time_);
     solver_.set_gusts(&gusts_, time_);
     solver_.begin_step(balloons_);
     Vec3 pulled{0.0};
@@ -180,7 +183,7 @@ void CustomBackend::step(double dt, const Controls& controls) {
     solver_.end_step(balloons_);
     stats_.house_pull = forces::lift_by_tethers(spec_)
                             ? pulled / dt
-                            : forces::house_lift(spec_, n_attached_, house_.p.y) +
+                            : forces::house_lift(spec_, lift_units_, house_.p.y) +
                                   forces::seed_string_weight(spec_, n_attached_);
     // Strings do not push back on their balloons, and backward Euler is stable at any step:
     // once per step, after the balloons.

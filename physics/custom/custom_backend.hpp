@@ -116,6 +116,8 @@ class CustomBackend : public Backend {
   double last_dt_ = 0.0;  // of the last step, for the divergence message
   int64_t steps_ = 0;
   int n_attached_ = 0;  // during a step
+  double lift_units_ = 0.0;  // their lift factors added up (forces::house_lift)
+  Vec3 house_wind_{0.0};  // the air at the house during a step: air.wind and the gusts there
   StepStats stats_;
   SoundnessWatch watch_;       // finite but garbage (divergence.hpp), after each step
   std::string watch_finding_;  // its report once it fired: kept across save/restore

@@ -8,8 +8,8 @@
 
 namespace lahaut::custom {
 
-void house_update_velocity(HouseState& house, const SceneSpec& spec, int n_attached,
-                           const Vec3& thrust, double h) {
+void house_update_velocity(HouseState& house, const SceneSpec& spec, int n_attached, double lift_units,
+                           const Vec3& wind, const Vec3& thrust, double h) {
   if (spec.house.fixed) {
     house.v = Vec3{0.0};
     house.accel = Vec3{0.0};
@@ -17,7 +17,6 @@ void house_update_velocity(HouseState& house, const SceneSpec& spec, int n_attac
   }
   const double m = spec.house.mass;
   const double c = spec.house.drag;
-  const Vec3 wind = spec.air.wind;
   Vec3 f = forces::weight(spec, m) + thrust;
   Vec3 v;
   if (forces::lift_by_tethers(spec)) {
@@ -32,7 +31,7 @@ void house_update_velocity(HouseState& house, const SceneSpec& spec, int n_attac
     v = ((m + carried) * house.v + h * (f + c * wind) + carried * h * house.accel) /
         (m + carried + h * c);
   } else {
-    f += forces::house_lift(spec, n_attached, house.p.y) + forces::seed_string_weight(spec, n_attached);
+    f += forces::house_lift(spec, lift_units, house.p.y) + forces::seed_string_weight(spec, n_attached);
     // Linear drag taken implicitly: the same terminal velocity as forces::linear_drag, but
     // stable for any drag coefficient someone dials in live.
     v = (house.v + h * (f + c * wind) / m) / (1.0 + h * c / m);

@@ -19,9 +19,10 @@ struct HouseState {
 
 // The velocity half of a semi-implicit Euler step. The balloons' velocity constraints need the
 // house's new velocity while it is still at its old position, hence two halves. n_attached
-// balloons are tied to it.
-void house_update_velocity(HouseState& house, const SceneSpec& spec, int n_attached,
-                           const Vec3& thrust, double h);
+// balloons are tied to it, lift_units their lift factors added up (forces::house_lift); wind: the
+// air's velocity at the house (air.wind and the gusts there), which its drag sees.
+void house_update_velocity(HouseState& house, const SceneSpec& spec, int n_attached, double lift_units,
+                           const Vec3& wind, const Vec3& thrust, double h);
 // The position half: x += h v, then never below the ground.
 void house_move(HouseState& house, const SceneSpec& spec, double h);
 

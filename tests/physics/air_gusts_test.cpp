@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include <glm/geometric.hpp>
@@ -214,6 +215,53 @@ TEST_P(GustsOn, TheCanopyLivesAndHoldsTogether) {
               "overlap calm %.4f, gusts %.4f of a radius\n",
               GetParam().c_str(), calm.canopy_energy, gusts.canopy_energy, calm.worst_overlap,
               gusts.worst_overlap);
+}
+
+// The house's own drag sees the gust at the house. No balloons, no curtains and no gravity: the
+// house, in the air, is moved by its drag alone, M dv/dt = c (w(x, t) - v), w the gust at the
+// house. Its momentum follows the drag's impulse, integrated here from the field itself along the
+// path it flew; without gusts it stays where it is.
+TEST_P(GustsOn, TheHousesDragSeesTheGustAtTheHouse) {
+  SceneSpec spec = up_with_gusts(1.0, 3);
+  spec.balloons.count = 0;
+  spec.curtains.count = 0;
+  spec.gravity = {0.0, 0.0, 0.0};
+  spec.house.position = {0.0, 6.0, 0.0};
+  spec.house.mass = 2.0;
+  spec.house.drag = 2.0;  // a second to take up the gust's speed
+  const AirGusts field(spec.air, spec.seed);
+  auto b = make_backend(GetParam());
+  b->build(spec);
+  WorldSnapshot snap;
+  b->snapshot(snap);
+  Vec3 impulse{0.0};
+  const glm::dvec3 v0(snap.house_velocity);
+  for (int i = 0; i < 180; ++i) {
+    b->snapshot(snap);
+    const Vec3 x = glm::dvec3(snap.house_position);
+    b->step(spec.dt, {});
+    WorldSnapshot after;
+    b->snapshot(after);
+    // The drag over the step, its velocity taken at the step's end (both backends' drag is
+    // implicit in the velocity) and the gust at its start.
+    impulse += spec.dt * spec.house.drag * (field.at(x, snap.time) - Vec3(glm::dvec3(after.house_velocity)));
+  }
+  ASSERT_FALSE(b->stats().diverged);
+  b->snapshot(snap);
+  const Vec3 dp = spec.house.mass * (Vec3(glm::dvec3(snap.house_velocity)) - v0);
+  ASSERT_GT(norm(dp), 0.5) << "the gusts did not push the house";
+  EXPECT_LT(norm(dp - impulse), 0.03 * norm(impulse))
+      << "momentum " << dp.x << " " << dp.y << " " << dp.z << ", drag impulse " << impulse.x << " " << impulse.y
+      << " " << impulse.z;
+  std::printf("%s: the house's momentum change %.4f, the drag's impulse %.4f, difference %.2e\n", GetParam().c_str(),
+              norm(dp), norm(impulse), norm(dp - impulse));
+  // Calm: it does not move.
+  spec.air.gusts = 0.0;
+  auto calm = make_backend(GetParam());
+  calm->build(spec);
+  for (int i = 0; i < 180; ++i) calm->step(spec.dt, {});
+  calm->snapshot(snap);
+  EXPECT_LT(glm::length(glm::dvec3(snap.house_velocity)), 1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothBackends, GustsOn, ::testing::ValuesIn(backend_names()));

@@ -86,8 +86,8 @@ TEST(SceneKeys, AsManyKeysAsSceneSpecHasFields) {
   EXPECT_EQ(sizeof(BirdsSpec), sizeof(int));
   EXPECT_EQ(count["meshes"], 4);
   EXPECT_EQ(sizeof(MeshSpec), 4 * str);
-  EXPECT_EQ(count["canopy"], 4);  // shape size offset hold; triangles is no key (the app loads it)
-  EXPECT_EQ(sizeof(CanopySpec), str + 2 * d + v + vec);
+  EXPECT_EQ(count["canopy"], 5);  // shape size offset hold size_by_height; triangles is no key (the app loads it)
+  EXPECT_EQ(sizeof(CanopySpec), str + 3 * d + v + vec);
   // FlockSpec: 34 float keys, 2 boolean keys (scale_with_count, steer_to_avoid) and the centre;
   // count (birds.count), threads and seed are no keys (anim_spec_for_scene sets them).
   constexpr size_t f = sizeof(float), fv = sizeof(glm::vec3), i = sizeof(int);
