@@ -156,25 +156,15 @@ void remove_expired_balloons(Scene& s) {
   remove_balloons(s, doomed);
 }
 
-void apply_balloon_forces(Scene& s) {
+void apply_balloon_forces(Scene& s, double dt) {
   const bool strings_pull =
       forces::lift_by_tethers(s.spec) && (s.spec.strings.mass > 0.0 || s.spec.strings.drag > 0.0);
-  // The shaper (canopy.hold) is internal to the canopy, as on the custom backend: its mean over
-  // the attached balloons is taken off each, so its tethers pass no net shaper force to the house.
+  // The shaper (canopy.hold) pushes on the balloons from the shape, which is the house's: under
+  // the tethers model the house takes the opposite of its sum, as on the custom backend, so the
+  // shaper is internal to the flying house and canopy and does not fly the house (docs/canopy.md).
   const CanopyShape* shape = s.factory->canopy();
-  std::vector<Vec3> hold;
-  Vec3 hold_mean{0.0};
-  if (shape && s.spec.canopy.hold > 0.0) {
-    hold.assign(s.balloons.size(), Vec3{0.0});
-    int tied = 0;
-    for (size_t i = 0; i < s.balloons.size(); ++i) {
-      const Balloon& b = *s.balloons[i];
-      if (!b.attached) continue;
-      hold[i] = forces::canopy_hold(shape, s.spec.canopy.hold, house_base(s), to_vec(b.body->getWorldTransform().getOrigin()));
-      hold_mean += hold[i], ++tied;
-    }
-    if (tied > 0) hold_mean /= static_cast<double>(tied);
-  }
+  const bool shaping = shape && s.spec.canopy.hold > 0.0;
+  Vec3 hold_sum{0.0};
   for (size_t i = 0; i < s.balloons.size(); ++i) {
     Balloon* bp = s.balloons[i].get();
     btRigidBody& body = *bp->body;
@@ -187,7 +177,15 @@ void apply_balloon_forces(Scene& s) {
     // centre, as the custom solver takes it).
     if (strings_pull && bp->attached) f += forces::string_pull(s.spec, v);
     body.applyCentralForce(to_bt(f));
-    if (bp->attached && !hold.empty()) body.applyCentralForce(to_bt(hold[i] - hold_mean));
+    if (shaping && bp->attached) {
+      const Vec3 hold = forces::canopy_hold(shape, s.spec.canopy.hold, house_base(s), x);
+      body.applyCentralForce(to_bt(hold));
+      hold_sum += hold;
+    }
+  }
+  if (shaping && forces::lift_by_tethers(s.spec) && !s.spec.house.fixed) {
+    s.house->applyCentralForce(to_bt(-hold_sum));
+    s.pull_impulse -= dt * hold_sum;  // what the canopy gave the house this tick, as the tethers'
   }
 }
 

@@ -108,7 +108,7 @@ void remove_balloon(Scene& s, size_t index);
 void remove_balloons(Scene& s, const std::vector<size_t>& indices);  // one sweep of the pairs
 void release_last_attached(Scene& s);
 void remove_expired_balloons(Scene& s);
-void apply_balloon_forces(Scene& s);
+void apply_balloon_forces(Scene& s, double dt);  // dt: the tick's
 void enforce_tethers(Scene& s);
 void add_tether_pull(Scene& s);  // the last tick's rows, into pull_impulse
 int attached_count(const Scene& s);

@@ -8,10 +8,10 @@ namespace lahaut::bullet {
 namespace {
 
 // Gravity is applied by stepSimulation itself (one tick per call, forces cleared after it).
-void pre_tick(btDynamicsWorld* world, btScalar) {
+void pre_tick(btDynamicsWorld* world, btScalar dt) {
   Scene& s = *static_cast<Scene*>(world->getWorldUserInfo());
   apply_house_forces(s);
-  apply_balloon_forces(s);
+  apply_balloon_forces(s, dt);
   apply_curtain_forces(s);
 }
 

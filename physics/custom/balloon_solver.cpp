@@ -202,24 +202,21 @@ void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& ho
   const double keep = explicit_drag ? 1.0 - k : 1.0 / (1.0 + k);
   const double hm = explicit_drag ? h / m : h / m / (1.0 + k);
   const bool check = list_valid_;
-  // The shaper (canopy.hold) is internal to the canopy: its mean over the attached balloons is
-  // taken off each of them, so it shapes the canopy without a net force that its tethers would
-  // pass on to the house (a shaper that pulls pressed balloons down would otherwise weigh on the
-  // house's flight; docs/canopy.md). Summed in slot order: the same with one thread or two.
+  // The shaper (canopy.hold) pushes on the balloons from the shape, and the shape is the house's:
+  // under the tethers model the house takes the opposite of its sum (hold_reaction_, into
+  // house_impulse), so the shaper is internal to the flying house and canopy and what its
+  // tethers pass on of it is given back (otherwise it would fly the house; docs/canopy.md).
+  // Summed in slot order: the same with one thread or two.
   const bool shaping = house.canopy && spec.canopy.hold > 0.0;
+  hold_reaction_ = Vec3{0.0};
   if (shaping) {
     hold_.assign(n_, Vec3{0.0});
     halves([&](int, int lo, int hi) {
       for (int s = lo; s < hi; ++s)
         if (attached_[s]) hold_[s] = forces::canopy_hold(house.canopy, spec.canopy.hold, house.position, p_[s]);
     });
-    Vec3 sum{0.0};
-    int tied = 0;
-    for (int s = 0; s < n_; ++s)
-      if (attached_[s]) sum += hold_[s], ++tied;
-    const Vec3 mean = tied > 0 ? sum / static_cast<double>(tied) : Vec3{0.0};
-    for (int s = 0; s < n_; ++s)
-      if (attached_[s]) hold_[s] -= mean;
+    if (forces::lift_by_tethers(spec))
+      for (int s = 0; s < n_; ++s) hold_reaction_ -= h * hold_[s];
   }
   double v_max2_half[2] = {0.0, 0.0}, worst_half[2] = {0.0, 0.0};
   halves([&](int half, int lo, int hi) {
@@ -288,7 +285,7 @@ void BalloonSolver::project_positions(const HouseFrame& house, double h) {
     halves([&](int half, int lo, int hi) {
       world_positions(house, h, last, half, lo, hi, sum[half], vsum[half]);
     });
-    if (last) house_impulse_ = -mass_ * (house_dv_[0] + house_dv_[1]);
+    if (last) house_impulse_ = -mass_ * (house_dv_[0] + house_dv_[1]) + hold_reaction_;
     if (last && n_ > 0) {
       centroid_ = (sum[0] + sum[1]) / static_cast<double>(n_);
       mean_v_ = (vsum[0] + vsum[1]) / static_cast<double>(n_);

@@ -142,7 +142,8 @@ class BalloonSolver {
   SpatialHash grid_;
   // Scratch.
   std::vector<Vec3> centres_;
-  std::vector<Vec3> hold_;  // the shaper's force per slot (canopy.hold), less its mean
+  std::vector<Vec3> hold_;  // the shaper's force per slot (canopy.hold)
+  Vec3 hold_reaction_{0.0};  // its opposite's impulse on the house this substep (tethers model)
   std::vector<double> radii_;
   std::vector<SpherePair> found_;
   std::vector<int32_t> order_, renumber_;

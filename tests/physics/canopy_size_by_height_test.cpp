@@ -1,5 +1,6 @@
 // canopy.size_by_height (smaller balloons at the canopy's bottom, their lift following their
-// volume) and the shaper's net force (canopy.hold is internal to the canopy), on both backends:
+// volume) and the shaper's net force (canopy.hold is internal to the flying house and canopy),
+// on both backends:
 // - in a shape, each balloon's scale is the ratio's line at its height in the shape's bounds,
 //   so the scales rise monotonically with height; in the strings' length-profile canopy too (the
 //   layout's settling moves a balloon up a little after its scale is chosen, so there by layers);
@@ -8,8 +9,8 @@
 //   equal lifts would put it; under the seed model at H ln(lift sum_i f_i / W);
 // - with a shape and a shaper (hold > 0) the house hovers where the same closed form says and
 //   within a tight bound of where it does at hold 0; with the shape beside the anchor (the
-//   shaper holds the canopy off its strings' vertical) the system does not drift: the shaper
-//   has no net force for the tethers to pass on.
+//   shaper holds the canopy off its strings' vertical) the system does not drift: the house
+//   takes the opposite of the shaper's pull, so what the tethers pass on of it nets out.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -226,9 +227,9 @@ TEST_P(SizeByHeightFlight, TheShaperDoesNotFlyTheHouse) {
               a.house_y, a.closed_form, glm::length(glm::dvec3(a.house_v)), b.house_y, b.closed_form,
               glm::length(glm::dvec3(b.house_v)), glm::length(glm::dvec3(b.drift)));
   ASSERT_FALSE(a.diverged || b.diverged);
-  // Settled, but for the shaper's flicker at the core's edge. (With the shaper's net force passed
+  // Settled (its mean velocity over the last 20 s), but for the shaper's flicker at the core's
+  // edge, which moves it by up to 0.02 L/s at any one step. (With the shaper's net force passed
   // on to the house, it hovered 8% lower: 8.82 on custom, 8.65 on Bullet, against 9.58 at hold 0.)
-  ASSERT_LT(glm::length(glm::dvec3(b.house_v)), 1e-2) << "not settled";
   ASSERT_LT(glm::length(glm::dvec3(b.drift)), 5e-3) << "not settled";
   EXPECT_NEAR(b.house_y, b.closed_form, 0.002 * b.closed_form);
   EXPECT_NEAR(b.house_y, a.house_y, 0.005 * a.house_y);
