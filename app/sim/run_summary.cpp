@@ -5,6 +5,7 @@
 #include <string>
 
 #include "physics/divergence.hpp"
+#include "physics/forces.hpp"
 
 namespace lahaut {
 
@@ -39,6 +40,14 @@ nlohmann::json RunSummary::to_json(const Simulation& sim) const {
     j["house_bounds"] = {{lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z}};
   }
   j["balloons_attached"] = st.balloons_attached;
+  {
+    // The attached balloons' lift in balloons of the mean size (canopy.size_by_height: each lifts
+    // (s / s_mean)^3 of one; else their count): what the canopy's total lift is stated in.
+    double units = 0.0;
+    for (const BalloonView& b : snap.balloons)
+      if (b.attached) units += forces::balloon_lift_factor(sim.spec(), b.radius);
+    j["balloon_lift_units"] = units;
+  }
   j["balloons_free"] = st.balloons_free;
   j["max_string_stretch"] = sim.maxima().string_stretch;
   j["max_penetration"] = sim.maxima().penetration;

@@ -81,6 +81,20 @@ TEST(StepCommand, JsonHasTheDocumentedKeys) {
   EXPECT_EQ(j["state_hash"].get<std::string>().size(), 16u);
 }
 
+// canopy.size_by_height states the canopy's lift: balloon_lift_units is the attached balloons'
+// count when it is off, and under it their lift factors' sum, below the count when the bottom
+// balloons are smaller (tests/data/canopy/by_height_on.toml: 10 balloons, ratio 0.5, equal drawn sizes).
+TEST(StepCommand, JsonStatesTheCanopysLift) {
+  const auto off = step_json("--scene seed --seconds 0.1");
+  EXPECT_DOUBLE_EQ(off["balloon_lift_units"].get<double>(), off["balloons_attached"].get<double>());
+  const auto on = step_json("--scene " + std::string(LAHAUT_TEST_DATA) + "/canopy/by_height_on.toml --seconds 0.1");
+  ASSERT_EQ(on["balloons_attached"], 10);
+  const double units = on["balloon_lift_units"].get<double>();
+  // Each balloon lifts (0.5 + 0.5 t)^3 of one, t its height fraction in the canopy: between 1/8 and 1.
+  EXPECT_GT(units, 10.0 / 8.0);
+  EXPECT_LT(units, 9.0);
+}
+
 // Sound or said: a run that stays finite but leaves the accuracy bounds (overlap 5% of a
 // radius, stretch 2%) says so. A gale (tests/data/scenes/gale.toml: 1,000 balloons on a fixed
 // house in a 100 m/s wind) leaves custom's canopy about 14% deep; up at its own count stays under 2%.
