@@ -22,6 +22,7 @@ std::string divergence_parameters(const SceneSpec& spec, double dt, int substeps
 
 }  // namespace lahaut
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -31,13 +32,26 @@ std::string divergence_parameters(const SceneSpec& spec, double dt, int substeps
 
 namespace lahaut {
 
+namespace {
+// The largest buoyancy on one balloon: under canopy.size_by_height a balloon of scale s lifts
+// (s / s_mean)^3 of balloons.buoyancy (forces::balloon_lift_factor), the largest s being
+// scale_max times the ratio's larger end.
+double largest_buoyancy(const SceneSpec& s) {
+  const BalloonSpec& b = s.balloons;
+  if (!(s.canopy.size_by_height > 0.0)) return std::abs(b.buoyancy);
+  const double q = std::max(1.0, s.canopy.size_by_height) * b.scale_max / (0.5 * (b.scale_min + b.scale_max));
+  return std::abs(b.buoyancy) * q * q * q;
+}
+}  // namespace
+
 double kinetic_energy_bound(const SceneSpec& s, int balloons, double house_speed, double max_reach) {
   const BalloonSpec& b = s.balloons;
+  const double buoyancy = largest_buoyancy(s);
   if (!(b.drag > 0.0)) return std::numeric_limits<double>::infinity();
   const double g = std::sqrt(s.gravity.x * s.gravity.x + s.gravity.y * s.gravity.y + s.gravity.z * s.gravity.z);
   const Vec3& w = s.air.wind;
   const double wind = std::sqrt(w.x * w.x + w.y * w.y + w.z * w.z) + AirGusts::max_speed(s.air);
-  const double relative = (std::abs(b.buoyancy) + b.mass * g) / b.drag + wind + std::sqrt(2.0) * b.spawn_speed;
+  const double relative = (buoyancy + b.mass * g) / b.drag + wind + std::sqrt(2.0) * b.spawn_speed;
   const double n = std::max(0, balloons);
   const double cloth = std::max(0, s.curtains.count) * double(s.curtains.rows) * double(s.curtains.cols);
   const double mass = (s.house.fixed ? 0.0 : s.house.mass) + n * b.mass +
@@ -45,7 +59,7 @@ double kinetic_energy_bound(const SceneSpec& s, int balloons, double house_speed
                       cloth * s.curtains.particle_mass;
   const double v = house_speed + relative;
   const double swing = 2.0 * std::max(0.0, max_reach);
-  const double work = n * (std::abs(b.buoyancy) + (b.mass + std::max(0, s.strings.particles) * s.strings.particle_mass) * g) * swing +
+  const double work = n * (buoyancy + (b.mass + std::max(0, s.strings.particles) * s.strings.particle_mass) * g) * swing +
                       cloth * s.curtains.particle_mass * std::abs(s.curtains.gravity) * 2.0 * s.curtains.height;
   return kEnergyMargin * (0.5 * mass * v * v + work);
 }
