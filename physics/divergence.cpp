@@ -67,7 +67,10 @@ double kinetic_energy_bound(const SceneSpec& s, int balloons, double house_speed
 double balloon_rise_speed(const SceneSpec& s, double y) {
   const BalloonSpec& b = s.balloons;
   if (!(b.drag > 0.0)) return std::numeric_limits<double>::infinity();
-  return std::max(0.0, (forces::balloon_buoyancy(s, y).y + b.mass * s.gravity.y) / b.drag);
+  // The fastest balloon's: under canopy.size_by_height the largest lifts more than balloons.buoyancy
+  // (largest_buoyancy; the same as balloon_buoyancy when off).
+  const double buoyancy = largest_buoyancy(s) * (b.buoyancy < 0.0 ? -1.0 : 1.0);
+  return std::max(0.0, (buoyancy * forces::density_ratio(s.air, s.ground.height, y) + b.mass * s.gravity.y) / b.drag);
 }
 
 SoundnessWatch::Finding SoundnessWatch::check(const SceneSpec& spec, const StepStats& st, int balloons,

@@ -55,7 +55,7 @@ inline constexpr double kEnergyMargin = 2.0;
 // at the rate the balloons are faster than the house.
 inline constexpr double kOutrunLag = 0.25;
 // A balloon's terminal rise speed relative to the air at altitude y (infinity without drag, 0 for
-// a balloon that does not rise).
+// a balloon that does not rise); under canopy.size_by_height the largest balloon's.
 double balloon_rise_speed(const SceneSpec& spec, double y);
 
 // The kinetic energy no sound run of this scene with `balloons` balloons, the longest reaching
