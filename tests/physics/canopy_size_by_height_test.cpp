@@ -256,6 +256,22 @@ TEST_P(SizeByHeightFlight, AShapeBesideTheAnchorDoesNotDragTheHouseAlong) {
   RecordProperty("house_vx", std::to_string(h.house_v.x));
 }
 
+// Larger balloons at the bottom (ratio 2) lift `up` about six times as much: it climbs fast, and
+// the soundness watch, whose bounds take the largest balloon's lift, does not call that a
+// divergence (with the mean balloon's rise speed it did, at 1.75 s).
+TEST(SizeByHeight, LargerBottomBalloonsLiftTheHouseFastAndSoundly) {
+  SceneSpec spec = up_scene();
+  spec.canopy.size_by_height = 2.0;
+  std::unique_ptr<Backend> b = make_backend("custom");
+  b->build(spec);
+  for (int i = 0; i < 600; ++i) b->step(spec.dt, Controls{});
+  WorldSnapshot snap;
+  b->snapshot(snap);
+  EXPECT_FALSE(b->stats().diverged) << b->stats().divergence;
+  EXPECT_GT(snap.house_position.y, 15.0);  // up hovers at 9.16 with equal balloons
+  EXPECT_LT(b->stats().max_penetration_ratio, 0.05);
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, SizeByHeightFlight, ::testing::Values("custom", "bullet"));
 
 }  // namespace
