@@ -34,7 +34,8 @@ namespace {
 std::vector<Vec3> box(double a, double b, double c) {
   std::vector<Vec3> v;
   for (int i = 0; i < 8; ++i) v.push_back({(i & 4) ? a : -a, (i & 2) ? b : -b, (i & 1) ? c : -c});
-  const int quads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+  const int quads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1},
+                           {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
   std::vector<Vec3> t;
   for (const auto& q : quads)
     for (const int k : {q[0], q[1], q[2], q[0], q[2], q[3]}) t.push_back(v[k]);
@@ -137,11 +138,11 @@ TEST(SizeByHeight, TheLengthProfilesCanopyGrowsSmallerTowardItsBottom) {
 
 struct Hover {
   double house_y = 0.0;
-  double closed_form = 0.0;        // with each balloon's lift factor
-  double equal_lifts = 0.0;        // as if every balloon lifted balloons.buoyancy
-  double lift_units = 0.0;         // sum of the factors
+  double closed_form = 0.0;  // with each balloon's lift factor
+  double equal_lifts = 0.0;  // as if every balloon lifted balloons.buoyancy
+  double lift_units = 0.0;   // sum of the factors
   Vec3 house_v{0.0};
-  Vec3 drift{0.0};                 // the house's mean velocity over the last 20 s
+  Vec3 drift{0.0};  // the house's mean velocity over the last 20 s
   bool diverged = false;
 };
 
@@ -205,7 +206,8 @@ TEST_P(SizeByHeightFlight, UnderTheSeedModelTheLiftIsTheFactorsSum) {
   b->snapshot(snap);
   ASSERT_FALSE(b->stats().diverged);
   double units = 0.0;
-  for (const auto& balloon : snap.balloons) units += forces::balloon_lift_factor(spec, balloon.radius);
+  for (const auto& balloon : snap.balloons)
+    units += forces::balloon_lift_factor(spec, balloon.radius);
   ASSERT_LT(units, 9.5);  // smaller balloons: less than the 10 of equal ones
   const double expected = forces::equilibrium_altitude(spec, 10, units);
   ASSERT_NEAR(expected, spec.air.scale_height * std::log(units * spec.balloons.lift / 4.0), 1e-12);
@@ -223,9 +225,10 @@ TEST_P(SizeByHeightFlight, TheShaperDoesNotFlyTheHouse) {
   held.canopy.hold = 300.0;
   const Hover a = settle(GetParam(), free, 120.0);
   const Hover b = settle(GetParam(), held, 120.0);
-  std::printf("%s: hold 0 y %.5f closed %.5f v %.2e; hold 300 y %.5f closed %.5f v %.2e drift %.2e\n", GetParam().c_str(),
-              a.house_y, a.closed_form, glm::length(glm::dvec3(a.house_v)), b.house_y, b.closed_form,
-              glm::length(glm::dvec3(b.house_v)), glm::length(glm::dvec3(b.drift)));
+  std::printf(
+      "%s: hold 0 y %.5f closed %.5f v %.2e; hold 300 y %.5f closed %.5f v %.2e drift %.2e\n",
+      GetParam().c_str(), a.house_y, a.closed_form, glm::length(glm::dvec3(a.house_v)), b.house_y,
+      b.closed_form, glm::length(glm::dvec3(b.house_v)), glm::length(glm::dvec3(b.drift)));
   ASSERT_FALSE(a.diverged || b.diverged);
   // Settled (its mean velocity over the last 20 s), but for the shaper's flicker at the core's
   // edge, which moves it by up to 0.02 L/s at any one step. (With the shaper's net force passed
@@ -246,8 +249,8 @@ TEST_P(SizeByHeightFlight, AShapeBesideTheAnchorDoesNotDragTheHouseAlong) {
   spec.canopy.hold = 300.0;
   spec.house.position = {0.0, 6.0, 0.0};  // in the air: no friction holds it
   const Hover h = settle(GetParam(), spec, 90.0);
-  std::printf("%s: v %.2e %.2e %.2e drift %.2e %.2e %.2e\n", GetParam().c_str(), h.house_v.x, h.house_v.y, h.house_v.z,
-              h.drift.x, h.drift.y, h.drift.z);
+  std::printf("%s: v %.2e %.2e %.2e drift %.2e %.2e %.2e\n", GetParam().c_str(), h.house_v.x,
+              h.house_v.y, h.house_v.z, h.drift.x, h.drift.y, h.drift.z);
   ASSERT_FALSE(h.diverged);
   // Its mean velocity over the last 20 s (it still sways a little): with the shaper's net force
   // passed on it drifted at 0.21 (custom) and 0.19 (Bullet), and sank to the ground.
