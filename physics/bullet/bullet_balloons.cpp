@@ -29,6 +29,13 @@ int attached_count(const Scene& s) {
   return n;
 }
 
+double attached_lift_units(const Scene& s) {
+  double units = 0.0;
+  for (const auto& b : s.balloons)
+    if (b->attached) units += forces::balloon_lift_factor(s.spec, b->init.radius);
+  return units;
+}
+
 // Bullet multiplies the two restitutions of a contact: sqrt makes balloon on balloon = restitution.
 static btScalar balloon_restitution(const SceneSpec& spec) {
   return static_cast<btScalar>(std::sqrt(std::clamp(spec.balloons.restitution, 0.0, 1.0)));
@@ -149,22 +156,36 @@ void remove_expired_balloons(Scene& s) {
   remove_balloons(s, doomed);
 }
 
-void apply_balloon_forces(Scene& s) {
+void apply_balloon_forces(Scene& s, double dt) {
   const bool strings_pull =
       forces::lift_by_tethers(s.spec) && (s.spec.strings.mass > 0.0 || s.spec.strings.drag > 0.0);
-  for (auto& bp : s.balloons) {
+  // The shaper (canopy.hold) pushes on the balloons from the shape, which is the house's: under
+  // the tethers model the house takes the opposite of its sum, as on the custom backend, so the
+  // shaper is internal to the flying house and canopy and does not fly the house (docs/canopy.md).
+  const CanopyShape* shape = s.factory->canopy();
+  const bool shaping = shape && s.spec.canopy.hold > 0.0;
+  Vec3 hold_sum{0.0};
+  for (size_t i = 0; i < s.balloons.size(); ++i) {
+    Balloon* bp = s.balloons[i].get();
     btRigidBody& body = *bp->body;
     const Vec3 x = to_vec(body.getWorldTransform().getOrigin());
     const Vec3 v = to_vec(body.getLinearVelocity());
     // Buoyancy acts at the big sphere's centre, which is the body origin: no torque.
-    Vec3 f = forces::balloon_buoyancy(s.spec, x.y) +
+    Vec3 f = forces::balloon_buoyancy(s.spec, x.y, bp->init.radius) +
              forces::linear_drag(s.spec.balloons.drag, v, s.gusts.wind(s.spec.air.wind, x, s.time));
     // Under the tethers model a tied balloon also carries its string's weight and drag (at the
     // centre, as the custom solver takes it).
     if (strings_pull && bp->attached) f += forces::string_pull(s.spec, v);
     body.applyCentralForce(to_bt(f));
-    if (bp->attached && s.factory->canopy())
-      body.applyCentralForce(to_bt(forces::canopy_hold(s.factory->canopy(), s.spec.canopy.hold, house_base(s), x)));
+    if (shaping && bp->attached) {
+      const Vec3 hold = forces::canopy_hold(shape, s.spec.canopy.hold, house_base(s), x);
+      body.applyCentralForce(to_bt(hold));
+      hold_sum += hold;
+    }
+  }
+  if (shaping && forces::lift_by_tethers(s.spec) && !s.spec.house.fixed) {
+    s.house->applyCentralForce(to_bt(-hold_sum));
+    s.pull_impulse -= dt * hold_sum;  // what the canopy gave the house this tick, as the tethers'
   }
 }
 

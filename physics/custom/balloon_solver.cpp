@@ -202,14 +202,30 @@ void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& ho
   const double keep = explicit_drag ? 1.0 - k : 1.0 / (1.0 + k);
   const double hm = explicit_drag ? h / m : h / m / (1.0 + k);
   const bool check = list_valid_;
+  // The shaper (canopy.hold) pushes on the balloons from the shape, and the shape is the house's:
+  // under the tethers model the house takes the opposite of its sum (hold_reaction_, into
+  // house_impulse), so the shaper is internal to the flying house and canopy and what its
+  // tethers pass on of it is given back (otherwise it would fly the house; docs/canopy.md).
+  // Summed in slot order: the same with one thread or two.
+  const bool shaping = house.canopy && spec.canopy.hold > 0.0;
+  hold_reaction_ = Vec3{0.0};
+  if (shaping) {
+    hold_.assign(n_, Vec3{0.0});
+    halves([&](int, int lo, int hi) {
+      for (int s = lo; s < hi; ++s)
+        if (attached_[s]) hold_[s] = forces::canopy_hold(house.canopy, spec.canopy.hold, house.position, p_[s]);
+    });
+    if (forces::lift_by_tethers(spec))
+      for (int s = 0; s < n_; ++s) hold_reaction_ -= h * hold_[s];
+  }
   double v_max2_half[2] = {0.0, 0.0}, worst_half[2] = {0.0, 0.0};
   halves([&](int half, int lo, int hi) {
     double v_max2 = 0.0, worst = 0.0;
     for (int s = lo; s < hi; ++s) {
-      Vec3 f = forces::balloon_buoyancy(spec, p_[s].y) + weight_wind;
+      Vec3 f = forces::balloon_buoyancy(spec, p_[s].y, big_[s]) + weight_wind;
       if (strings_pull && attached_[s]) f += forces::string_pull(spec, v_[s]);
       if (gusts_) f += c * gusts_->at(p_[s], gust_t_);  // drag toward the gusts too: c (w + g - v)
-      if (house.canopy && attached_[s]) f += forces::canopy_hold(house.canopy, spec.canopy.hold, house.position, p_[s]);
+      if (shaping && attached_[s]) f += hold_[s];
       const Vec3 v = keep * v_[s] + hm * f;
       v_[s] = v;
       const Vec3 ls = -u_[s] * offset_[s];
@@ -269,7 +285,7 @@ void BalloonSolver::project_positions(const HouseFrame& house, double h) {
     halves([&](int half, int lo, int hi) {
       world_positions(house, h, last, half, lo, hi, sum[half], vsum[half]);
     });
-    if (last) house_impulse_ = -mass_ * (house_dv_[0] + house_dv_[1]);
+    if (last) house_impulse_ = -mass_ * (house_dv_[0] + house_dv_[1]) + hold_reaction_;
     if (last && n_ > 0) {
       centroid_ = (sum[0] + sum[1]) / static_cast<double>(n_);
       mean_v_ = (vsum[0] + vsum[1]) / static_cast<double>(n_);
