@@ -30,7 +30,7 @@ struct HouseSpec {
   double drag = 1.0;              // linear drag: F = -drag * (v - wind)
   bool fixed = false;             // a fixed house does not move (test scenes)
   bool chimney_in_mesh = false;   // see below
-  // From a house mesh (app/commands/house_mesh_fit.cpp fills these from [meshes] house or
+  // From a house mesh (app/sim/house_mesh_fit.cpp fills these from [meshes] house or
   // --house-mesh; the physics sees only numbers). hull: the collider's points, house frame, at
   // most 64, empty for the box of `size` (the mesh's bounds then). chimney_in_mesh: `chimney`
   // is in the mesh's own coordinates (turned into the house frame when the mesh is fitted).
@@ -172,7 +172,7 @@ inline ExhaustSpec house_exhaust() {
 // mesh (`shape`, any file assimp reads), scaled so that its largest extent is `size` and centred
 // `offset` above the strings' anchor (house.chimney); `hold` > 0 is the stiffness of a soft
 // shaper force that pulls a balloon outside the shape back toward it in flight. The physics reads
-// no files: the app loads `shape` into `triangles` (app/commands/canopy_mesh.cpp) before a build.
+// no files: the app loads `shape` into `triangles` (app/sim/canopy_mesh.cpp) before a build.
 struct CanopySpec {
   std::string shape;        // empty: no shape, the strings' length profile sets the canopy
   double size = 16.0;       // the shape's largest extent
