@@ -28,6 +28,10 @@ struct StepStats {
   double max_string_stretch = 0.0;  // max over attached strings of |knot - anchor| / length - 1, >= 0
   double max_penetration = 0.0;     // deepest balloon-balloon overlap after the step (scene units)
   double max_penetration_ratio = 0.0;  // the same divided by the radius of the smaller sphere involved
+  // Deepest penetration of a string segment (a capsule of strings.radius) into a balloon sphere
+  // other than its own balloon's, after the step, in string radii (0: none; 1: the segment's
+  // axis touches the sphere; a sleeping string counts as its chord from anchor to knot).
+  double max_string_penetration = 0.0;
   int balloons_attached = 0;
   int balloons_free = 0;            // released and not yet removed
   int strings_awake = 0;            // strings simulated at full resolution this step

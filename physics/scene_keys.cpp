@@ -100,6 +100,8 @@ const std::vector<Key> kTable = {
     LAHAUT_KEY("strings", "drag", strings.drag, "M/s", kNonNegative)
         .in_panel({"Strings", "drag", 0.0, 2.0, "%.3g", false,
                    "Air drag on a whole string, F = -drag (v - wind), taken at its balloon."}),
+    LAHAUT_KEY("strings", "radius", strings.radius, "L", kPositive),
+    LAHAUT_KEY("strings", "collide", strings.collide, "-"),
 
     // Not live, no slider: neither backend reads rho0 (lift and buoyancy are given at ground
     // density and only rho(y)/rho0 enters), so a slider of it moved nothing (live_keys_test).

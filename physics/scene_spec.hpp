@@ -84,6 +84,13 @@ struct StringSpec {
   // its whole weight). 0: the original's weightless strings. The particles above only draw it.
   double mass = 0.0;
   double drag = 0.0;
+  // The strings' thickness for collisions: each segment between neighbouring particles is a
+  // capsule of this radius (a curling ribbon about 5 mm wide on a 28 cm balloon). At most the
+  // smallest balloon sphere's radius.
+  double radius = 0.01;
+  // What the string capsules collide with: "none" (they pass through everything, the
+  // original's), "balloons" (the balloons' spheres and the house's box), "all" (and each other).
+  std::string collide = "none";
 };
 
 // Density falls exponentially with altitude above the ground: rho(y) = rho0 * exp(-y / H).

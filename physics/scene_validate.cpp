@@ -158,6 +158,15 @@ void scene_keys::validate(const SceneSpec& s,
     fail(where_of("strings.length_profile"),
          "'strings.length_profile' must be \"uniform\" or \"ball\", got \"" +
              s.strings.length_profile + "\"");
+  if (s.strings.collide != "none" && s.strings.collide != "balloons" && s.strings.collide != "all")
+    fail(where_of("strings.collide"), "'strings.collide' must be \"none\", \"balloons\" or \"all\", got \"" +
+                                          s.strings.collide + "\"");
+  // A string thicker than a balloon's small sphere would push balloons apart by its own width.
+  const double smallest = b.radius * b.scale_min * b.small_ratio;
+  if (s.strings.radius > smallest)
+    fail(where_either("strings.radius", "balloons.radius"),
+         "'strings.radius' must be at most the smallest balloon sphere's radius (balloons.radius x "
+         "scale_min x small_ratio = " + format_double(smallest) + "), got " + format_double(s.strings.radius));
   if (s.house.lift_model != "tethers" && s.house.lift_model != "seed")
     fail(where_of("house.lift_model"),
          "'house.lift_model' must be \"tethers\" or \"seed\", got \"" + s.house.lift_model + "\"");

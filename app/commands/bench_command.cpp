@@ -83,7 +83,8 @@ void print_row(const nlohmann::json& j) {
             << std::setprecision(1) << j["steps_per_second"].get<double>() << " steps/s  rss "
             << j["resident_mb"].get<double>() << " MB  stretch " << std::setprecision(3)
             << 100.0 * j["max_string_stretch"].get<double>() << " %  penetration "
-            << 100.0 * j["max_penetration_ratio"].get<double>() << " % r  hash " << j["state_hash"].get<std::string>()
+            << 100.0 * j["max_penetration_ratio"].get<double>() << " % r  string penetration "
+            << 100.0 * j["max_string_penetration"].get<double>() << " % rs  hash " << j["state_hash"].get<std::string>()
             << (j["diverged"].get<bool>() ? "  DIVERGED" : "") << "\n";
 }
 

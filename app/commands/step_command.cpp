@@ -51,6 +51,8 @@ void print_summary(const nlohmann::json& j) {
             << "  max string stretch " << 100.0 * j["max_string_stretch"].get<double>() << " %, max penetration "
             << j["max_penetration"].get<double>() << " (" << 100.0 * j["max_penetration_ratio"].get<double>()
             << " % of the radius)\n"
+            << "  max string penetration " << 100.0 * j["max_string_penetration"].get<double>()
+            << " % of the string radius (strings.collide " << j["strings_collide"].get<std::string>() << ")\n"
             << "  state hash " << j["state_hash"].get<std::string>() << "\n";
   if (!j["diverged"].get<bool>() && !j["within_bounds"].get<bool>())
     std::cout << "  OUTSIDE THE ACCURACY BOUNDS: " << j["bounds_exceeded"].get<std::string>()

@@ -43,6 +43,11 @@ nlohmann::json RunSummary::to_json(const Simulation& sim) const {
   j["max_string_stretch"] = sim.maxima().string_stretch;
   j["max_penetration"] = sim.maxima().penetration;
   j["max_penetration_ratio"] = sim.maxima().penetration_ratio;
+  // Strings as capsules of strings.radius into other balloons' spheres, in string radii
+  // (strings.collide says whether they are pushed out).
+  j["max_string_penetration"] = sim.maxima().string_penetration;
+  j["final_string_penetration"] = st.max_string_penetration;
+  j["strings_collide"] = sim.spec().strings.collide;
   j["final_string_stretch"] = st.max_string_stretch;
   j["final_penetration"] = st.max_penetration;
   j["strings_awake"] = st.strings_awake;

@@ -101,6 +101,7 @@ void BulletBackend::step(double dt, const Controls& controls) {
   // applied before it and forces cleared after it.
   for (int k = 0; k < substeps; ++k) {
     s.world->stepSimulation(static_cast<btScalar>(h), 0, static_cast<btScalar>(h));
+    bullet::collide_ropes(s);
     s.time += h;
     if (bullet::check_divergence(s)) break;
   }

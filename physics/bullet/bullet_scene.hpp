@@ -87,6 +87,7 @@ struct Scene {
   bool wake_request = false;  // a control or an added / released balloon this step
   double h = 1.0 / 60.0;  // the tick length the soft-body materials were mapped for
   StepStats stats;
+  int64_t stats_steps = 0;  // compute_stats calls since the build (string_capsules::measure_due)
   SoundnessWatch watch;  // finite but garbage (divergence.hpp): watch_soundness after each step
 
   Scene() = default;
@@ -121,6 +122,10 @@ std::unique_ptr<btSoftBody> make_rope(Scene& s, const Balloon& b);
 void free_rope_start(Scene& s, Balloon& b);
 void pin_ropes(Scene& s);
 void apply_rope_material(const Scene& s, btSoftBody& rope);
+
+// bullet_rope_collisions.cpp (strings.collide, max_string_penetration)
+void collide_ropes(Scene& s);             // after each tick
+double rope_penetration(const Scene& s);  // in string radii
 
 // bullet_curtains.cpp
 void create_curtains(Scene& s);

@@ -182,9 +182,10 @@ void CustomBackend::step(double dt, const Controls& controls) {
                             ? pulled / dt
                             : forces::house_lift(spec_, n_attached_, house_.p.y) +
                                   forces::seed_string_weight(spec_, n_attached_);
-    // Strings do not push back on their balloons, and backward Euler is stable at any step:
-    // once per step, after the balloons.
+    // Backward Euler is stable at any step: once per step, after the balloons; their collisions
+    // (strings.collide) push back on the balloons at the next step.
     strings_.step(dt, spec_.gravity, house_, balloons_);
+    collide_strings();
     // The curtains hang in the gust at the house (one gust for both: they are a metre apart).
     curtains_.step(dt, house_p0, house_.p, gusts_.wind(spec_.air.wind, house_.p, time_));
     for (int i = 0; i < balloons_.size(); ++i)

@@ -20,6 +20,7 @@
 #include "custom/curtains.hpp"
 #include "custom/house.hpp"
 #include "custom/strings.hpp"
+#include "string_capsules.hpp"
 
 namespace lahaut {
 
@@ -100,6 +101,15 @@ class CustomBackend : public Backend {
   std::string find_overstretched() const;
   std::string divergence_report(const char* part, int index, const char* why) const;
   custom::HouseFrame house_frame() const;
+  // strings.collide (string_collisions.cpp): after the strings' step, their capsules pushed out
+  // of the balloons' spheres (and the house box; each other's under "all"), the reaction on the
+  // balloons. A sleeping string is its chord: one a balloon entered wakes and is pushed; a string
+  // in contact stays awake (its sleep clock restarts), so none sleeps draped through a balloon.
+  void collide_strings();
+  // The capsule grid over the balloons' spheres as they are now.
+  void index_spheres();
+  // Deepest string penetration into another balloon's sphere, in string radii (StepStats).
+  double string_penetration();
 
   SceneSpec spec_;
   std::optional<BalloonFactory> factory_;  // reads spec_, so it lives beside it
@@ -111,6 +121,10 @@ class CustomBackend : public Backend {
   custom::StringSet strings_;
   custom::CurtainSet curtains_;
   std::vector<uint8_t> keep_;
+  string_capsules::SphereIndex capsules_;  // scratch of the string collisions and their measure
+  std::vector<string_capsules::Sphere> capsule_spheres_;
+  std::vector<Vec3> string_reaction_;
+  std::vector<double> inv_mass_;
   Vec3 thrust_{0.0};
   double time_ = 0.0;
   double last_dt_ = 0.0;  // of the last step, for the divergence message

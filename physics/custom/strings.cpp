@@ -110,6 +110,12 @@ void StringSet::compact(const std::vector<uint8_t>& keep) {
   awake.resize(w), free_end.resize(w), awake_time.resize(w), sleep_rel.resize(w);
 }
 
+void StringSet::wake(int s, const Vec3& anchor_v, const Vec3& knot_v) {
+  figures_fresh_ = false;
+  const Vec3* px = points(s);
+  expand(s, px[0], anchor_v, px[n_ - 1], knot_v);
+}
+
 int StringSet::awake_count() const {
   int n = 0;
   for (uint8_t a : awake) n += a;

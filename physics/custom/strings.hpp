@@ -30,6 +30,12 @@ class StringSet {
   void release(int s, const Vec3& anchor, const Vec3& anchor_v, const Vec3& knot,
                const Vec3& knot_v);
   void compact(const std::vector<uint8_t>& keep);
+  // A sleeping string re-expanded straight between its ends (string collisions wake one whose
+  // chord a balloon entered); its interior rides with the anchor.
+  void wake(int s, const Vec3& anchor_v, const Vec3& knot_v);
+  // Something outside the step moved particles (the string collisions): figures() recomputes.
+  void moved() { figures_fresh_ = false; }
+  const StringSpec& params() const { return params_; }
 
   // One backward-Euler step of length h, after the house and the balloons made theirs:
   // string s belongs to balloon s.

@@ -75,7 +75,7 @@ TEST(StepCommand, JsonHasTheDocumentedKeys) {
   const auto j = step_json("--scene seed --seconds 1");
   for (const char* key : {"scene", "backend", "steps", "dt", "sim_seconds", "wall_ms_per_step", "house_altitude",
                           "balloons_attached", "balloons_free", "max_string_stretch", "max_penetration", "diverged",
-                          "state_hash"})
+                          "max_string_penetration", "final_string_penetration", "strings_collide", "state_hash"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["steps"], 60);
   EXPECT_EQ(j["state_hash"].get<std::string>().size(), 16u);
@@ -152,7 +152,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"--seconds -1", "seconds"},
                       BadInput{"--dt 0", "dt"},
                       BadInput{"--scene " LAHAUT_TEST_DATA "/scenes/negative_mass.toml", "house.mass"},
-                      BadInput{"--balloons 99999999", "needs about"}),
+                      BadInput{"--balloons 99999999", "needs about"},
+                      BadInput{"--scene " LAHAUT_TEST_DATA "/scenes/negative_string_radius.toml", "strings.radius"},
+                      BadInput{"--scene " LAHAUT_TEST_DATA "/scenes/fat_string.toml", "strings.radius"}),
     [](const ::testing::TestParamInfo<BadInput>& info) { return "case" + std::to_string(info.index); });
 
 }  // namespace

@@ -72,8 +72,8 @@ TEST(SceneKeys, AsManyKeysAsSceneSpecHasFields) {
   EXPECT_EQ(sizeof(HouseSpec), 2 * d + 3 * v + 8 /* 2 bools, padded */ + vec + 2 * str);
   EXPECT_EQ(count["balloons"], 16);
   EXPECT_EQ(sizeof(BalloonSpec), 2 * sizeof(int) + 13 * d + vec);
-  EXPECT_EQ(count["strings"], 12);
-  EXPECT_EQ(sizeof(StringSpec), 10 * d + str + 8 /* int particles, padded */);
+  EXPECT_EQ(count["strings"], 14);
+  EXPECT_EQ(sizeof(StringSpec), 11 * d + 2 * str + 8 /* int particles, padded */);
   EXPECT_EQ(count["air"], 6);
   EXPECT_EQ(sizeof(AirSpec), 5 * d + v);
   EXPECT_EQ(count["curtains"], 15);

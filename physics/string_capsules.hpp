@@ -1,0 +1,140 @@
+// String capsules against balloon spheres (strings.radius, strings.collide), shared by both
+// backends so they measure and resolve the same thing: every segment between neighbouring string
+// particles is a capsule of the string radius; the balloons' spheres are binned by centre into a
+// dense uniform grid rebuilt from the current poses. A string never collides with its own
+// balloon's spheres (it is tied to them: its knot sits on the small sphere).
+//
+// Two uses: the measure (deepest penetration, in string radii, for StepStats) and the push
+// (position projection of the string particles out of the spheres, a few Gauss-Seidel sweeps,
+// then the approach velocity relative to the sphere taken away; the momentum that takes, at the
+// string's physical mass, is handed back to the balloon as the reaction).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/common.hpp>
+
+#include "scene_spec.hpp"
+
+namespace lahaut::string_capsules {
+
+enum class Collide { kNone, kBalloons, kAll };
+// Under "none" nothing else needs the capsules, and on `film` (10,297 strings through a packed
+// canopy) measuring them costs 15 times the step: the measure is then taken every this many
+// steps and kept between (under "balloons" and "all", every step).
+constexpr int kMeasureEveryWithoutCollisions = 30;
+// Whether the measure is due at step `step` (counted from the build).
+inline bool measure_due(Collide mode, int64_t step) {
+  return mode != Collide::kNone || step % kMeasureEveryWithoutCollisions == 0;
+}
+// strings.collide's value (validated: "none", "balloons", "all").
+Collide collide_of(const StringSpec& spec);
+
+struct Sphere {
+  Vec3 c;
+  double r;
+  int32_t owner;  // the balloon (its string's index); the string of that index passes through it
+  Vec3 v;         // the sphere's velocity: the push removes approach relative to it
+};
+
+class SphereIndex {
+ public:
+  // Bins the spheres (copied) for capsules of radius `string_radius`.
+  void build(std::span<const Sphere> spheres, double string_radius);
+  bool empty() const { return spheres_.empty(); }
+  const std::vector<Sphere>& spheres() const { return spheres_; }
+  // f(sphere index) for every sphere that may come within string_radius of segment [a, b]
+  // (each at most once per call unless the segment is longer than a cell: then per piece).
+  template <class F>
+  void near_segment(const Vec3& a, const Vec3& b, F&& f) const;
+
+ private:
+  template <class F>
+  void near_piece(const Vec3& p, const Vec3& q, F&& f) const;
+  std::vector<Sphere> spheres_;  // in cell order
+  std::vector<uint32_t> start_;  // cell -> first sphere (counting sort), one past the last cell
+  Vec3 lo_{0.0};
+  double inv_cell_ = 1.0, cell_ = 1.0, pad_ = 0.0;
+  int dim_[3] = {0, 0, 0};
+};
+
+// Deepest penetration of polyline x[0..n) (capsules of radius r) into a sphere not owned by
+// `owner`, in units of r (0 when none touches).
+double polyline_penetration(const SphereIndex& index, const Vec3* x, int n, int32_t owner, double r);
+
+// What push_polyline did.
+struct PushResult {
+  int contacts = 0;       // capsule-sphere contacts resolved (over all sweeps)
+};
+
+// Pushes polyline x[0..n) (capsules of radius r) out of the spheres not owned by `owner`:
+// `sweeps` Gauss-Seidel sweeps of position projection, the particles weighted by inv_mass[k]
+// (0: pinned, never moved); then every particle in contact loses its velocity towards the
+// sphere (relative to the sphere's). reaction[owner of the sphere] -= particle_mass * that
+// change (the momentum the string took from the balloon) when reaction is not empty.
+PushResult push_polyline(const SphereIndex& index, Vec3* x, Vec3* v, const double* inv_mass, int n,
+                         int32_t owner, double r, int sweeps, double particle_mass,
+                         std::span<Vec3> reaction);
+
+// Pushes the particles of x[0..n) out of the house box (base centre, size) inflated by r, each
+// to the nearest face, and takes away their velocity into it (relative to house_v). Pinned
+// particles (inv_mass 0) stay. Returns how many it moved.
+int push_out_of_box(Vec3* x, Vec3* v, const double* inv_mass, int n, const Vec3& base, const Vec3& size,
+                    const Vec3& house_v, double r);
+
+// Segment-segment: pushes polylines a and b (capsules of radius r) apart where they come closer
+// than 2r, weighted by inverse masses (one sweep); returns the contacts resolved.
+int push_polylines_apart(Vec3* xa, const double* wa, int na, Vec3* xb, const double* wb, int nb,
+                         double r);
+
+// ---- inline ----
+
+template <class F>
+void SphereIndex::near_piece(const Vec3& p, const Vec3& q, F&& f) const {
+  // The cells of the piece's box grown by the reach, less those whose centre is farther from the
+  // piece than the reach plus half a cell diagonal (no sphere centred in them can reach it).
+  const Vec3 lo = glm::min(p, q), hi = glm::max(p, q);
+  int a[3], b[3];
+  for (int k = 0; k < 3; ++k) {
+    const double l = (lo[k] - pad_ - lo_[k]) * inv_cell_, h = (hi[k] + pad_ - lo_[k]) * inv_cell_;
+    if (h < 0.0 || l >= dim_[k]) return;
+    a[k] = l < 0.0 ? 0 : static_cast<int>(l);
+    b[k] = h >= dim_[k] ? dim_[k] - 1 : static_cast<int>(h);
+  }
+  const Vec3 d = q - p;
+  const double l2 = d.x * d.x + d.y * d.y + d.z * d.z;
+  const double keep = pad_ + 0.8660254037844386 * cell_;
+  for (int x = a[0]; x <= b[0]; ++x)
+    for (int y = a[1]; y <= b[1]; ++y) {
+      const size_t row = (static_cast<size_t>(x) * dim_[1] + y) * dim_[2];
+      for (int z = a[2]; z <= b[2]; ++z) {
+        const uint32_t i0 = start_[row + z], e = start_[row + z + 1];
+        if (i0 == e) continue;
+        const Vec3 c = lo_ + Vec3{x + 0.5, y + 0.5, z + 0.5} * cell_;
+        const double t = l2 > 0.0 ? std::clamp(((c.x - p.x) * d.x + (c.y - p.y) * d.y + (c.z - p.z) * d.z) / l2, 0.0, 1.0) : 0.0;
+        const Vec3 o = p + t * d - c;
+        if (o.x * o.x + o.y * o.y + o.z * o.z > keep * keep) continue;
+        for (uint32_t i = i0; i < e; ++i) f(static_cast<int>(i));
+      }
+    }
+}
+
+template <class F>
+void SphereIndex::near_segment(const Vec3& a, const Vec3& b, F&& f) const {
+  if (spheres_.empty()) return;
+  const Vec3 d = b - a;
+  const double len = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+  const int pieces = len <= cell_ ? 1 : static_cast<int>(len / cell_) + 1;
+  Vec3 p = a;
+  for (int k = 1; k <= pieces; ++k) {
+    const Vec3 q = k == pieces ? b : a + d * (static_cast<double>(k) / pieces);
+    near_piece(p, q, f);
+    p = q;
+  }
+}
+
+}  // namespace lahaut::string_capsules
