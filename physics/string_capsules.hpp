@@ -23,16 +23,40 @@
 namespace lahaut::string_capsules {
 
 enum class Collide { kNone, kBalloons, kAll };
-// Under "none" nothing else needs the capsules, and on `film` (10,297 strings through a packed
-// canopy) measuring them costs 15 times the step: the measure is then taken every this many
-// steps and kept between (under "balloons" and "all", every step).
-constexpr int kMeasureEveryWithoutCollisions = 30;
-// Whether the measure is due at step `step` (counted from the build).
-inline bool measure_due(Collide mode, int64_t step) {
-  return mode != Collide::kNone || step % kMeasureEveryWithoutCollisions == 0;
-}
 // strings.collide's value (validated: "none", "balloons", "all").
 Collide collide_of(const StringSpec& spec);
+
+// The measure over a run's steps. Under "none" nothing else needs the capsules, and on `film`
+// (10,297 strings through a packed canopy) measuring them all costs about 15 times the step, so
+// each step measures the strings s with s % kPhases equal to the step's phase and reports the
+// deepest of the last kPhases steps' (every string within the last kPhases steps, 2 s at 60 Hz,
+// at a 120th of the cost a step, no step paying for all: on `film` 0.7 ms instead of 85). Under "balloons" and "all" the push reads the same grid
+// anyway: every string, every step. The first step after a build measures all.
+class RollingMeasure {
+ public:
+  static constexpr int kPhases = 120;
+  void reset() { filled_ = false; }
+  void begin(Collide mode, int64_t step) {
+    all_ = mode != Collide::kNone || !filled_;
+    phase_ = static_cast<int>(step % kPhases);
+    deepest_ = 0.0;
+  }
+  bool due(int s) const { return all_ || s % kPhases == phase_; }
+  void add(double depth) { deepest_ = std::max(deepest_, depth); }
+  // The deepest over the window.
+  double end() {
+    if (all_) std::fill(std::begin(slots_), std::end(slots_), deepest_);
+    else slots_[phase_] = deepest_;
+    filled_ = true;
+    return *std::max_element(std::begin(slots_), std::end(slots_));
+  }
+
+ private:
+  double slots_[kPhases] = {};
+  double deepest_ = 0.0;
+  int phase_ = 0;
+  bool all_ = true, filled_ = false;
+};
 
 struct Sphere {
   Vec3 c;

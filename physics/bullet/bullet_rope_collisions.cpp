@@ -47,17 +47,19 @@ void read_nodes(const btSoftBody& rope, std::vector<Vec3>& x, std::vector<Vec3>&
 
 }  // namespace
 
-double rope_penetration(const Scene& s) {
+double rope_penetration(Scene& s) {
+  string_capsules::RollingMeasure& m = s.string_measure;
+  m.begin(string_capsules::collide_of(s.spec.strings), s.stats_steps++);
   string_capsules::SphereIndex index;
   index_balloons(s, index);
   std::vector<Vec3> x, v;
-  double deepest = 0.0;
   for (size_t i = 0; i < s.balloons.size(); ++i) {
+    if (!m.due(static_cast<int>(i))) continue;
     read_nodes(*s.balloons[i]->rope, x, v);
-    deepest = std::max(deepest, string_capsules::polyline_penetration(index, x.data(), static_cast<int>(x.size()),
-                                                                     static_cast<int32_t>(i), s.spec.strings.radius));
+    m.add(string_capsules::polyline_penetration(index, x.data(), static_cast<int>(x.size()),
+                                                static_cast<int32_t>(i), s.spec.strings.radius));
   }
-  return deepest;
+  return m.end();
 }
 
 void collide_ropes(Scene& s) {

@@ -14,9 +14,11 @@
 #include "air_gusts.hpp"
 #include "backend.hpp"
 #include "balloon_factory.hpp"
+#include "string_capsules.hpp"
 #include "bullet_broadphase.hpp"
 #include "bullet_tuning.hpp"
 #include "divergence.hpp"
+#include "string_capsules.hpp"
 
 namespace lahaut::bullet {
 
@@ -87,7 +89,10 @@ struct Scene {
   bool wake_request = false;  // a control or an added / released balloon this step
   double h = 1.0 / 60.0;  // the tick length the soft-body materials were mapped for
   StepStats stats;
-  int64_t stats_steps = 0;  // compute_stats calls since the build (string_capsules::measure_due)
+  // max_string_penetration over the last steps (bullet_rope_collisions.cpp); stats_steps counts
+  // compute_stats calls since the build, its phase.
+  string_capsules::RollingMeasure string_measure;
+  int64_t stats_steps = 0;
   SoundnessWatch watch;  // finite but garbage (divergence.hpp): watch_soundness after each step
 
   Scene() = default;
@@ -125,7 +130,7 @@ void apply_rope_material(const Scene& s, btSoftBody& rope);
 
 // bullet_rope_collisions.cpp (strings.collide, max_string_penetration)
 void collide_ropes(Scene& s);             // after each tick
-double rope_penetration(const Scene& s);  // in string radii
+double rope_penetration(Scene& s);  // in string radii, over the last steps (RollingMeasure)
 
 // bullet_curtains.cpp
 void create_curtains(Scene& s);

@@ -99,9 +99,7 @@ void compute_stats(Scene& s) {
   st.max_string_stretch = 0.0;
   st.max_penetration = 0.0;
   st.max_penetration_ratio = 0.0;
-  if (string_capsules::measure_due(string_capsules::collide_of(s.spec.strings), s.stats_steps))
-    st.max_string_penetration = rope_penetration(s);
-  ++s.stats_steps;
+  st.max_string_penetration = rope_penetration(s);
   st.balloons_attached = 0;
   st.balloons_free = 0;
   st.strings_awake = 0;

@@ -51,6 +51,7 @@ void CustomBackend::build(const SceneSpec& spec) {
   }
   curtains_.build(spec_.curtains, house_.p);
   stats_ = StepStats{};
+  string_measure_.reset();
   watch_ = SoundnessWatch{};
   watch_finding_.clear();
   solver_.invalidate();

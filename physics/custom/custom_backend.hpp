@@ -125,6 +125,7 @@ class CustomBackend : public Backend {
   std::vector<string_capsules::Sphere> capsule_spheres_;
   std::vector<Vec3> string_reaction_;
   std::vector<double> inv_mass_;
+  string_capsules::RollingMeasure string_measure_;
   Vec3 thrust_{0.0};
   double time_ = 0.0;
   double last_dt_ = 0.0;  // of the last step, for the divergence message

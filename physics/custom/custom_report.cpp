@@ -107,8 +107,7 @@ void CustomBackend::measure(double step_ms) {
   st.max_penetration = bm.contacts.max_penetration;
   st.max_penetration_ratio = bm.contacts.max_penetration_ratio;
   st.contacts = bm.contacts.contacts;
-  if (string_capsules::measure_due(string_capsules::collide_of(spec_.strings), steps_))
-    st.max_string_penetration = string_penetration();
+  st.max_string_penetration = string_penetration();
 
   // Kinetic energy and soundness in one pass over what moves; the slow search that names the
   // culprit runs only when something is wrong. Sums carry a NaN along where max() drops it.

@@ -144,6 +144,7 @@ void CustomBackend::restore_state(const std::vector<uint8_t>& bytes) {
   keep_.reserve(capacity);
   set_threads(threads());  // the new parts take the worker
   stats_ = StepStats{};
+  string_measure_.reset();
   watch_ = watch;
   watch_finding_ = std::move(watch_finding);
   measure(0.0);

@@ -120,6 +120,7 @@ void CustomBackend::build_from(const SceneSpec& spec, const WorldState& state) {
     std::copy(state.curtain_v.begin(), state.curtain_v.begin() + common, curtains_.v.begin());
   }
   stats_ = StepStats{};
+  string_measure_.reset();
   watch_ = SoundnessWatch{};
   watch_finding_.clear();
   solver_.invalidate();

@@ -45,17 +45,18 @@ double CustomBackend::string_penetration() {
   index_spheres();
   const double r = spec_.strings.radius;
   const int n = strings_.particles();
-  double deepest = 0.0;
+  string_measure_.begin(string_capsules::collide_of(spec_.strings), steps_);
   for (int s = 0; s < strings_.size(); ++s) {
+    if (!string_measure_.due(s)) continue;
     const Vec3* px = strings_.points(s);
     if (strings_.awake[s]) {
-      deepest = std::max(deepest, string_capsules::polyline_penetration(capsules_, px, n, s, r));
+      string_measure_.add(string_capsules::polyline_penetration(capsules_, px, n, s, r));
     } else {
       const Vec3 chord[2] = {px[0], px[n - 1]};
-      deepest = std::max(deepest, string_capsules::polyline_penetration(capsules_, chord, 2, s, r));
+      string_measure_.add(string_capsules::polyline_penetration(capsules_, chord, 2, s, r));
     }
   }
-  return deepest;
+  return string_measure_.end();
 }
 
 void CustomBackend::collide_strings() {
