@@ -4,8 +4,10 @@
 //
 // Why not Bullet's own soft-body collision: a rope's nodes against rigid bodies (fCollision::
 // SDF_RS) need a signed distance of the rigid shape, and btSparseSdf has none for the compound
-// two-sphere balloons; with it on, the ropes kicked their balloons into overlaps of more than a
-// radius and diverged at 2,000 balloons (bullet_ropes.cpp, make_rope). Node-only contacts would
+// two-sphere balloons (btSparseSdf::DistanceToShape answers 0 for a shape that is not convex);
+// with it on, the ropes kicked their balloons into overlaps of more than a radius and diverged
+// at 2,000 balloons (bullet_ropes.cpp, make_rope). Between soft bodies Bullet collides faces
+// (VF_SS) or clusters (CL_SS): a rope has no faces, and clusters are convex hulls of nodes. Node-only contacts would
 // also let a segment pass through a balloon between two nodes (a 10-particle string of the film
 // has segments up to 2.7 long against 0.28 radii); the capsules cannot. So Bullet keeps
 // m_cfg.collisions = 0 and the nodes are projected here, between its ticks: the links' solve of

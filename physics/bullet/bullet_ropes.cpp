@@ -85,7 +85,8 @@ std::unique_ptr<btSoftBody> make_rope(Scene& s, const Balloon& b) {
   // against rigid bodies (SDF_RS), is not usable here even for the plain reference: a sparse SDF
   // has no distance for the compound balloons, and the strings kicked their own and their
   // neighbours' balloons into overlaps of more than a radius (up to 176% at 300 balloons) until,
-  // at 2,000, the world diverged.
+  // at 2,000, the world diverged. strings.collide projects the nodes out of the balloons between
+  // ticks instead (bullet_rope_collisions.cpp).
   rope->m_cfg.collisions = 0;
   rope->m_materials[0]->m_kLST = 1;
   rope->updateConstants();
