@@ -4,7 +4,9 @@
 // max_string_penetration is the closed form (R + r - d) / r of its chord at distance d from the
 // sphere's centre; with "balloons" (and "all") it wraps around the sphere to within 10% of the
 // string radius, stays awake while it touches, and stays wrapped for seconds past the sleep age.
-// Also: the shared capsule measure against a hand-computed case, and the keys' bad input.
+// In a small canopy (`up` at 40) the push saves and restores bit for bit and leaves the strings
+// less than half as deep as "none" does. Also: the shared capsule measure against a hand-computed
+// case, and the keys' bad input.
 #include <gtest/gtest.h>
 
 #include <glm/gtx/quaternion.hpp>
@@ -13,6 +15,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "backend.hpp"
 #include "scene_error.hpp"
@@ -137,6 +140,38 @@ TEST_P(StringCollide, WithCollisionsTheStringWrapsAroundTheBalloon) {
     // B did not move (weightless strings push nothing back).
     EXPECT_LT(glm::length(w.balloons[1].position - c.big_b), 1e-3) << mode;
   }
+}
+
+// In a canopy (`up` at 40 balloons, its strings tied in a bundle at the chimney) the push goes
+// on every step; a saved state continues bit for bit (the collisions keep nothing the state does
+// not have), and the strings end far shallower in the balloons than without it.
+TEST_P(StringCollide, InACanopyItSavesAndRestoresBitForBitAndGoesShallower) {
+  auto scene = [](const char* collide) {
+    SceneSpec s = up_scene();
+    s.house.mass *= 40.0 / s.balloons.count;
+    s.house.drag *= 40.0 / s.balloons.count;
+    s.balloons.count = 40;
+    s.strings.collide = collide;
+    return s;
+  };
+  const SceneSpec spec = scene("balloons");
+  std::unique_ptr<Backend> a = make_backend(GetParam());
+  a->build(spec);
+  for (int i = 0; i < 60; ++i) a->step(spec.dt, Controls{});
+  const std::vector<uint8_t> saved = a->save_state();
+  for (int i = 0; i < 60; ++i) a->step(spec.dt, Controls{});
+  std::unique_ptr<Backend> b = make_backend(GetParam());
+  b->restore_state(saved);
+  for (int i = 0; i < 60; ++i) b->step(spec.dt, Controls{});
+  EXPECT_EQ(a->state_hash(), b->state_hash());
+  EXPECT_FALSE(a->stats().diverged) << a->stats().divergence;
+
+  const SceneSpec none = scene("none");
+  std::unique_ptr<Backend> c = make_backend(GetParam());
+  c->build(none);
+  for (int i = 0; i < 120; ++i) c->step(none.dt, Controls{});
+  EXPECT_GT(c->stats().max_string_penetration, 10.0);
+  EXPECT_LT(a->stats().max_string_penetration, 0.5 * c->stats().max_string_penetration);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, StringCollide, ::testing::Values("custom", "bullet"),
