@@ -52,7 +52,8 @@ void SphereIndex::build(std::span<const Sphere> spheres, double string_radius) {
   inv_cell_ = 1.0 / cell_;
   for (int k = 0; k < 3; ++k) dim_[k] = static_cast<int>((hi[k] - lo[k]) * inv_cell_) + 1;
   const size_t cells = static_cast<size_t>(dim_[0]) * dim_[1] * dim_[2];
-  std::vector<uint32_t> cell_of(spheres.size());
+  std::vector<uint32_t>& cell_of = cell_of_;  // scratch kept: a step allocates nothing
+  cell_of.resize(spheres.size());
   start_.assign(cells + 1, 0);
   for (size_t i = 0; i < spheres.size(); ++i) {
     size_t c = 0;
@@ -63,7 +64,8 @@ void SphereIndex::build(std::span<const Sphere> spheres, double string_radius) {
   }
   for (size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
   spheres_.resize(spheres.size());
-  std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
+  std::vector<uint32_t>& fill = fill_;
+  fill.assign(start_.begin(), start_.end() - 1);
   for (size_t i = 0; i < spheres.size(); ++i) spheres_[fill[cell_of[i]]++] = spheres[i];
 }
 

@@ -81,6 +81,7 @@ class SphereIndex {
   void near_piece(const Vec3& p, const Vec3& q, F&& f) const;
   std::vector<Sphere> spheres_;  // in cell order
   std::vector<uint32_t> start_;  // cell -> first sphere (counting sort), one past the last cell
+  std::vector<uint32_t> cell_of_, fill_;  // build()'s scratch
   Vec3 lo_{0.0};
   double inv_cell_ = 1.0, cell_ = 1.0, pad_ = 0.0;
   int dim_[3] = {0, 0, 0};
