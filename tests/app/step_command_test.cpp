@@ -81,6 +81,21 @@ TEST(StepCommand, JsonHasTheDocumentedKeys) {
   EXPECT_EQ(j["state_hash"].get<std::string>().size(), 16u);
 }
 
+// The string capsules' measure (docs/strings.md) reaches `bench --json` on both backends, with
+// the strings.collide it ran under (the seed's: "none").
+TEST(StepCommand, BenchJsonHasTheStringPenetration) {
+  const CliResult r = run_lahaut("bench --scene seed --steps 30 --warmup 0 --backend both --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* b : {"custom", "bullet"}) {
+    ASSERT_TRUE(j["backends"].contains(b)) << b;
+    const auto& run = j["backends"][b];
+    ASSERT_TRUE(run.contains("max_string_penetration")) << b;
+    EXPECT_GE(run["max_string_penetration"].get<double>(), 0.0) << b;
+    EXPECT_EQ(run["strings_collide"], "none") << b;
+  }
+}
+
 // Sound or said: a run that stays finite but leaves the accuracy bounds (overlap 5% of a
 // radius, stretch 2%) says so. A gale (tests/data/scenes/gale.toml: 1,000 balloons on a fixed
 // house in a 100 m/s wind) leaves custom's canopy about 14% deep; up at its own count stays under 2%.
