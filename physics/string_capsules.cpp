@@ -179,6 +179,10 @@ int push_polylines_apart(Vec3* xa, const double* wa, int na, Vec3* xb, const dou
     for (int j = 0; j + 1 < nb; ++j) {
       // Closest points of segments [p0, p1] and [q0, q1] (clamped, the usual two-step form).
       const Vec3 p0 = xa[i], p1 = xa[i + 1], q0 = xb[j], q1 = xb[j + 1];
+      // Boxes first: most pairs of segments of two overlapping strings are far apart.
+      const Vec3 pl = glm::min(p0, p1) - reach, ph = glm::max(p0, p1) + reach;
+      const Vec3 ql = glm::min(q0, q1), qh = glm::max(q0, q1);
+      if (ph.x < ql.x || qh.x < pl.x || ph.y < ql.y || qh.y < pl.y || ph.z < ql.z || qh.z < pl.z) continue;
       const Vec3 d1 = p1 - p0, d2 = q1 - q0, w = p0 - q0;
       const double a = glm::dot(d1, d1), e = glm::dot(d2, d2), f = glm::dot(d2, w);
       double s = 0.0, t = 0.0;
