@@ -75,7 +75,7 @@ TEST(StepCommand, JsonHasTheDocumentedKeys) {
   const auto j = step_json("--scene seed --seconds 1");
   for (const char* key : {"scene", "backend", "steps", "dt", "sim_seconds", "wall_ms_per_step", "house_altitude",
                           "balloons_attached", "balloons_free", "max_string_stretch", "max_penetration", "diverged",
-                          "state_hash"})
+                          "max_string_penetration", "final_string_penetration", "strings_collide", "state_hash"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["steps"], 60);
   EXPECT_EQ(j["state_hash"].get<std::string>().size(), 16u);
@@ -93,6 +93,21 @@ TEST(StepCommand, JsonStatesTheCanopysLift) {
   // Each balloon lifts (0.5 + 0.5 t)^3 of one, t its height fraction in the canopy: between 1/8 and 1.
   EXPECT_GT(units, 10.0 / 8.0);
   EXPECT_LT(units, 9.0);
+}
+
+// The string capsules' measure (docs/strings.md) reaches `bench --json` on both backends, with
+// the strings.collide it ran under (the seed's: "none").
+TEST(StepCommand, BenchJsonHasTheStringPenetration) {
+  const CliResult r = run_lahaut("bench --scene seed --steps 30 --warmup 0 --backend both --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* b : {"custom", "bullet"}) {
+    ASSERT_TRUE(j["backends"].contains(b)) << b;
+    const auto& run = j["backends"][b];
+    ASSERT_TRUE(run.contains("max_string_penetration")) << b;
+    EXPECT_GE(run["max_string_penetration"].get<double>(), 0.0) << b;
+    EXPECT_EQ(run["strings_collide"], "none") << b;
+  }
 }
 
 // Sound or said: a run that stays finite but leaves the accuracy bounds (overlap 5% of a
@@ -166,7 +181,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"--seconds -1", "seconds"},
                       BadInput{"--dt 0", "dt"},
                       BadInput{"--scene " LAHAUT_TEST_DATA "/scenes/negative_mass.toml", "house.mass"},
-                      BadInput{"--balloons 99999999", "needs about"}),
+                      BadInput{"--balloons 99999999", "needs about"},
+                      BadInput{"--scene " LAHAUT_TEST_DATA "/scenes/negative_string_radius.toml", "strings.radius"},
+                      BadInput{"--scene " LAHAUT_TEST_DATA "/scenes/fat_string.toml", "strings.radius"}),
     [](const ::testing::TestParamInfo<BadInput>& info) { return "case" + std::to_string(info.index); });
 
 }  // namespace
