@@ -36,6 +36,9 @@ void SphereIndex::build(std::span<const Sphere> spheres, double string_radius) {
     lo = glm::min(lo, s.c), hi = glm::max(hi, s.c);
     r_max = std::max(r_max, s.r);
   }
+  // A world gone non-finite (diverging: the backends' watch says so) has nothing to index, and
+  // its bounds would size the grid from a NaN.
+  if (!std::isfinite(lo.x + lo.y + lo.z + hi.x + hi.y + hi.z + r_max)) return;
   pad_ = r_max + string_radius;
   // Cells twice the reach wide and segments cut into pieces no longer: a piece's box grown by
   // the reach spans 2 to 3 cells an axis. (Cells as wide as the reach test fewer spheres but

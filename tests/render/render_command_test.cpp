@@ -215,7 +215,8 @@ TEST_F(RenderCommand, BadInputIsOneLineAndExitCode2) {
 
   r = run("--seconds 0.1 --house-mesh /nonexistent/house.obj --out " + (dir_ / "x.png").string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("lahaut render: cannot load mesh /nonexistent/house.obj"), std::string::npos) << r.err;
+  // The house mesh shapes the physics: it is read with the scene, as by every command (lahaut: ...).
+  EXPECT_NE(r.err.find("lahaut: cannot load mesh /nonexistent/house.obj"), std::string::npos) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "x.png"));
 }
@@ -254,7 +255,8 @@ TEST_F(RenderCommand, AScenesMeshesResolveFromItsDirectoryAndTheOptionsOverrideT
   std::ofstream(scene) << "extends = \"up\"\n[meshes]\nhouse = \"missing.obj\"\n";
   CommandRun r = run("--scene " + scene.string() + " --seconds 0.1 --out " + (dir_ / "x.png").string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("lahaut render: cannot load mesh " + (dir_ / "scenes" / "missing.obj").string()),
+  EXPECT_NE(r.err.find("lahaut: cannot load mesh " + (dir_ / "scenes" / "missing.obj").string() +
+                       ": file not found ([meshes] house of scene " + scene.string() + ")"),
             std::string::npos)
       << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
