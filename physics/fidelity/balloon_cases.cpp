@@ -221,15 +221,8 @@ Result altitude_step(std::string_view backend) {
 }
 
 Result altitude_step_tethers(std::string_view backend) {
-  // tether_lift_test's small `up`: 24 balloons lifting a house of 20 to about 9 units.
-  SceneSpec s = up_scene();
-  s.balloons.count = 24;
-  s.balloons.capacity = 0;
-  s.house.mass = 20.0;
-  s.house.drag = 2.0;
-  s.curtains.count = 0;
+  SceneSpec s = small_up(0.0);
   s.birds.count = 0;
-  s.strings.mass = 0.0;
   s.strings.drag = 0.0;
   std::unique_ptr<Backend> b = make_backend(backend);
   b->build(s);

@@ -28,6 +28,20 @@ inline SceneSpec one_balloon() {
   return s;
 }
 
+// A small `up`: 24 balloons lifting a house of 20 (drag 2) to about 9.4 units, no curtains, each
+// string weighing `string_mass`. The tethers' altitude step flies it, and so do the tethers'
+// and the canopy's tests (tether_lift_test, canopy_size_by_height_test).
+inline SceneSpec small_up(double string_mass) {
+  SceneSpec s = up_scene();
+  s.balloons.count = 24;
+  s.balloons.capacity = 0;
+  s.house.mass = 20.0;
+  s.house.drag = 2.0;
+  s.curtains.count = 0;
+  s.strings.mass = string_mass;
+  return s;
+}
+
 inline double net_lift(const SceneSpec& s) {
   return s.balloons.buoyancy - s.balloons.mass * std::abs(s.gravity.y);
 }

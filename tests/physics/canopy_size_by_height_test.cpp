@@ -24,6 +24,7 @@
 #include "balloon_factory.hpp"
 #include "canopy_layout.hpp"
 #include "canopy_shape.hpp"
+#include "fidelity/fidelity_support.hpp"
 #include "forces.hpp"
 #include "scenes/scenes.hpp"
 
@@ -42,17 +43,8 @@ std::vector<Vec3> box(double a, double b, double c) {
   return t;
 }
 
-// A small `up` (as tether_lift_test's): 24 balloons under a house they lift to about 5 units.
-SceneSpec small_up() {
-  SceneSpec s = up_scene();
-  s.balloons.count = 24;
-  s.balloons.capacity = 0;
-  s.house.mass = 20.0;
-  s.house.drag = 2.0;
-  s.curtains.count = 0;
-  s.strings.mass = 0.0;
-  return s;
-}
+// A small `up` with weightless strings (fidelity::small_up, as tether_lift_test's).
+SceneSpec small_up() { return fidelity::small_up(0.0); }
 
 // small_up in a cube of side `side` whose centre is `offset` from the chimney, with as many
 // balloons as it holds (at most `most`), scales drawn in [1, scale_max].

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "backend.hpp"
+#include "fidelity/fidelity_support.hpp"
 #include "forces.hpp"
 #include "scene_error.hpp"
 #include "scene_notices.hpp"
@@ -25,17 +26,7 @@
 namespace lahaut {
 namespace {
 
-// A small `up`: 24 balloons under a house they lift to about 5 units.
-SceneSpec small_up(double string_mass) {
-  SceneSpec s = up_scene();
-  s.balloons.count = 24;
-  s.balloons.capacity = 0;
-  s.house.mass = 20.0;
-  s.house.drag = 2.0;
-  s.curtains.count = 0;
-  s.strings.mass = string_mass;
-  return s;
-}
+using fidelity::small_up;  // 24 balloons under a house they lift to about 9.4 units
 
 struct Hover {
   double house_y = 0.0;
