@@ -30,14 +30,17 @@ Collide collide_of(const StringSpec& spec);
 // (10,297 strings through a packed canopy) measuring them all costs about 15 times the step, so
 // each step measures the strings s with s % kPhases equal to the step's phase and reports the
 // deepest of the last kPhases steps' (every string within the last kPhases steps, 2 s at 60 Hz,
-// at a 120th of the cost a step, no step paying for all: on `film` 0.7 ms instead of 85). Under "balloons" and "all" the push reads the same grid
-// anyway: every string, every step. The first step after a build measures all.
+// at a 120th of the cost a step, no step paying for all: on `film` 0.7 ms instead of 85). That
+// holds from the first step on: a run shorter than kPhases steps has measured that share of the
+// strings (measuring them all at the first step cost `stress`, 125,000 strings, 4 s of its
+// build). A scene of at most kPhases strings measures them all every step. Under "balloons" and
+// "all" the push reads the same grid anyway: every string, every step.
 class RollingMeasure {
  public:
   static constexpr int kPhases = 120;
-  void reset() { filled_ = false; }
-  void begin(Collide mode, int64_t step) {
-    all_ = mode != Collide::kNone || !filled_;
+  void reset() { std::fill(std::begin(slots_), std::end(slots_), 0.0); }
+  void begin(Collide mode, int64_t step, int strings) {
+    all_ = mode != Collide::kNone || strings <= kPhases;
     phase_ = static_cast<int>(step % kPhases);
     deepest_ = 0.0;
   }
@@ -47,7 +50,6 @@ class RollingMeasure {
   double end() {
     if (all_) std::fill(std::begin(slots_), std::end(slots_), deepest_);
     else slots_[phase_] = deepest_;
-    filled_ = true;
     return *std::max_element(std::begin(slots_), std::end(slots_));
   }
 
@@ -55,7 +57,7 @@ class RollingMeasure {
   double slots_[kPhases] = {};
   double deepest_ = 0.0;
   int phase_ = 0;
-  bool all_ = true, filled_ = false;
+  bool all_ = true;
 };
 
 struct Sphere {

@@ -2,12 +2,14 @@
 # Regenerates the performance table and plot of docs/performance.md:
 #   `lahaut bench` on both backends for the film scene at 10, 100, 1,000, 10,297 and 20,622
 #   balloons (each count with its own lift, so that it holds the house at the film's y* = 10:
-#   lift = 4 e^(10/20) / n), and on the liftoff scene (20,622 balloons lifting the house off).
+#   lift = 4 e^(10/20) / n), on the liftoff scene (20,622 balloons lifting the house off), on
+#   film_flight (film carried by a steady wind, every string awake) and on stress (Pixar's 125,000
+#   balloons; custom only: Bullet takes seconds a step there).
 # Writes docs/perf/perf_table.csv (one row per scene and backend), docs/images/performance.png,
 # and the table between the perf-table markers of docs/performance.md.
 #
 # Usage: tools/perf_table.sh            (STEPS=600 WARMUP=60 THREADS=1 BIG_BULLET_STEPS=120
-#                                        PLAIN_STEPS=60 by default)
+#                                        PLAIN_STEPS=60 STRESS_STEPS=60 by default)
 #        LAHAUT=path/to/lahaut STEPS=300 tools/perf_table.sh
 # Run it last, on a quiet machine: it takes a few minutes (Bullet's larger runs dominate).
 set -euo pipefail
@@ -21,6 +23,7 @@ THREADS="${THREADS:-1}"
 # fewer measured steps for those (the medians settle well within them).
 BIG_BULLET_STEPS="${BIG_BULLET_STEPS:-120}"
 PLAIN_STEPS="${PLAIN_STEPS:-60}"
+STRESS_STEPS="${STRESS_STEPS:-60}"
 PY=/usr/bin/python3
 OUT="$ROOT/docs/perf"
 mkdir -p "$OUT" "$ROOT/docs/images"
@@ -56,6 +59,9 @@ TOML
 done
 run liftoff liftoff custom "$STEPS"
 run liftoff liftoff bullet "$BIG_BULLET_STEPS"
+run film_flight film_flight custom "$STEPS"
+run film_flight film_flight bullet "$BIG_BULLET_STEPS"
+run stress stress custom "$STRESS_STEPS"
 
 uname -a > "$tmp/machine.txt"
 grep -m1 "model name" /proc/cpuinfo >> "$tmp/machine.txt" || true
@@ -69,7 +75,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 tmp, csv_path, png_path, md_path, steps, warmup, threads = sys.argv[1:8]
-runs = [f"film_{n}" for n in (10, 100, 1000, 10297, 20622)] + ["liftoff"]
+named = ["liftoff", "film_flight", "stress"]  # registered scenes run as themselves
+runs = [f"film_{n}" for n in (10, 100, 1000, 10297, 20622)] + named
 rows = []
 def runs_of(name):  # every bench of this scene: name_both.json, name_custom.json, ...
     for b in ("both", "custom", "bullet", "bullet-plain"):
@@ -81,7 +88,7 @@ for name in runs:
     for j in runs_of(name):
         for backend, r in j["backends"].items():
             rows.append({
-                "scene": "liftoff" if name == "liftoff" else "film",
+                "scene": name if name in named else "film",
                 "balloons": r["balloons"], "backend": backend, "steps": r["measured_steps"],
                 "median_ms": r["median_ms"], "p95_ms": r["p95_ms"], "cpu_median_ms": r["cpu_median_ms"],
                 "steps_per_second": r["steps_per_second"],
@@ -115,7 +122,7 @@ lines = ["| scene | balloons | custom ms (cpu) | custom p95 | bullet ms (cpu) | 
          "| memory custom, bullet MB |",
          "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
 for scene, n in [("film", 10), ("film", 100), ("film", 1000), ("film", 10297), ("film", 20622),
-                 ("liftoff", 20622)]:
+                 ("liftoff", 20622), ("film_flight", 10297), ("stress", 125000)]:
     c, b, p = (cell(scene, n, k, "median_ms") for k in ("custom", "bullet", "bullet-plain"))
     if c is None:
         continue
@@ -155,10 +162,11 @@ for backend, style in (("custom", "o-"), ("bullet", "s--"), ("bullet-plain", "x:
     pts = sorted((r["balloons"], r["median_ms"]) for r in rows if r["scene"] == "film" and r["backend"] == backend)
     if pts:
         ax.plot([p[0] for p in pts], [p[1] for p in pts], style, label=f"{backend}, film (median)")
-    lo = [r for r in rows if r["scene"] == "liftoff" and r["backend"] == backend]
-    if lo:
-        ax.plot([lo[0]["balloons"]], [lo[0]["median_ms"]], "^" if backend == "custom" else "v",
-                markersize=9, label=f"{backend}, liftoff")
+    for scene, marker in (("liftoff", "^"), ("film_flight", ">"), ("stress", "D")):
+        lo = [r for r in rows if r["scene"] == scene and r["backend"] == backend]
+        if lo:
+            ax.plot([lo[0]["balloons"]], [lo[0]["median_ms"]], marker, fillstyle="full" if backend == "custom" else "none",
+                    markersize=9, label=f"{backend}, {scene}")
 ax.axhline(8.0, color="grey", lw=0.8, ls=":")
 ax.text(12, 8.4, "8 ms: the film goal", color="grey", fontsize=8)
 ax.axhline(16.7, color="grey", lw=0.8, ls=":")

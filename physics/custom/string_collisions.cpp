@@ -45,7 +45,7 @@ double CustomBackend::string_penetration() {
   index_spheres();
   const double r = spec_.strings.radius;
   const int n = strings_.particles();
-  string_measure_.begin(string_capsules::collide_of(spec_.strings), steps_);
+  string_measure_.begin(string_capsules::collide_of(spec_.strings), steps_, strings_.size());
   for (int s = 0; s < strings_.size(); ++s) {
     if (!string_measure_.due(s)) continue;
     const Vec3* px = strings_.points(s);

@@ -13,6 +13,9 @@ const std::vector<SceneEntry>& scene_registry() {
       {"curtain", "one curtain on a fixed rod in a steady wind", &curtain_scene},
       {"film", "the film's flying house: 10,297 balloons, flying at a stable height", &film_scene},
       {"liftoff", "the film's lift-off: 20,622 balloons lift the house off its lawn", &liftoff_scene},
+      {"film_flight", "the film's flying house carried forward by a steady wind: every string awake",
+       &film_flight_scene},
+      {"stress", "Pixar's stress test: 125,000 balloons on the film's house", &stress_scene},
   };
   return table;
 }

@@ -21,6 +21,8 @@ SceneSpec curtain_scene();
 SceneSpec up_scene();
 SceneSpec film_scene();
 SceneSpec liftoff_scene();
+SceneSpec film_flight_scene();
+SceneSpec stress_scene();
 SceneSpec flock_scene();
 
 }  // namespace lahaut

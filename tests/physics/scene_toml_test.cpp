@@ -226,8 +226,11 @@ TEST(SceneEqual, NamesTheFirstDifferingKey) {
 }
 
 TEST(SceneMemory, NamedScenesAreFarBelowTheLimit) {
+  // Both backends at once (the sandbox's split view), except Pixar's stress test: 125,000
+  // balloons are the custom solver's measure (Bullet's world would take some 3.5 GB of it).
   for (const auto& e : scene_registry())
-    EXPECT_LT(estimate_scene_bytes(e.build()), scene_memory_limit_bytes() / 4) << e.name;
+    EXPECT_LT(estimate_scene_bytes(e.build(), e.name == "stress" ? "custom" : "both"), scene_memory_limit_bytes() / 4)
+        << e.name;
   EXPECT_GT(scene_memory_limit_bytes(), 0.0);
   EXPECT_LE(scene_memory_limit_bytes(), 16.0 * 1024 * 1024 * 1024);
   SceneSpec big = seed_scene();
