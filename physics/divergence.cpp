@@ -60,7 +60,7 @@ double kinetic_energy_bound(const SceneSpec& s, int balloons, double house_speed
   const double v = house_speed + relative;
   const double swing = 2.0 * std::max(0.0, max_reach);
   const double work = n * (buoyancy + (b.mass + std::max(0, s.strings.particles) * s.strings.particle_mass) * g) * swing +
-                      cloth * s.curtains.particle_mass * std::abs(s.curtains.gravity) * 2.0 * s.curtains.height;
+                      cloth * s.curtains.particle_mass * std::abs(s.curtains.gravity) * 2.0 * s.curtains.tallest();
   return kEnergyMargin * (0.5 * mass * v * v + work);
 }
 

@@ -13,6 +13,8 @@ namespace {
 
 // Units are the scene's own (the seed's "scene units"): L length, M mass, s time, F force = M
 // L/s^2.
+constexpr double kMaxCurtainSide = 1000.0;
+
 #define LAHAUT_KEY(TABLE, NAME, MEMBER, ...)                                                 \
   Key {                                                                                      \
     TABLE, NAME, +[](SceneSpec& s) -> decltype((s.MEMBER)) { return s.MEMBER; }, __VA_ARGS__ \
@@ -151,6 +153,10 @@ const std::vector<Key> kTable = {
                    "The curtains' own gravity (the original's 9.81): more, they hang straighter."}),
     LAHAUT_KEY("curtains", "max_substep", curtains.max_substep, "s", kPositive),
     LAHAUT_KEY("curtains", "rods", curtains.rods, "L"),
+    // One [width, height] per rod; [] = all width x height. No panel: a list of a scene's own
+    // length has no fixed rows of sliders, and the curtains are sized at the build (not live).
+    // Past kMaxCurtainSide a value is a typo, not a curtain.
+    LAHAUT_KEY("curtains", "sizes", curtains.sizes, "L", Range{0.0, kMaxCurtainSide, true, false}),
 
     LAHAUT_KEY("thrust", "per_event", thrust.per_event, "F", kNonNegative)
         .in_panel({"Thrust", "per event", 0.0, 2.0, "%.2f", false,
@@ -363,6 +369,12 @@ bool same(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
     if (!same(a[i], b[i])) return false;
   return true;
 }
+bool same(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (!same(a[i].x, b[i].x) || !same(a[i].y, b[i].y)) return false;
+  return true;
+}
 
 }  // namespace
 
@@ -393,6 +405,8 @@ Kind Key::kind() const {
       return Kind::Float;
     case 8:
       return palette ? Kind::Colour : Kind::Vec3;
+    case 9:
+      return Kind::SizeList;
     default:
       return palette ? Kind::Palette : Kind::Vec3List;
   }
@@ -431,6 +445,8 @@ std::string_view Key::type_name() const {
       return "array of colours";
     case Kind::Colour:
       return "colour";
+    case Kind::SizeList:
+      return "array of [w, h]";
   }
   return "?";
 }

@@ -25,7 +25,8 @@ template <class T>
 using Ref = T& (*)(SceneSpec&);
 // float and glm::vec3: the animation layer's parameters ([flock], [exhaust]) are single precision.
 using Accessor = std::variant<Ref<double>, Ref<int>, Ref<uint64_t>, Ref<bool>, Ref<std::string>,
-                              Ref<Vec3>, Ref<std::vector<Vec3>>, Ref<float>, Ref<glm::vec3>>;
+                              Ref<Vec3>, Ref<std::vector<Vec3>>, Ref<float>, Ref<glm::vec3>,
+                              Ref<std::vector<Vec2>>>;
 
 // Where a number (or every component of a vector) must lie; non-finite is always refused.
 struct Range {
@@ -49,8 +50,9 @@ constexpr Range at_least(double lo) {
 }
 constexpr Range closed(double lo, double hi) { return {lo, hi, false, false}; }
 
-// Float is a double or a float member, Vec3 a Vec3 or a glm::vec3; Colour a glm::vec3 colour.
-enum class Kind { Float, Int, Seed, Bool, String, Vec3, Vec3List, Palette, Colour };
+// Float is a double or a float member, Vec3 a Vec3 or a glm::vec3; Colour a glm::vec3 colour;
+// SizeList an array of [w, h] (curtains.sizes), each component in the key's range.
+enum class Kind { Float, Int, Seed, Bool, String, Vec3, Vec3List, Palette, Colour, SizeList };
 
 // How the sandbox shows a key: a slider (a checkbox for a boolean, three sliders "LABEL x/y/z"
 // for an [x, y, z] key) in `panel`. A key without a panel is set from the scene file only.

@@ -2,8 +2,10 @@
 // named builders (physics/scenes) and TOML files (scene_toml) produce it.
 #pragma once
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -13,6 +15,7 @@
 namespace lahaut {
 
 using Vec3 = glm::dvec3;
+using Vec2 = glm::dvec2;
 
 struct GroundSpec {
   double height = 0.0;    // y of the ground plane
@@ -121,6 +124,25 @@ struct CurtainSpec {
   double max_substep = 0.005;      // semi-implicit Euler step bound
   std::vector<Vec3> rods{{-1.1, 2.3, 1.4}, {1.1, 2.3, 1.4}};  // rod centres, house frame; rods run along x
   bool rods_in_mesh = false;  // `rods` are in the house mesh's own coordinates (see HouseSpec::hull)
+  // Per-curtain [width, height], one per rod (a house mesh's windows set them, each its own
+  // window's); empty: every curtain is width x height. Every curtain has rows x cols particles.
+  std::vector<Vec2> sizes;
+
+  // Curtain i's [width, height] (hung from rods[i % rods.size()]).
+  Vec2 size_of(int i) const {
+    if (sizes.empty()) return {width, height};
+    const size_t n = rods.empty() ? sizes.size() : rods.size();
+    return sizes[static_cast<size_t>(i) % std::min(n, sizes.size())];
+  }
+  // The tallest curtain's height (the divergence watch's bound on the cloth's fall).
+  double tallest() const {
+    double h = height;
+    if (!sizes.empty()) {
+      h = 0.0;
+      for (const Vec2& s : sizes) h = s.y > h ? s.y : h;
+    }
+    return h;
+  }
 };
 
 struct ThrustSpec {

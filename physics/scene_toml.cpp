@@ -317,6 +317,24 @@ class Assigner {
     out = std::move(v);
   }
 
+  // curtains.sizes: [[w, h], ...]; the ranges and the count are validate's.
+  void set(std::vector<Vec2>& out, const toml::node& n, const Key&, const std::string& name) const {
+    const toml::array* a = n.as_array();
+    if (!a) wrong(n, name, "an array of [w, h]");
+    std::vector<Vec2> v;
+    for (size_t i = 0; i < a->size(); ++i) {
+      const std::string item = name + "[" + std::to_string(i) + "]";
+      const toml::node& e = *a->get(i);
+      const toml::array* pair = e.as_array();
+      if (!pair) wrong(e, item, "[w, h], an array of 2 numbers");
+      if (pair->size() != 2)
+        fail(where(e), q(item) + " must be [w, h], an array of 2 numbers, got " +
+                           std::to_string(pair->size()) + (pair->size() == 1 ? " element" : " elements"));
+      v.emplace_back(number(*pair->get(0), item + "[0]"), number(*pair->get(1), item + "[1]"));
+    }
+    out = std::move(v);
+  }
+
   const std::string& source_;
 };
 

@@ -91,6 +91,20 @@ void check_key(const scene_keys::Key& key, const SceneSpec& spec, const std::str
                             vec_text(c));
         }
       }
+    } else if constexpr (std::is_same_v<T, std::vector<Vec2>>) {
+      for (size_t i = 0; i < value.size(); ++i) {
+        const Vec2& wh = value[i];
+        const std::string item = name + "[" + std::to_string(i) + "]";
+        std::string text = "[";  // appended (GCC 12 warns on "[" + std::string: -Wrestrict)
+        text += format_double(wh.x);
+        text += ", ";
+        text += format_double(wh.y);
+        text += "]";
+        for (int j = 0; j < 2; ++j)
+          if (!std::isfinite(wh[j]) || !key.range.contains(wh[j]))
+            fail(where, "'" + item + "' = " + text + ": width and height must be " +
+                            key.range.describe());
+      }
     }
   });
 }
@@ -183,6 +197,11 @@ void scene_keys::validate(const SceneSpec& s,
            "'curtains.rods' must give a rod for each of the " + std::to_string(c.count) +
                " curtains (curtains.count), got " + std::to_string(c.rods.size()));
   }
+  // One size per rod, or none: a list of another length is a rod added or dropped and forgotten.
+  if (!c.sizes.empty() && c.sizes.size() != c.rods.size())
+    fail(where_either("curtains.sizes", "curtains.rods"),
+         "'curtains.sizes' must give one [w, h] per rod (" + std::to_string(c.rods.size()) +
+             " in curtains.rods) or be [], got " + std::to_string(c.sizes.size()));
   // A house mesh's collider (app/sim/house_mesh_fit.cpp): a solid needs four points.
   if (!s.house.hull.empty() && (s.house.hull.size() < 4 || s.house.hull.size() > 64))
     fail(where_of("house.hull"), "'house.hull' must hold 4 to 64 points (or none: the box of house.size), got " +

@@ -93,6 +93,16 @@ std::string scene_keys::value_text(const scene_keys::Key& key, const SceneSpec& 
       return string_text(v);
     } else if constexpr (std::is_same_v<T, Vec3> || std::is_same_v<T, glm::vec3>) {
       return vec_text(v);
+    } else if constexpr (std::is_same_v<T, std::vector<Vec2>>) {
+      std::string out = "[";
+      for (size_t i = 0; i < v.size(); ++i) {
+        out += i ? ", [" : "[";
+        out += float_text(v[i].x);
+        out += ", ";
+        out += float_text(v[i].y);
+        out += "]";
+      }
+      return out + "]";
     } else {
       std::string out = "[";
       for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + vec_text(v[i]);

@@ -185,8 +185,9 @@ Vec3 inside_walls(Vec3 r, double w, double ht, const Vec3& size) {
   return r;
 }
 
-// Curtains at the mesh's windows (parts named window*: rods at their top centres, sized to the
-// smallest), else at curtains.rods in mesh coordinates, else none.
+// Curtains at the mesh's windows (parts named window*: rods at their top centres, each curtain
+// its own window's width and height, curtains.sizes), else at curtains.rods in mesh coordinates
+// (sized by curtains.sizes or width x height), else none.
 void place_curtains(SceneSpec& spec, const assets::MeshData& mesh, const HouseFit& fit,
                     std::vector<std::string>& notices) {
   CurtainSpec& c = spec.curtains;
@@ -204,24 +205,35 @@ void place_curtains(SceneSpec& spec, const assets::MeshData& mesh, const HouseFi
     notices.push_back("house mesh " + mesh.source + ": " +
                       std::to_string(all_windows - windows.size()) +
                       " window(s) in a side wall get no curtain (rods run along x)");
+  // A window with no height (a flat part) has no room for a cloth.
+  const size_t upright = windows.size();
+  windows.erase(std::remove_if(windows.begin(), windows.end(),
+                               [&](const Box& b) { return !(b.hi.y - b.lo.y > 1e-6 * spec.house.size.y); }),
+                windows.end());
+  if (windows.size() < upright)
+    notices.push_back("house mesh " + mesh.source + ": " + std::to_string(upright - windows.size()) +
+                      " window(s) with no height get no curtain");
   if (!windows.empty()) {
-    c.width = c.height = 1e30;
-    for (const Box& b : windows) {
-      c.width = std::min(c.width, b.hi.x - b.lo.x);
-      c.height = std::min(c.height, b.hi.y - b.lo.y);
-    }
     c.rods.clear();
-    for (const Box& b : windows)
-      c.rods.push_back(inside_walls(b.top_centre(), c.width, c.height, spec.house.size));
+    c.sizes.clear();
+    for (const Box& b : windows) {
+      const Vec2 size{b.hi.x - b.lo.x, b.hi.y - b.lo.y};
+      c.rods.push_back(inside_walls(b.top_centre(), size.x, size.y, spec.house.size));
+      c.sizes.push_back(size);
+    }
     c.count = static_cast<int>(c.rods.size());
   } else if (in_mesh) {
-    for (Vec3& r : c.rods) r = inside_walls(fit.apply(r), c.width, c.height, spec.house.size);
+    for (size_t i = 0; i < c.rods.size(); ++i) {
+      const Vec2 size = c.size_of(static_cast<int>(i));
+      c.rods[i] = inside_walls(fit.apply(c.rods[i]), size.x, size.y, spec.house.size);
+    }
   } else {
     notices.push_back(
         "house mesh " + mesh.source + " has no part named window*: no curtains (name its " +
         "windows window..., or give curtains.rods with curtains.rods_in_mesh = true)");
     c.count = 0;
     c.rods.clear();
+    c.sizes.clear();
   }
 }
 

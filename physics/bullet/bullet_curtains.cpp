@@ -1,4 +1,4 @@
-// Curtains: Bullet patches (soft bodies) hung from rods on the house. Structural, shear and
+// Curtains: Bullet patches (soft bodies), each of its own size, hung from rods on the house. Structural, shear and
 // bending links each get their own material; the top row is pinned to the rod; gravity, drag and
 // the wind pressure S (w . n) n are applied per node from forces.hpp.
 #include <BulletSoftBody/btSoftBodyHelpers.h>
@@ -15,9 +15,9 @@ namespace lahaut::bullet {
 
 namespace {
 
-Vec3 rod_offset(const CurtainSpec& c, int col) {
+Vec3 rod_offset(const CurtainSpec& c, const Curtain& cu, int col) {
   const int cols = std::max(2, c.cols);
-  return {-0.5 * c.width + c.width * col / (cols - 1), 0.0, 0.0};
+  return {-0.5 * cu.size.x + cu.size.x * col / (cols - 1), 0.0, 0.0};
 }
 
 // Node normals from the grid's central differences (one-sided at the border). Its sign does
@@ -55,8 +55,9 @@ void create_curtains(Scene& s) {
   for (int i = 0; i < count; ++i) {
     Curtain cu;
     cu.rod = c.rods[i];
+    cu.size = c.size_of(i);
     const Vec3 rod = house + cu.rod;
-    const Vec3 half_x{0.5 * c.width, 0.0, 0.0}, drop{0.0, -c.height, 0.0};
+    const Vec3 half_x{0.5 * cu.size.x, 0.0, 0.0}, drop{0.0, -cu.size.y, 0.0};
     // corner00 -> corner10 along the rod, corner01 below corner00: node index = row * cols + col.
     cu.cloth.reset(btSoftBodyHelpers::CreatePatch(
         *s.curtain_info, to_bt(rod - half_x), to_bt(rod + half_x), to_bt(rod - half_x + drop),
@@ -101,9 +102,9 @@ void create_curtains(Scene& s) {
 void apply_curtain_forces(Scene& s) {
   const CurtainSpec& c = s.spec.curtains;
   const int rows = std::max(2, c.rows), cols = std::max(2, c.cols);
-  const double cell = (c.width / (cols - 1)) * (c.height / (rows - 1));
   const Vec3 w = s.gusts.wind(s.spec.air.wind, house_base(s), s.time) - house_velocity(s);
   for (Curtain& cu : s.curtains) {
+    const double cell = (cu.size.x / (cols - 1)) * (cu.size.y / (rows - 1));
     btSoftBody& cloth = *cu.cloth;
     for (int r = 1; r < rows; ++r) {
       for (int col = 0; col < cols; ++col) {
@@ -125,7 +126,7 @@ void pin_curtains(Scene& s) {
   for (Curtain& cu : s.curtains) {
     for (int col = 0; col < cols; ++col) {
       btSoftBody::Node& node = cu.cloth->m_nodes[col];
-      node.m_x = to_bt(house + cu.rod + rod_offset(c, col));
+      node.m_x = to_bt(house + cu.rod + rod_offset(c, cu, col));
       node.m_v = v;
     }
   }

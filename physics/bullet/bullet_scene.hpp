@@ -51,6 +51,7 @@ struct Balloon {
 struct Curtain {
   std::unique_ptr<btSoftBody> cloth;  // node (col, row) is index row * cols + col; row 0 on the rod
   Vec3 rod;                           // rod centre, house frame
+  Vec2 size;                          // [width, height] at rest (CurtainSpec::size_of)
   btSoftBody::Material* structural = nullptr;  // owned by cloth
   btSoftBody::Material* shear = nullptr;
   btSoftBody::Material* bend = nullptr;

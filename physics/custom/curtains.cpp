@@ -18,7 +18,7 @@ inline Vec3 cross(const Vec3& a, const Vec3& b) {
 
 Vec3 CurtainSet::pin(int c, int col, const Vec3& house_p) const {
   const double t = static_cast<double>(col) / (cols_ - 1) - 0.5;
-  return house_p + rod_[c] + Vec3{t * params_.width, 0.0, 0.0};
+  return house_p + rod_[c] + Vec3{t * size_[c].x, 0.0, 0.0};
 }
 
 void CurtainSet::build(const CurtainSpec& spec, const Vec3& house_p) {
@@ -27,38 +27,53 @@ void CurtainSet::build(const CurtainSpec& spec, const Vec3& house_p) {
   rows_ = std::max(2, spec.rows);
   cols_ = std::max(2, spec.cols);
   rod_.clear();
-  for (int c = 0; c < count_; ++c)
+  size_.clear();
+  for (int c = 0; c < count_; ++c) {
     rod_.push_back(spec.rods.empty() ? Vec3{0.0, 2.0, 0.0} : spec.rods[c % spec.rods.size()]);
+    size_.push_back(spec.size_of(c));
+  }
 
   const int per = per_curtain();
   x.assign(static_cast<size_t>(count_) * per, Vec3{0.0});
   v.assign(x.size(), Vec3{0.0});
   f_.assign(per, Vec3{0.0});
-  const double dy = spec.height / (rows_ - 1);
-  for (int c = 0; c < count_; ++c)
+  for (int c = 0; c < count_; ++c) {
+    const double dy = size_[c].y / (rows_ - 1);
     for (int r = 0; r < rows_; ++r)
       for (int k = 0; k < cols_; ++k)
         x[static_cast<size_t>(c) * per + r * cols_ + k] =
             pin(c, k, house_p) - Vec3{0.0, r * dy, 0.0};
+  }
 
+  // Rest lengths from the first curtain of each size (curtains of one size share the layout up
+  // to a shift, and so the very same rest lengths whichever rod they hang from).
   springs_.clear();
-  const Vec3* p = x.data();  // curtain 0: all share the layout up to a shift
-  auto link = [&](int r0, int k0, int r1, int k1, uint8_t kind) {
-    if (r1 < 0 || r1 >= rows_ || k1 < 0 || k1 >= cols_) return;
-    const int i = r0 * cols_ + k0, j = r1 * cols_ + k1;
-    const Vec3 d = p[j] - p[i];
-    springs_.push_back({i, j, std::sqrt(dot(d, d)), kind});
-  };
-  if (count_ == 0) return;
-  for (int r = 0; r < rows_; ++r)
-    for (int k = 0; k < cols_; ++k) {
-      link(r, k, r, k + 1, 0);
-      link(r, k, r + 1, k, 0);
-      link(r, k, r + 1, k + 1, 1);
-      link(r, k, r + 1, k - 1, 1);
-      link(r, k, r, k + 2, 2);
-      link(r, k, r + 2, k, 2);
+  for (int c = 0; c < count_; ++c) {
+    int first = 0;
+    while (size_[first] != size_[c]) ++first;
+    if (first < c) {
+      springs_.push_back(springs_[first]);
+      continue;
     }
+    std::vector<Spring> list;
+    const Vec3* p = x.data() + static_cast<size_t>(c) * per;
+    auto link = [&](int r0, int k0, int r1, int k1, uint8_t kind) {
+      if (r1 < 0 || r1 >= rows_ || k1 < 0 || k1 >= cols_) return;
+      const int i = r0 * cols_ + k0, j = r1 * cols_ + k1;
+      const Vec3 d = p[j] - p[i];
+      list.push_back({i, j, std::sqrt(dot(d, d)), kind});
+    };
+    for (int r = 0; r < rows_; ++r)
+      for (int k = 0; k < cols_; ++k) {
+        link(r, k, r, k + 1, 0);
+        link(r, k, r + 1, k, 0);
+        link(r, k, r + 1, k + 1, 1);
+        link(r, k, r + 1, k - 1, 1);
+        link(r, k, r, k + 2, 2);
+        link(r, k, r + 2, k, 2);
+      }
+    springs_.push_back(std::move(list));
+  }
 }
 
 void CurtainSet::set_params(const CurtainSpec& spec) {
@@ -85,11 +100,11 @@ void CurtainSet::substep(double h, const Vec3& house_p, const Vec3& house_v, con
   const double m = params_.particle_mass;
   const double k_of[3] = {params_.stiffness, params_.shear_stiffness, params_.bend_stiffness};
   const Vec3 weight{0.0, -params_.gravity * m, 0.0};
-  const double area = (params_.width / (cols_ - 1)) * (params_.height / (rows_ - 1));
   const Vec3 w = wind - house_v;
   const int per = per_curtain();
 
   for (int c = 0; c < count_; ++c) {
+    const double area = (size_[c].x / (cols_ - 1)) * (size_[c].y / (rows_ - 1));
     Vec3* px = x.data() + static_cast<size_t>(c) * per;
     Vec3* pv = v.data() + static_cast<size_t>(c) * per;
     for (int r = 0; r < rows_; ++r)
@@ -107,7 +122,7 @@ void CurtainSet::substep(double h, const Vec3& house_p, const Vec3& house_v, con
         if (l > 1e-12) f += params_.wind_scale * forces::cloth_wind(area, w, nrm / l);
         f_[i] = f;
       }
-    for (const Spring& s : springs_) {
+    for (const Spring& s : springs_[c]) {
       const Vec3 d = px[s.j] - px[s.i];
       const double l = std::sqrt(dot(d, d));
       if (l < 1e-12) continue;

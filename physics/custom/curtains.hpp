@@ -1,8 +1,9 @@
 // CurtainSet: the cloths hanging in the house's windows, the original's mass-spring model.
-// Each is a rows x cols particle grid hung from a rod (along x, in the house frame) in the x-y
-// plane, its top row pinned to the rod; structural, shear (diagonal) and bending (two apart)
-// springs keep their initial lengths. Gravity of their own, drag -mu v, and the wind pressure
-// S (w . n) n with w = air wind - house velocity. Semi-implicit Euler, substeps <= max_substep.
+// Each is a rows x cols particle grid of its own width and height (CurtainSpec::size_of) hung
+// from a rod (along x, in the house frame) in the x-y plane, its top row pinned to the rod;
+// structural, shear (diagonal) and bending (two apart) springs keep their initial lengths.
+// Gravity of their own, drag -mu v, and the wind pressure S (w . n) n with w = air wind - house
+// velocity. Semi-implicit Euler, substeps <= max_substep.
 #pragma once
 
 #include <cstdint>
@@ -29,6 +30,8 @@ class CurtainSet {
   // Where particle (0, col) of curtain c is pinned, for a house at house_p.
   Vec3 pin(int c, int col, const Vec3& house_p) const;
   const Vec3* points(int c) const { return x.data() + static_cast<size_t>(c) * per_curtain(); }
+  // Curtain c's [width, height] at rest.
+  Vec2 size(int c) const { return size_[c]; }
 
   // Curtain c's particle (r, k) is [c * rows * cols + r * cols + k].
   std::vector<Vec3> x, v;
@@ -38,7 +41,8 @@ class CurtainSet {
     double rest;
     uint8_t kind;  // 0 structural, 1 shear, 2 bending
   };
-  const std::vector<Spring>& springs() const { return springs_; }
+  // Curtain c's springs: one topology for all, rest lengths of its own size.
+  const std::vector<Spring>& springs(int c) const { return springs_[c]; }
 
  private:
   void substep(double h, const Vec3& house_p, const Vec3& house_v, const Vec3& wind);
@@ -46,7 +50,8 @@ class CurtainSet {
   CurtainSpec params_;
   int count_ = 0, rows_ = 0, cols_ = 0;
   std::vector<Vec3> rod_;
-  std::vector<Spring> springs_;  // one topology for every curtain
+  std::vector<Vec2> size_;  // [width, height] per curtain
+  std::vector<std::vector<Spring>> springs_;  // per curtain
   std::vector<Vec3> f_;
 };
 

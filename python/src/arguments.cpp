@@ -124,6 +124,10 @@ py::object key_value(const scene_keys::Key& key, const SceneSpec& spec) {
       py::list out;
       for (const Vec3& p : m) out.append(tuple3(p.x, p.y, p.z));
       return out;
+    } else if constexpr (std::is_same_v<T, std::vector<Vec2>>) {
+      py::list out;
+      for (const Vec2& p : m) out.append(py::make_tuple(p.x, p.y));
+      return out;
     } else {
       return py::cast(m);
     }

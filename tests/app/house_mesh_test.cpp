@@ -136,9 +136,25 @@ TEST(HouseMesh, OurHousesChimneyHoldsTheStrings) {
   EXPECT_GE(f.spec.house.chimney.y, lo.y - 1e-9);
 }
 
+struct Part {
+  const char* name;
+  Vec3 lo, hi;
+};
+
 // A small house written here: a box with a chimney block and two windows named window*.
-fs::path write_named_house(const fs::path& dir) {
-  const fs::path file = dir / "named_house.obj";
+const std::vector<Part> kNamedHouse = {{"walls", {-4, 0, -3}, {4, 4, 3}},
+                                       {"Chimney", {1, 4, 0}, {2, 6, 1}},
+                                       {"window_left", {-3, 1.5, 2.9}, {-1, 3, 3}},
+                                       {"window_right", {1, 1.5, 2.9}, {3, 3.5, 3}}};
+// The same with windows of different widths and heights: 1 x 1 and 3 x 2.4 (mesh units).
+const std::vector<Part> kTwoWindowHouse = {{"walls", {-4, 0, -3}, {4, 4, 3}},
+                                           {"Chimney", {1, 4, 0}, {2, 6, 1}},
+                                           {"window_small", {-3.5, 2, 2.9}, {-2.5, 3, 3}},
+                                           {"window_big", {0.5, 0.8, 2.9}, {3.5, 3.2, 3}}};
+
+fs::path write_house(const fs::path& dir, const std::vector<Part>& parts,
+                     const char* name = "named_house.obj") {
+  const fs::path file = dir / name;
   std::ofstream o(file);
   const auto box = [&](const char* name, Vec3 a, Vec3 b, int& base) {
     o << "o " << name << "\n";
@@ -152,12 +168,11 @@ fs::path write_named_house(const fs::path& dir) {
     base += 8;
   };
   int base = 1;
-  box("walls", {-4, 0, -3}, {4, 4, 3}, base);
-  box("Chimney", {1, 4, 0}, {2, 6, 1}, base);
-  box("window_left", {-3, 1.5, 2.9}, {-1, 3, 3}, base);
-  box("window_right", {1, 1.5, 2.9}, {3, 3.5, 3}, base);
+  for (const Part& p : parts) box(p.name, p.lo, p.hi, base);
   return file;
 }
+
+fs::path write_named_house(const fs::path& dir) { return write_house(dir, kNamedHouse); }
 
 TEST(HouseMesh, NamedChimneyAndWindows) {
   const fs::path dir = test::fresh_dir("house_named");
@@ -170,16 +185,102 @@ TEST(HouseMesh, NamedChimneyAndWindows) {
   EXPECT_NEAR(f.spec.house.chimney.y, 6.0 * k, 1e-9);
   EXPECT_NEAR(f.spec.house.chimney.z, 0.5 * k, 1e-9);
   ASSERT_EQ(f.spec.curtains.count, 2);
-  EXPECT_NEAR(f.spec.curtains.width, 2.0 * k, 1e-9);
-  EXPECT_NEAR(f.spec.curtains.height, 1.5 * k, 1e-9);  // the smaller window's
+  ASSERT_EQ(f.spec.curtains.sizes.size(), 2u);  // each window's own
+  EXPECT_NEAR(f.spec.curtains.sizes[0].x, 2.0 * k, 1e-9);
+  EXPECT_NEAR(f.spec.curtains.sizes[0].y, 1.5 * k, 1e-9);
+  EXPECT_NEAR(f.spec.curtains.sizes[1].x, 2.0 * k, 1e-9);
+  EXPECT_NEAR(f.spec.curtains.sizes[1].y, 2.0 * k, 1e-9);
   EXPECT_NEAR(f.spec.curtains.rods[0].x, -2.0 * k, 1e-9);
   EXPECT_NEAR(f.spec.curtains.rods[0].y, 3.0 * k, 1e-9);
   EXPECT_NEAR(f.spec.curtains.rods[1].y, 3.5 * k, 1e-9);
-  for (const Vec3& r : f.spec.curtains.rods) {  // inside the walls
-    EXPECT_LE(std::abs(r.x) + 0.5 * f.spec.curtains.width, 0.5 * f.spec.house.size.x + 1e-9);
+  for (size_t i = 0; i < f.spec.curtains.rods.size(); ++i) {  // inside the walls
+    const Vec3& r = f.spec.curtains.rods[i];
+    EXPECT_LE(std::abs(r.x) + 0.5 * f.spec.curtains.sizes[i].x, 0.5 * f.spec.house.size.x + 1e-9);
     EXPECT_LE(std::abs(r.z), 0.5 * f.spec.house.size.z + 1e-9);
   }
   EXPECT_TRUE(f.notices.empty()) << f.notices.front();
+  fs::remove_all(dir);
+}
+
+// The window parts of `parts`, fitted into the house frame as the fit does.
+std::vector<std::pair<Vec3, Vec3>> fitted_windows(const std::vector<Part>& parts, const HouseFit& k) {
+  std::vector<std::pair<Vec3, Vec3>> out;
+  for (const Part& p : parts)
+    if (std::string(p.name).rfind("window", 0) == 0) out.emplace_back(k.apply(p.lo), k.apply(p.hi));
+  return out;
+}
+
+// Two windows of different sizes: on every backend each curtain is built as wide and tall as its
+// own window, with the scene's rows x cols, and hangs inside it (the top row on the window's top
+// edge, the cloth within its sides); after hanging 3 s in still air it is still within its
+// window's sides, its bottom no further below the window than its springs can stretch.
+TEST(HouseMesh, EachCurtainTakesItsOwnWindowsSize) {
+  const fs::path dir = test::fresh_dir("house_windows");
+  SceneSpec seed = resolve_scene("seed");
+  seed.balloons.count = 0;
+  seed.house.fixed = true;
+  seed.air.wind = Vec3(0.0);
+  seed.air.gusts = 0.0;
+  const Fitted f = fit(write_house(dir, kTwoWindowHouse, "two_windows.obj"), seed);
+  const auto windows = fitted_windows(kTwoWindowHouse, house_fit(f.mesh, seed.house.size));
+  const CurtainSpec& c = f.spec.curtains;
+  ASSERT_EQ(c.count, 2);
+  ASSERT_EQ(c.sizes.size(), 2u);
+  ASSERT_GT(std::abs(c.sizes[0].x - c.sizes[1].x), 0.5) << "the windows differ in width";
+  ASSERT_GT(std::abs(c.sizes[0].y - c.sizes[1].y), 0.5) << "and in height";
+  // Stretch bound: each row's vertical spring alone holding all the rows below it.
+  const double stretch = 0.5 * (c.rows - 1) * c.rows * c.particle_mass * c.gravity / c.stiffness;
+  for (const std::string& backend : backend_names()) {
+    SCOPED_TRACE(backend);
+    Simulation sim(f.spec, backend);
+    for (int phase = 0; phase < 2; ++phase) {
+      const WorldSnapshot& snap = sim.snapshot();
+      ASSERT_EQ(snap.curtains.size(), 2u);
+      const Vec3 house(snap.house_position);
+      for (size_t i = 0; i < 2; ++i) {
+        SCOPED_TRACE("curtain " + std::to_string(i) + (phase ? ", hung 3 s" : ", as built"));
+        const CurtainView& v = snap.curtains[i];
+        ASSERT_EQ(v.rows, c.rows);
+        ASSERT_EQ(v.cols, c.cols);
+        const auto& [wlo, whi] = windows[i];
+        const double dx = (whi.x - wlo.x) / (c.cols - 1), dy = (whi.y - wlo.y) / (c.rows - 1);
+        Vec3 lo(INFINITY), hi(-INFINITY);
+        for (const glm::vec3& p : v.points) lo = glm::min(lo, Vec3(p) - house), hi = glm::max(hi, Vec3(p) - house);
+        const Vec3 top_left = Vec3(v.points.front()) - house, top_right = Vec3(v.points[c.cols - 1]) - house;
+        // The rod: the window's top edge, its width.
+        EXPECT_NEAR(top_left.x, wlo.x, 1e-4);
+        EXPECT_NEAR(top_right.x, whi.x, 1e-4);
+        EXPECT_NEAR(top_left.y, whi.y, 1e-4);
+        // Within the window's sides (a particle spacing of sway).
+        EXPECT_GE(lo.x, wlo.x - dx);
+        EXPECT_LE(hi.x, whi.x + dx);
+        EXPECT_NEAR(hi.y, whi.y, dy);
+        if (phase == 0) {  // at rest: exactly the window's height
+          EXPECT_NEAR(hi.x - lo.x, whi.x - wlo.x, dx);
+          EXPECT_NEAR(hi.y - lo.y, whi.y - wlo.y, dy);
+          EXPECT_NEAR(lo.y, wlo.y, dy);
+        } else {  // hanging: down to the window's bottom, stretched at most by its weight
+          EXPECT_LE(lo.y, wlo.y + dy);
+          EXPECT_GE(lo.y, wlo.y - stretch - dy);
+        }
+      }
+      for (int s = 0; phase == 0 && s < std::lround(3.0 / f.spec.dt); ++s) sim.step();
+    }
+  }
+  // The sizes round-trip through the scene writer, and the flight with them.
+  const std::string text = scene_to_toml(f.spec);
+  EXPECT_NE(text.find("sizes = [["), std::string::npos);
+  const SceneSpec back = load_scene_string(text, "written.toml", dir);
+  std::string diff;
+  EXPECT_TRUE(scene_equal(f.spec, back, &diff)) << diff;
+  Simulation a(f.spec, "custom"), b(back, "custom");
+  for (int s = 0; s < 60; ++s) a.step(), b.step();
+  EXPECT_EQ(a.state_hash(), b.state_hash());
+  // A state saved with them restores into a simulation of the written scene.
+  Simulation restored(back, "custom");
+  restored.restore_state(a.save_state());
+  for (int s = 0; s < 30; ++s) a.step(), restored.step();
+  EXPECT_EQ(a.state_hash(), restored.state_hash());
   fs::remove_all(dir);
 }
 
@@ -336,6 +437,7 @@ TEST(HouseMeshCli, OptionAndSceneTableFlyTheSame) {
   fs::remove_all(dir);
 }
 
+// Bad house meshes, and bad curtains.sizes, as a user meets them.
 TEST(HouseMeshCli, BadHouseMeshesAreOneLineAndExitTwo) {
   const fs::path dir = test::fresh_dir("house_bad");
   const fs::path mesh = write_named_house(dir);
@@ -344,9 +446,15 @@ TEST(HouseMeshCli, BadHouseMeshesAreOneLineAndExitTwo) {
     s << "extends = \"seed\"\n[house]\nchimney_node = \"flue\"\n[meshes]\nhouse = "
          "\"named_house.obj\"\n";
   }
+  {
+    std::ofstream s(dir / "bad_sizes.toml");  // the seed has two rods: one size is one too few
+    s << "extends = \"seed\"\n[curtains]\nsizes = [[1.0, 1.0]]\n";
+  }
   const std::string no_triangles = std::string(LAHAUT_TEST_DATA) + "/bad/no_triangles.obj";
   const std::vector<std::vector<std::string>> runs = {
       {"step", "--scene", (dir / "bad_node.toml").string()},
+      {"step", "--scene", (dir / "bad_sizes.toml").string()},
+      {"export", "--scene", (dir / "bad_sizes.toml").string(), "--out", (dir / "out.glb").string()},
       {"step", "--house-mesh", no_triangles},
       {"export", "--house-mesh", no_triangles, "--out", (dir / "out.glb").string()},
   };

@@ -68,6 +68,7 @@ void perturb(const Key& k, SceneSpec& s) {
     else if constexpr (std::is_same_v<T, Vec3>) v = 1.5 * v + Vec3{0.3, 0.2, 0.1};
     else if constexpr (std::is_same_v<T, float>) v = 1.5f * v + 0.1f;
     else if constexpr (std::is_same_v<T, glm::vec3>) v = 0.5f * v + glm::vec3(0.1f);
+    else if constexpr (std::is_same_v<T, std::vector<Vec2>>) v.push_back(Vec2{0.5});
     else v.push_back(Vec3{0.5});
   });
 }

@@ -14,7 +14,7 @@ namespace {
 double max_strain(const custom::CurtainSet& c, int curtain, int kind) {
   double worst = 0.0;
   const Vec3* p = c.points(curtain);
-  for (const auto& s : c.springs())
+  for (const auto& s : c.springs(curtain))
     if (s.kind == kind) worst = std::max(worst, glm::length(p[s.j] - p[s.i]) / s.rest - 1.0);
   return worst;
 }

@@ -28,6 +28,7 @@ struct Perturb {
   void operator()(std::string& v) const { v += "x"; }
   void operator()(Vec3& v) const { v += Vec3(1.0); }
   void operator()(std::vector<Vec3>& v) const { v.push_back(Vec3(0.5)); }
+  void operator()(std::vector<Vec2>& v) const { v.push_back(Vec2(0.5)); }
 };
 
 TEST(SceneKeys, EachKeyReachesItsOwnMember) {
@@ -76,8 +77,9 @@ TEST(SceneKeys, AsManyKeysAsSceneSpecHasFields) {
   EXPECT_EQ(sizeof(StringSpec), 11 * d + 2 * str + 8 /* int particles, padded */);
   EXPECT_EQ(count["air"], 6);
   EXPECT_EQ(sizeof(AirSpec), 5 * d + v);
-  EXPECT_EQ(count["curtains"], 15);
-  EXPECT_EQ(sizeof(CurtainSpec), 16 /* 3 ints, padded */ + 10 * d + vec + 8 /* bool, padded */);
+  EXPECT_EQ(count["curtains"], 16);
+  EXPECT_EQ(sizeof(CurtainSpec), 16 /* 3 ints, padded */ + 10 * d + vec + 8 /* bool, padded */ +
+                                     sizeof(std::vector<Vec2>));
   EXPECT_EQ(count["thrust"], 2);
   EXPECT_EQ(sizeof(ThrustSpec), 2 * d);
   EXPECT_EQ(count["ground"], 3);

@@ -64,6 +64,7 @@ TEST(SceneRoundTrip, AwkwardValuesSurviveExactly) {
   s.balloons.palette = {{0.0, 1.0, 1.0 / 255.0}};
   s.curtains.count = 3;
   s.curtains.rods = {{0, 0, 0}, {1, 2, 3}, {-0.5, 1e-9, 7}};
+  s.curtains.sizes = {{1.0 / 3.0, 2.0}, {1e-9, 1000.0}, {0.1 + 0.2, 7.0}};
   s.balloons.capacity = 1000;
   // Single-precision keys: written as the float's shortest text, read back to the same float.
   s.flock.cohesion = 0.1f + 0.2f;
@@ -202,6 +203,16 @@ TEST(SceneValues, ArraysReplaceTheirBase) {
   const SceneSpec s = load_text("extends = \"seed\"\n[curtains]\ncount = 1\nrods = [[0, 1, 2]]\n");
   ASSERT_EQ(s.curtains.rods.size(), 1u);
   EXPECT_EQ(s.curtains.rods[0], Vec3(0.0, 1.0, 2.0));
+}
+
+TEST(SceneValues, CurtainSizesReadOnePerRod) {
+  const SceneSpec s = load_text("extends = \"seed\"\n[curtains]\nsizes = [[0.5, 1], [2, 1.5]]\n");
+  ASSERT_EQ(s.curtains.sizes.size(), 2u);
+  EXPECT_EQ(s.curtains.size_of(0), Vec2(0.5, 1.0));
+  EXPECT_EQ(s.curtains.size_of(1), Vec2(2.0, 1.5));
+  const SceneSpec plain = load_text("extends = \"seed\"\n");
+  EXPECT_TRUE(plain.curtains.sizes.empty());  // []: every curtain width x height
+  EXPECT_EQ(plain.curtains.size_of(1), Vec2(plain.curtains.width, plain.curtains.height));
 }
 
 TEST(SceneValues, LargeSeedAsIntegerOrString) {
