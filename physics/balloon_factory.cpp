@@ -332,6 +332,16 @@ BalloonInit BalloonFactory::spawn(const Vec3& house_position,
   const Vec3 anchor = house_position + b.anchor;
   b.position = anchor + Vec3{0.0, spec_.balloons.spawn_height, 0.0};
   b.velocity = Vec3{v * std::cos(theta), v, v * std::sin(theta)};
+  if (spec_.canopy.size_by_height > 0.0) {  // sized before the room check: the room is for it
+    double lo_y = INFINITY, hi_y = -INFINITY;
+    if (canopy_) {
+      lo_y = house_position.y + canopy_->lo().y, hi_y = house_position.y + canopy_->hi().y;
+    } else {
+      for (const PlacedSphere& o : occupied)
+        if (o.canopy) lo_y = std::min(lo_y, o.centre.y), hi_y = std::max(hi_y, o.centre.y);
+    }
+    if (hi_y > lo_y) scale_balloon(b, height_scale(spec_, (b.position.y - lo_y) / (hi_y - lo_y)));
+  }
 
   double r_max = b.radius;
   Vec3 lo = b.position, hi = b.position;

@@ -18,6 +18,7 @@ namespace lahaut {
 struct PlacedSphere {
   Vec3 centre;
   double radius;
+  bool canopy = false;  // an attached balloon's big sphere: the canopy's height range for spawn
 };
 
 struct BalloonInit {
@@ -68,6 +69,10 @@ class BalloonFactory {
   // clear of `occupied` (the balloons' spheres now, world frame). Otherwise it appears at rest,
   // moving with the house, at the free spot nearest to it (its string lengthened when that spot
   // is beyond its reach): never inside another balloon, the house or the ground.
+  // canopy.size_by_height: it takes the scale of the height it is spawned at (spawn_height above
+  // its anchor) in the canopy as it is (the lowest to the highest `canopy` sphere centre; with a
+  // shape, the shape's bounds), clamped; its drawn size when there is no such range. Spawned
+  // below the canopy, as spawn_height puts it, it is the size of the canopy's bottom.
   BalloonInit spawn(const Vec3& house_position, const std::vector<PlacedSphere>& occupied = {},
                     const Vec3& house_velocity = Vec3{0.0});
   // Where the random draws stand (Backend::save_state / restore_state).

@@ -146,6 +146,24 @@ Difference difference(const Run& a, const Run& b) {
   return d;
 }
 
+// The model's equilibrium for the balloons still attached at the end of `sim`'s run, each with
+// its own lift factor (forces::balloon_lift_factor: canopy.size_by_height makes the bottom's
+// smaller balloons lift less; 1 each when off). Seed model: H ln(lift sum_i f_i / W). Tethers:
+// the closed form over each balloon's height above the house (forces::tethers_equilibrium_altitude).
+double stated_equilibrium(const SceneSpec& spec, const Simulation& sim) {
+  const WorldSnapshot& snap = sim.snapshot();
+  std::vector<double> heights, factors;
+  double units = 0.0;
+  for (const BalloonView& b : snap.balloons) {
+    if (!b.attached) continue;
+    heights.push_back(b.position.y - snap.house_position.y);
+    factors.push_back(forces::balloon_lift_factor(spec, b.radius));
+    units += factors.back();
+  }
+  if (forces::lift_by_tethers(spec)) return forces::tethers_equilibrium_altitude(spec, heights, factors);
+  return forces::equilibrium_altitude(spec, static_cast<int>(heights.size()), units);
+}
+
 void write_summary(std::ostream& out, const SceneSpec& spec, const ScriptedControls& script, double seconds,
                    const std::vector<Run>& runs, const std::string& plot_note,
                    const std::vector<fidelity::Result>* closed_forms) {
@@ -215,7 +233,7 @@ void write_summary(std::ostream& out, const SceneSpec& spec, const ScriptedContr
     const Row* end = runs.empty() ? nullptr : row_at(runs[0], static_cast<long>(runs[0].rows.size()) - 1);
     const int attached = end ? end->s.balloons_attached : 0;
     metric(out, runs, "final altitude (model's equilibrium for the " + std::to_string(attached) + " left: " +
-                          fmt(forces::equilibrium_altitude(spec, attached), 2) + ")",
+                          fmt(runs.empty() ? spec.ground.height : stated_equilibrium(spec, *runs[0].sim), 2) + ")",
            [](const Run& r) { return r.rows.empty() ? std::string("-") : fmt(r.rows.back().x.y, 3); });
   }
   out << "\n";

@@ -91,7 +91,7 @@ void BulletBackend::step(double dt, const Controls& controls) {
     occupied.reserve(2 * s.balloons.size());
     for (const auto& b : s.balloons) {
       const btVector3 c = b->body->getWorldTransform().getOrigin();
-      occupied.push_back({bullet::to_vec(c), b->init.radius});
+      occupied.push_back({bullet::to_vec(c), b->init.radius, b->attached});
       occupied.push_back({bullet::to_vec(c - bullet::balloon_axis(*b) * static_cast<btScalar>(b->init.offset)),
                           b->init.small_radius});
     }

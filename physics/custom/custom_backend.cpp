@@ -89,7 +89,7 @@ void CustomBackend::add_balloon() {
   std::vector<PlacedSphere> occupied;
   occupied.reserve(2 * static_cast<size_t>(balloons_.size()));
   for (int k = 0; k < balloons_.size(); ++k) {
-    occupied.push_back({balloons_.p[k], balloons_.radius[k]});
+    occupied.push_back({balloons_.p[k], balloons_.radius[k], balloons_.attached[k] != 0});
     occupied.push_back({balloons_.small_centre(k), balloons_.small_radius[k]});
   }
   const BalloonInit b = factory_->spawn(house_.p, occupied, house_.v);

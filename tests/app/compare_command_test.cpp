@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -124,6 +126,45 @@ TEST(CompareCommand, UpCanopyLiftsOffAndLetsAThirdGo) {
   const auto& b = runs.at("bullet");
   ASSERT_EQ(c.size(), b.size());
   for (size_t i = 0; i < c.size(); i += 30) EXPECT_NEAR(std::stod(c[i][y]), std::stod(b[i][y]), 0.25) << i;
+  fs::remove_all(dir);
+}
+
+// The summary's "final altitude (model's equilibrium for the N left: Y)" row: Y and the custom
+// column's altitude.
+bool equilibrium_row(const std::string& md, int& left, double& stated, double& custom_y) {
+  const std::string key = "final altitude (model's equilibrium for the ";
+  const size_t at = md.find(key);
+  if (at == std::string::npos) return false;
+  const std::string line = md.substr(at, md.find('\n', at) - at);
+  if (std::sscanf(line.c_str() + key.size(), "%d left: %lf) | %lf", &left, &stated, &custom_y) != 3) return false;
+  return true;
+}
+
+// Under canopy.size_by_height each balloon lifts (s / s_mean)^3 of one: the stated equilibrium is
+// the factors' (H ln(lift sum_i f_i / W), the seed model), where the custom run hovers at the end
+// (within the 3% of canopy_size_by_height_test's seed-model hover), and measurably below the one
+// equal lifts would give (H ln(n lift / W)), which the line stated before.
+TEST(CompareCommand, TheStatedEquilibriumFollowsTheBalloonsLiftFactors) {
+  const fs::path dir = fresh_dir("size_by_height");
+  fs::create_directories(dir);
+  {
+    std::ofstream f(dir / "sized.toml");
+    f << "extends = \"seed\"\n[canopy]\nsize_by_height = 0.8\n";
+  }
+  const double seconds = 480.0;  // the seed model bobs a long while: settled after 160 s of coast
+  const CliResult r = run_lahaut("compare --scene " + (dir / "sized.toml").string() + " --balloons 15 --seconds " +
+                                 std::to_string(seconds) + " --out " + (dir / "out").string() + " --no-plot");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = slurp(dir / "out" / "summary.md");
+  int left = 0;
+  double stated = 0.0, custom_y = 0.0;
+  ASSERT_TRUE(equilibrium_row(md, left, stated, custom_y)) << md;
+  EXPECT_EQ(left, 10);
+  ASSERT_GT(stated, 1.0) << "the house must fly for the test to say anything";
+  EXPECT_NEAR(custom_y, stated, 0.03 * stated);
+  // Equal lifts: H ln(n lift / W) of the seed (H = 10, lift 1 per balloon, W = 4).
+  const double equal = 10.0 * std::log(left * 1.0 / 4.0);
+  EXPECT_GT(equal - stated, 0.1 * stated) << "the factors do not matter here: the test shows nothing";
   fs::remove_all(dir);
 }
 

@@ -167,7 +167,69 @@ Hover settle(const std::string& backend_name, const SceneSpec& spec, double seco
   return h;
 }
 
+// An added balloon ("add") takes the scale of the height it is spawned at in the canopy as it is
+// (its attached big spheres' lowest to highest centre), clamped: the same draws as with the key
+// off, times height_scale there. Below the canopy (where spawn_height puts it) it is the bottom's
+// size; halfway up, halfway along the ratio's line; with no canopy, its drawn size.
+TEST(SizeByHeight, AnAddedBalloonTakesTheScaleOfWhereItIsSpawned) {
+  SceneSpec on = small_up();
+  on.canopy.size_by_height = 0.6;
+  SceneSpec off = on;
+  off.canopy.size_by_height = 0.0;
+  const Vec3 house{0.0, 1.0, 0.0};
+  const double anchor_y = house.y + on.house.chimney.y;
+  // A canopy from 4 to 8 above the anchor, off to the side (the spawn spot stays free), and a
+  // free balloon far above it, which is not the canopy.
+  const std::vector<PlacedSphere> canopy = {{{40.0, anchor_y + 4.0, 0.0}, 0.3, true},
+                                            {{42.0, anchor_y + 8.0, 0.0}, 0.3, true},
+                                            {{40.0, anchor_y + 30.0, 0.0}, 0.3, false}};
+  struct Case {
+    double spawn_height, t;
+  };
+  for (const Case c : {Case{1.5, 0.0}, Case{6.0, 0.5}, Case{7.0, 0.75}, Case{12.0, 1.0}}) {
+    SCOPED_TRACE(c.spawn_height);
+    on.balloons.spawn_height = off.balloons.spawn_height = c.spawn_height;
+    BalloonFactory a(off), b(on);
+    const BalloonInit drawn = a.spawn(house, canopy), sized = b.spawn(house, canopy);
+    const double m = 0.6 + 0.4 * c.t;
+    EXPECT_NEAR(sized.radius, drawn.radius * m, 1e-12);
+    EXPECT_NEAR(sized.small_radius, drawn.small_radius * m, 1e-12);
+    EXPECT_NEAR(sized.offset, drawn.offset * m, 1e-12);
+    EXPECT_EQ(sized.position, drawn.position);  // spawned at the same free spot
+    EXPECT_EQ(b.rng_state(), a.rng_state());    // with the same draws
+  }
+  // No canopy (no attached balloon): the drawn size.
+  BalloonFactory a(off), b(on);
+  EXPECT_EQ(b.spawn(house, {}).radius, a.spawn(house, {}).radius);
+}
+
 class SizeByHeightFlight : public ::testing::TestWithParam<std::string> {};
+
+// On both backends the add event spawns the factory's balloon: the size of the canopy's bottom
+// (spawned below it), so it lifts the bottom's share (its lift factor is its radius's).
+TEST_P(SizeByHeightFlight, AddedBalloonsAreTheSizeOfTheCanopysBottom) {
+  SceneSpec spec = small_up();
+  spec.canopy.size_by_height = 0.6;
+  std::unique_ptr<Backend> b = make_backend(GetParam());
+  b->build(spec);
+  for (int i = 0; i < 30; ++i) b->step(spec.dt, Controls{});
+  WorldSnapshot before;
+  b->snapshot(before);
+  Controls add;
+  add.add_balloons = 1;
+  b->step(spec.dt, add);
+  WorldSnapshot after;
+  b->snapshot(after);
+  ASSERT_EQ(after.balloons.size(), before.balloons.size() + 1);
+  const double r = after.balloons.back().radius;
+  const BalloonSpec& bs = spec.balloons;
+  // The drawn size (radius x [1, 1.2]) times the bottom's 0.6: below every drawn size.
+  ASSERT_GT(0.6 * bs.scale_max, 0.0);
+  ASSERT_LT(0.6 * bs.scale_max, bs.scale_min);
+  EXPECT_GE(r, 0.6 * bs.radius * bs.scale_min - 1e-6);
+  EXPECT_LE(r, 0.6 * bs.radius * bs.scale_max + 1e-6);
+}
+
 
 TEST_P(SizeByHeightFlight, TheHouseHoversWhereTheBalloonsVolumesLiftIt) {
   SceneSpec spec = small_up();
