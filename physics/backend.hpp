@@ -63,6 +63,9 @@ class Backend {
   // Threads a step may use (`lahaut bench --threads`); a backend that cannot use more ignores
   // it. The custom backend's results do not depend on it.
   virtual void set_threads(int /*threads*/) {}
+  // Threads its steps use now: at most what set_threads allowed (the custom backend takes a
+  // second one only where a step has enough work to share).
+  virtual int threads() const { return 1; }
   // The whole state of the world, scene and live parameters included: restore_state of these
   // bytes (on any backend object of the same kind, built or not) continues exactly as this one
   // would, bit for bit (docs/robustness.md says how each backend does it). restore_state throws

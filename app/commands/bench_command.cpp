@@ -74,6 +74,7 @@ nlohmann::json bench_one(const SceneSpec& spec, const std::string& backend, cons
   j["peak_resident_mb"] = peak_resident_bytes() / 1048576.0;
   j["balloons"] = spec.balloons.count;
   j["threads"] = o.threads;
+  j["threads_used"] = sim.backend().threads();  // the custom backend keeps a small scene to one
   return j;
 }
 
@@ -107,7 +108,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--steps", o->steps, "measured steps")->check(in_range(1, 10000000))->capture_default_str();
   cmd->add_option("--warmup", o->warmup, "steps run before measuring")->check(in_range(0, 10000000))->capture_default_str();
-  cmd->add_option("--threads", o->threads, "threads a step may use (custom: 1 or 2; the 8 ms goal is for 1)")
+  cmd->add_option("--threads", o->threads, "threads a step may use (custom: 1 or 2, the second only for scenes of 4,000 balloons or more: threads_used says)")
       ->check(in_range(1, 2))
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print one JSON object");

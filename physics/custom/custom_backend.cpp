@@ -18,8 +18,16 @@ CustomBackend::CustomBackend() { build(SceneSpec{}); }
 CustomBackend::~CustomBackend() = default;
 
 void CustomBackend::set_threads(int threads) {
-  worker_->set_threads(std::clamp(threads, 1, 2));
-  custom::Worker* w = worker_->threads() > 1 ? worker_.get() : nullptr;
+  threads_allowed_ = std::clamp(threads, 1, 2);
+  worker_->set_threads(threads_allowed_);
+  choose_threads(true);
+}
+
+void CustomBackend::choose_threads(bool again) {
+  const bool want = worker_->threads() > 1 && balloons_.size() >= kParallelFromBalloons;
+  if (want == parallel_ && !again) return;
+  parallel_ = want;
+  custom::Worker* w = want ? worker_.get() : nullptr;
   solver_.set_worker(w);
   strings_.set_worker(w);
 }
@@ -54,6 +62,7 @@ void CustomBackend::build(const SceneSpec& spec) {
 }
 
 void CustomBackend::start_fresh() {
+  choose_threads(true);
   stats_ = StepStats{};
   string_measure_.reset();
   watch_ = SoundnessWatch{};
@@ -168,6 +177,7 @@ void CustomBackend::step(double dt, const Controls& controls) {
   remove_expired();
   for (int k = 0; k < controls.release_balloons; ++k) release_balloon();
   for (int k = 0; k < controls.add_balloons; ++k) add_balloon();
+  choose_threads();  // the count may have crossed kParallelFromBalloons
 
   if (dt > 0.0) {
     const Vec3 house_p0 = house_.p;

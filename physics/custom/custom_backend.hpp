@@ -53,8 +53,12 @@ class CustomBackend : public Backend {
   // 1 or 2: a second thread takes half of the balloons' slot passes, of the contact sweeps
   // (the pairs of one half of the canopy, while the caller does the other half's, then the pairs
   // across on one thread) and of the awake strings; the results are the same either way.
+  // A second thread is used only while the scene has kParallelFromBalloons balloons or more:
+  // below that a step's jobs are too short to pay for handing half of each over (two threads
+  // made `up`, 400 balloons, ten times slower), so a small scene keeps to one by itself.
   void set_threads(int threads) override;
-  int threads() const { return worker_->threads(); }
+  int threads() const override { return parallel_ ? 2 : 1; }
+  static constexpr int kParallelFromBalloons = 4000;
 
   // Access to the parts, for tests and tools (writing into them is for tests).
   const SceneSpec& spec() const { return spec_; }
@@ -117,6 +121,11 @@ class CustomBackend : public Backend {
   custom::HouseState house_;
   custom::BalloonSet balloons_;
   std::unique_ptr<custom::Worker> worker_ = std::make_unique<custom::Worker>();
+  int threads_allowed_ = 1;  // set_threads's
+  bool parallel_ = false;    // the worker is handed to the solver and the strings
+  // Hands the worker to the parts, or takes it back, as the balloon count now asks (again:
+  // whatever they hold now, as new parts hold none).
+  void choose_threads(bool again = false);
   custom::BalloonSolver solver_;
   AirGusts gusts_;  // follows spec_.air and spec_.seed, at each step
   custom::StringSet strings_;

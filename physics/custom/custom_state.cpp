@@ -142,7 +142,7 @@ void CustomBackend::restore_state(const std::vector<uint8_t>& bytes) {
   curtains_ = std::move(curtains);
   solver_ = std::move(solver);
   keep_.reserve(capacity);
-  set_threads(threads());  // the new parts take the worker
+  choose_threads(true);  // the new parts take the worker
   stats_ = StepStats{};
   string_measure_.reset();
   watch_ = watch;

@@ -103,18 +103,45 @@ TEST(CustomFilm, TheStepLoopAllocatesNothingOnceTheCanopyHasSettled) {
 
 TEST(CustomFilm, OneThreadOrTwoGiveTheSameState) {
   SceneSpec s = film_scene();
-  s.balloons.count = 1500;
+  s.balloons.count = CustomBackend::kParallelFromBalloons;
   CustomBackend one, two;
   two.set_threads(2);
-  ASSERT_EQ(two.threads(), 2);
   one.build(s);
   two.build(s);
+  ASSERT_EQ(two.threads(), 2);
   for (int i = 0; i < 40; ++i) {
     one.step(s.dt, {});
     two.step(s.dt, {});
   }
   EXPECT_EQ(one.state_hash(), two.state_hash());
   EXPECT_EQ(one.stats().max_penetration_ratio, two.stats().max_penetration_ratio);
+}
+
+// A scene too small to share its step keeps to one thread by itself, with two allowed, and takes
+// the second once balloons added in flight bring it to kParallelFromBalloons; the state is the
+// one-thread run's throughout.
+TEST(CustomFilm, ASmallSceneKeepsToOneThreadUntilItGrows) {
+  SceneSpec s = film_scene();
+  s.balloons.count = CustomBackend::kParallelFromBalloons - 2;
+  CustomBackend one, two;
+  two.set_threads(2);
+  one.build(s);
+  two.build(s);
+  EXPECT_EQ(two.threads(), 1);
+  Controls add;
+  add.add_balloons = 1;
+  for (int i = 0; i < 4; ++i) {
+    one.step(s.dt, add);
+    two.step(s.dt, add);
+    EXPECT_EQ(two.threads(), i == 0 ? 1 : 2) << "step " << i;
+  }
+  for (int i = 0; i < 20; ++i) {
+    one.step(s.dt, {});
+    two.step(s.dt, {});
+  }
+  EXPECT_EQ(one.state_hash(), two.state_hash());
+  two.set_threads(1);
+  EXPECT_EQ(two.threads(), 1);
 }
 
 TEST(CustomFilm, SameSceneSameHash) {
