@@ -178,7 +178,7 @@ void apply_balloon_forces(Scene& s, double dt) {
     if (strings_pull && bp->attached) f += forces::string_pull(s.spec, v);
     body.applyCentralForce(to_bt(f));
     if (shaping && bp->attached) {
-      const Vec3 hold = forces::canopy_hold(shape, s.spec.canopy.hold, s.spec.balloons.mass, house_base(s), house_velocity(s), x, v);
+      const Vec3 hold = forces::canopy_hold(shape, s.spec.canopy.hold, house_base(s), x);
       body.applyCentralForce(to_bt(hold));
       hold_sum += hold;
     }
