@@ -20,6 +20,7 @@ int run_cli(std::vector<std::string> args) {
   lahaut::cli::add_bench_command(app, exit_code);
   lahaut::cli::add_compare_command(app, exit_code);
   lahaut::cli::add_export_command(app, exit_code);
+  lahaut::cli::add_canopy_shape_command(app, exit_code);
 #ifdef LAHAUT_WITH_GUI
   lahaut::cli::add_gui_commands(app, exit_code);
 #endif

@@ -9,6 +9,9 @@ add_library(lahaut_physics_core STATIC ${CORE_SOURCES})
 target_include_directories(lahaut_physics_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR})
 target_link_libraries(lahaut_physics_core PUBLIC glm::glm tomlplusplus::tomlplusplus)
 target_compile_definitions(lahaut_physics_core PUBLIC LAHAUT_ASSET_DIR="${LAHAUT_ASSET_DIR}")
+# The built-in canopy shapes keep their OBJs' bytes (tests/app/canopy_cli_test.cpp): no fused
+# multiply-adds (GCC contracts a * b + c where the target has them), one rounding per operation.
+set_source_files_properties(canopy_builtin_shapes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 file(GLOB CUSTOM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/custom/*.cpp)
 add_library(lahaut_custom STATIC ${CUSTOM_SOURCES})

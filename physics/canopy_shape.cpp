@@ -11,6 +11,7 @@
 
 #include <glm/common.hpp>
 
+#include "canopy_builtin_shapes.hpp"
 #include "scene_error.hpp"
 
 namespace lahaut {
@@ -73,17 +74,23 @@ void check_closed(const SceneSpec& spec, const std::vector<Vec3>& tri) {
 
 CanopyShape::CanopyShape(const SceneSpec& spec) {
   const CanopySpec& c = spec.canopy;
-  if (c.triangles.empty()) fail(spec, "no mesh was loaded (the app reads the file before a build)");
-  if (c.triangles.size() % 3 != 0) fail(spec, "the triangle list is not a multiple of 3 corners");
-  check_closed(spec, c.triangles);
+  // A built-in shape (a name without a file extension) is built here; a file's triangles are the
+  // app's to load.
+  const std::vector<Vec3> builtin = c.triangles.empty() && canopy_shapes::is_builtin(c.shape)
+                                        ? canopy_shapes::triangles(c.shape)
+                                        : std::vector<Vec3>{};
+  const std::vector<Vec3>& triangles = builtin.empty() ? c.triangles : builtin;
+  if (triangles.empty()) fail(spec, "no mesh was loaded (the app reads the file before a build)");
+  if (triangles.size() % 3 != 0) fail(spec, "the triangle list is not a multiple of 3 corners");
+  check_closed(spec, triangles);
 
   Vec3 mlo{1e300}, mhi{-1e300};
-  for (const Vec3& p : c.triangles) mlo = glm::min(mlo, p), mhi = glm::max(mhi, p);
+  for (const Vec3& p : triangles) mlo = glm::min(mlo, p), mhi = glm::max(mhi, p);
   const Vec3 ext = mhi - mlo;
   const double e = std::max({ext.x, ext.y, ext.z});
   double v6 = 0.0;  // six times the signed volume (the divergence theorem over the triangles)
-  for (size_t t = 0; t < c.triangles.size(); t += 3)
-    v6 += dot(c.triangles[t] - mlo, cross(c.triangles[t + 1] - mlo, c.triangles[t + 2] - mlo));
+  for (size_t t = 0; t < triangles.size(); t += 3)
+    v6 += dot(triangles[t] - mlo, cross(triangles[t + 1] - mlo, triangles[t + 2] - mlo));
   if (!(e > 0.0) || !(std::abs(v6) / 6.0 > 1e-6 * e * e * e))
     fail(spec, "the shape has no volume (its triangles enclose " + std::to_string(std::abs(v6) / 6.0) +
                    " cubic units in a box " + point_text(ext) + ")");
@@ -91,8 +98,8 @@ CanopyShape::CanopyShape(const SceneSpec& spec) {
   // Placed: the largest extent is `size`, the bounds' centre `offset` above the anchor.
   const double k = c.size / e;
   const Vec3 centre = spec.house.chimney + c.offset, mid = 0.5 * (mlo + mhi);
-  std::vector<Vec3> tri(c.triangles.size());
-  for (size_t i = 0; i < tri.size(); ++i) tri[i] = centre + k * (c.triangles[i] - mid);
+  std::vector<Vec3> tri(triangles.size());
+  for (size_t i = 0; i < tri.size(); ++i) tri[i] = centre + k * (triangles[i] - mid);
   lo_ = centre - 0.5 * k * ext;
   hi_ = centre + 0.5 * k * ext;
   volume_ = std::abs(v6) / 6.0 * k * k * k;

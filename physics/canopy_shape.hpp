@@ -1,5 +1,5 @@
-// CanopyShape: the art-directed canopy's closed mesh (CanopySpec: triangles the app loaded, its
-// size and offset above the strings' anchor) as a solid in the house frame. It answers two
+// CanopyShape: the art-directed canopy's closed mesh (CanopySpec: triangles the app loaded, or a
+// built-in shape's, canopy_builtin_shapes.hpp; its size and offset above the strings' anchor) as a solid in the house frame. It answers two
 // questions: is a point inside (the layout fills only inside spots; the tests count balloons in
 // it), and where is the nearest point inside (the shaper force of canopy_shaper.hpp pulls toward
 // it). Both are answered from grids built once here, so a step pays a lookup per balloon:

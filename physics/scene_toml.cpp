@@ -16,6 +16,7 @@
 #include <optional>
 #include <type_traits>
 
+#include "canopy_builtin_shapes.hpp"
 #include "scene_key_set.hpp"
 #include "scene_keys.hpp"
 #include "scenes/scene_registry.hpp"
@@ -335,11 +336,13 @@ void resolve_mesh_path(const Key& key, SceneSpec& spec, const fs::path& base_dir
 
 // canopy.shape, relative to the directory of the file that names it when it is there; else as
 // written, for the app's loader to find among the shipped meshes (assets/meshes/canopy/), so a
-// registered scene and its file name a shipped shape alike.
+// registered scene and its file name a shipped shape alike. A built-in shape's name (no file
+// extension: canopy_builtin_shapes.hpp) stays a name.
 void resolve_canopy_path(SceneSpec& spec, const fs::path& base_dir) {
   std::string& member = spec.canopy.shape;
   const fs::path p{member};
   std::error_code ec;
+  if (canopy_shapes::is_builtin(member)) return;  // a built-in shape's name, never a file
   if (!member.empty() && p.is_relative() && !base_dir.empty() && fs::is_regular_file(base_dir / p, ec))
     member = (base_dir / p).lexically_normal().string();
 }

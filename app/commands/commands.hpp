@@ -12,6 +12,7 @@ void add_step_command(CLI::App& app, int& exit_code);
 void add_bench_command(CLI::App& app, int& exit_code);
 void add_compare_command(CLI::App& app, int& exit_code);  // both backends, scripted flight
 void add_export_command(CLI::App& app, int& exit_code);   // a baked glTF 2.0 flight (app/export/)
+void add_canopy_shape_command(CLI::App& app, int& exit_code);  // a built-in canopy shape as an OBJ
 #ifdef LAHAUT_WITH_GUI
 void add_gui_commands(CLI::App& app, int& exit_code);  // render, run (commands/gui/)
 #endif

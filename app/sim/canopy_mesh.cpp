@@ -6,6 +6,7 @@
 #include "asset_io/asset_error.hpp"
 #include "asset_io/asset_paths.hpp"
 #include "asset_io/mesh_data.hpp"
+#include "physics/canopy_builtin_shapes.hpp"
 #include "physics/canopy_shape.hpp"
 #include "physics/scene_error.hpp"
 
@@ -13,10 +14,19 @@ namespace lahaut {
 
 namespace fs = std::filesystem;
 
+namespace {
+std::string builtin_list() {
+  std::string out;
+  for (const std::string& n : canopy_shapes::names()) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+}  // namespace
+
 void load_canopy_mesh(SceneSpec& spec) {
   CanopySpec& c = spec.canopy;
   c.triangles.clear();
-  if (c.shape.empty()) return;
+  // A built-in shape (a name without a file extension) is built by the physics (CanopyShape).
+  if (c.shape.empty() || canopy_shapes::is_builtin(c.shape)) return;
   std::error_code ec;
   fs::path file{c.shape};
   if (!fs::is_regular_file(file, ec)) {
@@ -25,7 +35,8 @@ void load_canopy_mesh(SceneSpec& spec) {
       file = shipped;
     else
       throw SceneError("canopy.shape " + c.shape + ": no such file (nor in " +
-                       assets::asset_path("meshes/canopy").string() + ")");
+                       assets::asset_path("meshes/canopy").string() + "), nor a built-in shape (" +
+                       builtin_list() + ")");
   }
   assets::MeshData mesh;
   try {

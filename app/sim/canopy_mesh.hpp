@@ -10,7 +10,7 @@ namespace lahaut {
 
 // Where a canopy.shape is looked for: as given (a scene file resolves it against its own folder
 // when it is there), else among the shipped shapes (assets/meshes/canopy/). Nothing to do when
-// the scene has no shape. Throws SceneError (one line naming canopy.shape and the file).
+// the scene has no shape or a built-in one (canopy_builtin_shapes.hpp: the physics builds it). Throws SceneError (one line naming canopy.shape and the file).
 void load_canopy_mesh(SceneSpec& spec);
 
 }  // namespace lahaut

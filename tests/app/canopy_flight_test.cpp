@@ -1,5 +1,5 @@
 // The art-directed canopy (canopy.shape, canopy.hold; docs/canopy.md) as a user gets it: the
-// shipped test shapes (tools/canopy_shapes.py: an ellipsoid, a box, a heart) loaded the way the
+// shipped test shapes (assets/meshes/canopy/: an ellipsoid, a box, a heart) loaded the way the
 // commands load them (load_canopy_mesh), laid out and flown for 20 s. With the shaper on, at
 // least 90% of the balloon centres stay inside the shape and its outline (the canopy's silhouettes
 // from the front, the side and below, against the shape's) stays within 10% of the shape's width;
