@@ -15,8 +15,11 @@ using layout::dot;
 namespace {
 // Spacing of the candidate spots, in radii of the largest balloon: finer than the factory's 0.6,
 // so that the top-down packing is nearly as dense as the canopy presses itself in flight (with a
-// coarser one the canopy settles upward and drains the shape's bottom).
-constexpr double kShapeLatticeStep = 0.3;
+// coarser one the canopy settles upward and drains the shape's bottom). 0.2 rather than 0.3: the
+// shaper no longer shakes the canopy (canopy_shaper.hpp), and a calm canopy laid out at 0.3 pressed
+// itself denser and drained the tests' ellipsoid's lower flank (outline 11.4% off after 20 s at
+// hold 1000, against 7.5% at 0.2; it holds 411 balloons instead of 392).
+constexpr double kShapeLatticeStep = 0.2;
 }  // namespace
 
 CanopyPacking pack_canopy(const SceneSpec& spec, const CanopyShape& shape, const std::vector<BalloonInit>& balloons,

@@ -229,4 +229,31 @@ bool CanopyShape::voxel_inside(const Vec3& p) const {
 
 Vec3 CanopyShape::nearest_inside(const Vec3& p) const { return voxel_inside(p) ? p : target_[voxel(p)]; }
 
+// Outside the core, the targets blended trilinearly between the eight voxel centres around p (p
+// clamped to the centres' span first); p itself in a core voxel. A core voxel's target is its own
+// centre, so the pull still starts at hold times half a voxel where the core ends, as
+// nearest_inside's (a step normal to the core's face: it gives back on the way in what it took
+// on the way out), but it no longer jumps from one outside voxel to the next, where the nearest
+// core voxel changes sideways. Those jumps (up to hold times a voxel, about 110 at the film's
+// size and hold 300, against a balloon's lift of 5) did work around a loop: a balloon that
+// crossed voxel faces was kicked each time, and the film's pressed cloud canopy churned.
+Vec3 CanopyShape::pull_target(const Vec3& p) const {
+  if (voxel_inside(p)) return p;
+  int i0[3], i1[3];
+  double f[3];
+  for (int a = 0; a < 3; ++a) {
+    const double u = std::clamp((p[a] - field_lo_[a]) / voxel_ - 0.5, 0.0, dim_[a] - 1.0);
+    i0[a] = std::min(static_cast<int>(u), dim_[a] - 1);
+    i1[a] = std::min(i0[a] + 1, dim_[a] - 1);
+    f[a] = u - i0[a];
+  }
+  Vec3 q{0.0};
+  for (int c = 0; c < 8; ++c) {
+    const int x = c & 4 ? i1[0] : i0[0], y = c & 2 ? i1[1] : i0[1], z = c & 1 ? i1[2] : i0[2];
+    const double w = (c & 4 ? f[0] : 1.0 - f[0]) * (c & 2 ? f[1] : 1.0 - f[1]) * (c & 1 ? f[2] : 1.0 - f[2]);
+    if (w != 0.0) q += w * target_[(x * dim_[1] + y) * dim_[2] + z];
+  }
+  return q;
+}
+
 }  // namespace lahaut

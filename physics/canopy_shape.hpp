@@ -34,6 +34,9 @@ class CanopyShape {
   // p when its voxel is in the core, else the centre of the nearest core voxel (p clamped to the
   // voxel grid first: far away, the nearest from the grid's edge).
   Vec3 nearest_inside(const Vec3& p) const;
+  // The shaper's target: p in a core voxel; else nearest_inside's blended between the voxels
+  // around p (trilinear over their centres' targets), so that it moves continuously with p.
+  Vec3 pull_target(const Vec3& p) const;
 
   const Vec3& lo() const { return lo_; }  // bounds, house frame
   const Vec3& hi() const { return hi_; }

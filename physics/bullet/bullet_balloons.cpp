@@ -178,7 +178,11 @@ void apply_balloon_forces(Scene& s, double dt) {
     if (strings_pull && bp->attached) f += forces::string_pull(s.spec, v);
     body.applyCentralForce(to_bt(f));
     if (shaping && bp->attached) {
-      const Vec3 hold = forces::canopy_hold(shape, s.spec.canopy.hold, house_base(s), x);
+      // The damper explicit, as Bullet integrates every force: at most half of what would stop
+      // the balloon relative to the house in one tick, where the explicit sum stays smooth.
+      const forces::CanopyPull pull = forces::canopy_pull(shape, s.spec.canopy.hold, s.spec.balloons.mass, house_base(s), x);
+      const double damping = std::min(pull.damping, 0.5 * s.spec.balloons.mass / dt);
+      const Vec3 hold = pull.spring - damping * (v - house_velocity(s));
       body.applyCentralForce(to_bt(hold));
       hold_sum += hold;
     }

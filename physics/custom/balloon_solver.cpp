@@ -210,13 +210,12 @@ void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& ho
   const bool shaping = house.canopy && spec.canopy.hold > 0.0;
   hold_reaction_ = Vec3{0.0};
   if (shaping) {
-    hold_.assign(n_, Vec3{0.0});
+    hold_.assign(n_, forces::CanopyPull{});
     halves([&](int, int lo, int hi) {
       for (int s = lo; s < hi; ++s)
-        if (attached_[s]) hold_[s] = forces::canopy_hold(house.canopy, spec.canopy.hold, house.position, p_[s]);
+        if (attached_[s])
+          hold_[s] = forces::canopy_pull(house.canopy, spec.canopy.hold, m, house.position, p_[s]);
     });
-    if (forces::lift_by_tethers(spec))
-      for (int s = 0; s < n_; ++s) hold_reaction_ -= h * hold_[s];
   }
   double v_max2_half[2] = {0.0, 0.0}, worst_half[2] = {0.0, 0.0};
   halves([&](int half, int lo, int hi) {
@@ -225,8 +224,15 @@ void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& ho
       Vec3 f = forces::balloon_buoyancy(spec, p_[s].y, big_[s]) + weight_wind;
       if (strings_pull && attached_[s]) f += forces::string_pull(spec, v_[s]);
       if (gusts_) f += c * gusts_->at(p_[s], gust_t_);  // drag toward the gusts too: c (w + g - v)
-      if (shaping && attached_[s]) f += hold_[s];
-      const Vec3 v = keep * v_[s] + hm * f;
+      Vec3 v;
+      if (shaping && hold_[s].damping > 0.0) {
+        // The shaper's damper relative to the house, implicit (stable however stiff the hold):
+        // v' = keep v + hm (f + spring - d (v' - v_house)).
+        const forces::CanopyPull& pull = hold_[s];
+        v = (keep * v_[s] + hm * (f + pull.spring + pull.damping * house.velocity)) / (1.0 + hm * pull.damping);
+      } else {
+        v = keep * v_[s] + hm * f;
+      }
       v_[s] = v;
       const Vec3 ls = -u_[s] * offset_[s];
       ls_[s] = ls;
@@ -246,6 +252,11 @@ void BalloonSolver::solve_velocities(const SceneSpec& spec, const HouseFrame& ho
     v_max2_half[half] = v_max2;
     worst_half[half] = worst;
   });
+  // What the shaper gave each balloon, spring and damper at the new velocity: the house takes its
+  // opposite (summed in slot order: the same with one thread or two).
+  if (shaping && forces::lift_by_tethers(spec))
+    for (int s = 0; s < n_; ++s)
+      if (hold_[s].damping > 0.0) hold_reaction_ -= h * (hold_[s].spring - hold_[s].damping * (v_[s] - house.velocity));
   const double v_max2 = std::max(v_max2_half[0], v_max2_half[1]);
   const double worst = std::isnan(worst_half[0]) ? worst_half[0] : std::max(worst_half[0], worst_half[1]);
   if (!check || !(worst <= allowed_)) {

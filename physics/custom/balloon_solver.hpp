@@ -20,6 +20,7 @@
 #include "custom/contacts.hpp"
 #include "custom/worker.hpp"
 #include "canopy_shape.hpp"
+#include "canopy_shaper.hpp"
 #include "scene_spec.hpp"
 #include "state_io.hpp"
 
@@ -142,7 +143,7 @@ class BalloonSolver {
   SpatialHash grid_;
   // Scratch.
   std::vector<Vec3> centres_;
-  std::vector<Vec3> hold_;  // the shaper's force per slot (canopy.hold)
+  std::vector<forces::CanopyPull> hold_;  // the shaper's spring and damper per slot (canopy.hold)
   Vec3 hold_reaction_{0.0};  // its opposite's impulse on the house this substep (tethers model)
   std::vector<double> radii_;
   std::vector<SpherePair> found_;

@@ -113,8 +113,8 @@ std::vector<Vec3> fly(const SceneSpec& s, const std::string& backend, double sec
 
 // The shaper's stiffness the shapes are flown with: a balloon pressed out by the canopy's
 // buoyancy (some 5 per balloon, a few balloons deep) comes back from a few hundredths of the shape.
-// Softer holds less: at 300 the ellipsoid's outline ends 11.5% off on custom (about what no
-// shaper gives).
+// Softer holds less: at 300 the ellipsoid's outline ended 11.5% off on custom (about what no
+// shaper gave), measured with the shaper before its blend and damper and the 0.3 lattice.
 constexpr double kHoldForTests = 1000.0;
 
 const char* const kShapes[] = {"ellipsoid.obj", "box.obj", "heart.obj"};

@@ -5,6 +5,8 @@
 // count the shape cannot hold, each a one-line SceneError naming canopy.shape.
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+
 #include <cmath>
 #include <string>
 #include <vector>
@@ -61,9 +63,9 @@ TEST(CanopyShape, TheShaperPullsOnlyWhatIsOutsideTowardTheCore) {
   const CanopyShape shape(s);
   const Vec3 house{5.0, 1.0, -2.0};  // the shape moves with the house
   const Vec3 c = house + s.house.chimney + s.canopy.offset;
-  EXPECT_EQ(forces::canopy_hold(&shape, 100.0, house, c), Vec3{0.0});
+  EXPECT_EQ(forces::canopy_hold(&shape, 100.0, 1.0, house, Vec3{0.0}, c, Vec3{0.0}), Vec3{0.0});
   const Vec3 above = c + Vec3{0.0, 3.0, 0.0};  // a unit above the top face
-  const Vec3 f = forces::canopy_hold(&shape, 100.0, house, above);
+  const Vec3 f = forces::canopy_hold(&shape, 100.0, 1.0, house, Vec3{0.0}, above, Vec3{0.0});
   EXPECT_LT(f.y, -100.0) << "down, by at least hold times the unit it is out";
   EXPECT_NEAR(f.x, 0.0, 100.0 * 0.3);
   EXPECT_NEAR(f.z, 0.0, 100.0 * 0.3);
@@ -71,8 +73,40 @@ TEST(CanopyShape, TheShaperPullsOnlyWhatIsOutsideTowardTheCore) {
   const Vec3 q = above + f / 100.0 - house;
   EXPECT_TRUE(shape.contains(q));
   EXPECT_LT(q.y, shape.hi().y - 0.5 * s.balloons.radius);
-  EXPECT_EQ(forces::canopy_hold(&shape, 0.0, house, above), Vec3{0.0});
-  EXPECT_EQ(forces::canopy_hold(nullptr, 100.0, house, above), Vec3{0.0});
+  EXPECT_EQ(forces::canopy_hold(&shape, 0.0, 1.0, house, Vec3{0.0}, above, Vec3{0.0}), Vec3{0.0});
+  EXPECT_EQ(forces::canopy_hold(nullptr, 100.0, 1.0, house, Vec3{0.0}, above, Vec3{0.0}), Vec3{0.0});
+}
+
+TEST(CanopyShape, TheShapersPullIsContinuousAndDampedRelativeToTheHouse) {
+  const SceneSpec s = box_scene(box(1.0, 0.5, 0.75));
+  const CanopyShape shape(s);
+  const Vec3 house{5.0, 1.0, -2.0}, house_v{0.3, -0.2, 0.1};
+  const Vec3 c = house + s.house.chimney + s.canopy.offset;
+  // Along a line through the top face and out, and across the face above it: a step of a
+  // thousandth of a voxel moves the pull by about hold times that step (a jump from voxel to
+  // voxel would be hold times a voxel), and the pull grows steadily outward.
+  const double hold = 100.0, voxel = 1.5 * 8.0 / CanopyShape::kVoxels, step = 1e-3 * voxel;
+  for (const Vec3& dir : {Vec3{0.0, 1.0, 0.0}, Vec3{1.0, 0.0, 0.0}}) {
+    const Vec3 start = dir.y > 0.0 ? c + Vec3{0.3, 1.0, 0.2} : c + Vec3{-3.0, 2.5, 0.2};
+    Vec3 before = forces::canopy_hold(&shape, hold, 1.0, house, house_v, start, house_v);
+    double worst = 0.0;
+    for (int i = 1; i <= 3000; ++i) {
+      const Vec3 p = start + (i * step) * dir;
+      const Vec3 f = forces::canopy_hold(&shape, hold, 1.0, house, house_v, p, house_v);
+      worst = std::max(worst, glm::length(f - before));
+      before = f;
+    }
+    EXPECT_LT(worst, 3.0 * hold * step) << "no jump along (" << dir.x << ", " << dir.y << ")";
+  }
+  // Damped relative to the house at kHoldDamping of critical, 2 sqrt(hold m), outside the core
+  // only: a balloon moving with the house feels the spring alone.
+  const Vec3 above = c + Vec3{0.0, 3.0, 0.0};
+  const Vec3 still = forces::canopy_hold(&shape, hold, 2.0, house, house_v, above, house_v);
+  const Vec3 moving = forces::canopy_hold(&shape, hold, 2.0, house, house_v, above, house_v + Vec3{1.0, 0.0, 0.0});
+  EXPECT_NEAR(moving.x - still.x, -forces::kHoldDamping * 2.0 * std::sqrt(hold * 2.0), 1e-9);
+  EXPECT_NEAR(moving.y, still.y, 1e-9);
+  EXPECT_EQ(forces::canopy_hold(&shape, hold, 2.0, house, house_v, c, house_v + Vec3{1.0, 0.0, 0.0}), Vec3{0.0})
+      << "inside the core: neither spring nor damper";
 }
 
 TEST(CanopyShape, ALayoutFillsTheBoxFromTheTopOnTautStrings) {
