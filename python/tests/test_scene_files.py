@@ -105,6 +105,24 @@ def test_a_canopy_shape_is_read(tmp_path):
     assert sim.balloons.positions[:, 1].min() > anchor_y + 12.0 - 8.0 / 2 - 1.0
 
 
+def test_a_builtin_canopy_shape_needs_no_file():
+    # A name without a file extension is a built-in shape: the physics builds it, no file is read,
+    # and it is the shipped OBJ's mesh (the same layout as naming ellipsoid.obj).
+    sims = []
+    for shape in ("ellipsoid", "ellipsoid.obj"):
+        scene = lahaut.Scene("up")
+        scene["balloons.count"] = 60
+        scene["canopy.shape"] = shape
+        scene["canopy.size"] = 8.0
+        sims.append(lahaut.Simulation(scene))
+    anchor_y = sims[0].summary()["house_anchor"][1]
+    assert sims[0].balloons.positions[:, 1].min() > anchor_y + 12.0 - 8.0 / 2 - 1.0
+    # The OBJ holds the same corners to 6 decimals: the same canopy, to within a spot or two.
+    a, b = sims[0].balloons.positions, sims[1].balloons.positions
+    assert abs(a.mean(axis=0) - b.mean(axis=0)).max() < 0.05
+    assert abs(a.min(axis=0) - b.min(axis=0)).max() < 0.2 and abs(a.max(axis=0) - b.max(axis=0)).max() < 0.2
+
+
 def test_a_house_mesh_that_does_not_load_is_a_scene_error(tmp_path):
     scene = lahaut.Scene("up")
     scene["meshes.house"] = str(tmp_path / "missing.obj")
