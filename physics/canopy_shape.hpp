@@ -1,5 +1,5 @@
-// CanopyShape: the art-directed canopy's closed mesh (CanopySpec: triangles the app loaded, its
-// size and offset above the strings' anchor) as a solid in the house frame. It answers two
+// CanopyShape: the art-directed canopy's closed mesh (CanopySpec: triangles the app loaded, or a
+// built-in shape's, canopy_builtin_shapes.hpp; its size and offset above the strings' anchor) as a solid in the house frame. It answers two
 // questions: is a point inside (the layout fills only inside spots; the tests count balloons in
 // it), and where is the nearest point inside (the shaper force of canopy_shaper.hpp pulls toward
 // it). Both are answered from grids built once here, so a step pays a lookup per balloon:
@@ -34,6 +34,9 @@ class CanopyShape {
   // p when its voxel is in the core, else the centre of the nearest core voxel (p clamped to the
   // voxel grid first: far away, the nearest from the grid's edge).
   Vec3 nearest_inside(const Vec3& p) const;
+  // The shaper's target: p in a core voxel; else nearest_inside's blended between the voxels
+  // around p (trilinear over their centres' targets), so that it moves continuously with p.
+  Vec3 pull_target(const Vec3& p) const;
 
   const Vec3& lo() const { return lo_; }  // bounds, house frame
   const Vec3& hi() const { return hi_; }

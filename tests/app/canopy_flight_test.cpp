@@ -1,5 +1,5 @@
 // The art-directed canopy (canopy.shape, canopy.hold; docs/canopy.md) as a user gets it: the
-// shipped test shapes (tools/canopy_shapes.py: an ellipsoid, a box, a heart) loaded the way the
+// shipped test shapes (assets/meshes/canopy/: an ellipsoid, a box, a heart) loaded the way the
 // commands load them (load_canopy_mesh), laid out and flown for 20 s. With the shaper on, at
 // least 90% of the balloon centres stay inside the shape and its outline (the canopy's silhouettes
 // from the front, the side and below, against the shape's) stays within 10% of the shape's width;
@@ -113,8 +113,8 @@ std::vector<Vec3> fly(const SceneSpec& s, const std::string& backend, double sec
 
 // The shaper's stiffness the shapes are flown with: a balloon pressed out by the canopy's
 // buoyancy (some 5 per balloon, a few balloons deep) comes back from a few hundredths of the shape.
-// Softer holds less: at 300 the ellipsoid's outline ends 11.5% off on custom (about what no
-// shaper gives).
+// Softer holds less: at 300 the ellipsoid's outline ended 11.5% off on custom (about what no
+// shaper gave), measured with the shaper before its blend and damper and the 0.3 lattice.
 constexpr double kHoldForTests = 1000.0;
 
 const char* const kShapes[] = {"ellipsoid.obj", "box.obj", "heart.obj"};
