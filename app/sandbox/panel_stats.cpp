@@ -125,6 +125,10 @@ void draw_stats(SandboxState& s) {
   ImGui::TextDisabled("sim x%.2f", s.sim_speed);
   item_tooltip("Simulated seconds per wall second over the last half second (1: real time, times the\n"
                "time scale; less when the physics' budget per frame cannot keep up)");
+  ImGui::TextDisabled("strings %.0f%% r deep", 100.0 * st.max_string_penetration);
+  item_tooltip("Deepest string segment inside another balloon, in string radii (strings.collide:\n"
+               "\"none\" lets strings pass through and measures a 120th of them a step, over the\n"
+               "last 2 s; \"balloons\" and \"all\" push them out and measure every string)");
   ImGui::EndTable();
   if (s.compare.mode != CompareMode::kOff && s.compare.twin.sim() != nullptr) draw_compare_stats(s);
 }

@@ -129,15 +129,20 @@ TEST(SoundnessWatch, TheEnergyBoundIsTheMovingMassAtTerminalSpeedAndTheSwingsWor
   EXPECT_TRUE(std::isinf(kinetic_energy_bound(s, 5, 2.0, 4.5)));
 }
 
-// Two seconds of every registered scene at its own count: none is called garbage. The film's
-// two scenes on the custom backend only, for one second (CI time).
+// Two seconds of every registered scene at its own count: none is called garbage. The film-sized
+// scenes (film, liftoff, film_flight, stress: 10,000 balloons and more) on the custom backend
+// only, for one second (CI time: Bullet takes a tenth of a second a step there, and seconds at
+// stress's 125,000); stress not under AddressSanitizer (minutes there).
 TEST(SoundnessWatch, NoRegisteredSceneAtItsOwnCountFires) {
   for (const SceneEntry& e : scene_registry()) {
-    const bool film = e.name == "film" || e.name == "liftoff";
+    const SceneSpec s = e.build();
+    const bool film = s.balloons.count >= 10000;
+#if defined(__SANITIZE_ADDRESS__)
+    if (s.balloons.count > 100000) continue;
+#endif
     for (const char* backend : {"custom", "bullet"}) {
       if (film && std::string(backend) == "bullet") continue;
       SCOPED_TRACE(e.name + " on " + backend);
-      const SceneSpec s = e.build();
       auto b = make_backend(backend);
       b->build(s);
       const int steps = static_cast<int>((film ? 1.0 : 2.0) / s.dt);
