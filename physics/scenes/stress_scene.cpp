@@ -1,7 +1,8 @@
 // `stress`: Pixar's stress test of its canopy system, 125,000 balloons, on the film's house. The
-// canopy is the strings' "ball" length profile, its diameter 18 (125,000 / 10,297)^(1/3) = 41.4
-// so that it holds twelve times the film's balloons at the film's packing; the house is made
-// heavy enough to hover where it starts (assets/scenes/stress.toml states the same).
+// canopy is not film's cloud but the strings' "ball" length profile, its diameter
+// 18 (125,000 / 10,297)^(1/3) = 41.4 so that it holds twelve times the film's balloons at the
+// film's packing; the house is made heavy enough to hover where it starts
+// (assets/scenes/stress.toml states the same).
 #include "scenes.hpp"
 
 namespace lahaut {
@@ -14,6 +15,9 @@ SceneSpec stress_scene() {
   s.strings.length = 6.0;  // the ball starts 6 above the chimney, as film's
   s.strings.length_jitter = 41.4;
   s.strings.length_profile = "ball";
+  // Not film's cloud (it holds about 10,950): no shape, so the strings' ball is the canopy (film's
+  // canopy.size, offset and hold then act on nothing).
+  s.canopy.shape.clear();
   // The 125,000 balloons rest 10 to 51 above the house's base at y = 10: their tethers pull
   // sum(5 e^(-y_i / 20)) - 125,000 (1 + 0.345) 0.4 = 25,005 up, a mass of 62,500 under g = 0.4.
   s.house.mass = 62500.0;

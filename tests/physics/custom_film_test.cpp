@@ -1,7 +1,8 @@
 // The custom solver on the film-scale scenes, at reduced length (the full 600-step runs are
-// `lahaut bench --scene film`'s): a second of `film` and of `liftoff` within the accuracy bounds
-// (strings stretched under 2%, overlaps under 5% of a radius, no divergence), the flying house
-// holding its height, the lift-off lifting off, and the same hash from the same scene.
+// `lahaut bench --scene film`'s): a second of `film` and of `liftoff` (both in the built-in cloud
+// canopy) within the accuracy bounds (strings stretched under 2%, overlaps under 5% of a radius,
+// no divergence), the flying house holding its height, the lift-off lifting off, and the same
+// hash from the same scene.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -69,10 +70,13 @@ TEST(CustomFilm, ASecondOfTheFilmStaysWithinTheAccuracyBounds) {
   EXPECT_FALSE(r.diverged);
   EXPECT_LT(r.stretch, 0.02);
   EXPECT_LT(r.penetration, 0.05);
-  EXPECT_GT(r.contacts, s.balloons.count) << "the balloons press on each other";
+  // The balloons press on each other. Laid out in the cloud on a lattice, top down, fewer touch
+  // than in the strings' ball did (6,634 contacts after a second, against more than one a
+  // balloon there), but well over half a contact a balloon.
+  EXPECT_GT(r.contacts, s.balloons.count / 2) << "the balloons press on each other";
   // A stable height: the canopy's pull holds the house where it starts. (Laid out at rest, the
-  // balloons take a moment to pull their strings taut: in the first second the house sinks by
-  // a few hundredths, 0.4% of its height, and then climbs back; docs/physics.md.)
+  // canopy settles: in the first second the house sinks by a few hundredths, 0.3% of its
+  // height, and keeps between 9.87 and 9.97 over 20 s; docs/canopy.md.)
   EXPECT_NEAR(r.house_y, s.house.position.y, 0.01 * s.house.position.y) << "a stable height";
 }
 
@@ -84,7 +88,7 @@ TEST(CustomFilm, TheLiftOffLiftsOffWithinTheAccuracyBounds) {
   EXPECT_FALSE(r.diverged);
   EXPECT_LT(r.stretch, 0.02);
   EXPECT_LT(r.penetration, 0.05);
-  // Off the lawn within a second (the canopy's own drag, 20,622 x 0.9, slows the climb: 0.15).
+  // Off the lawn within a second (the canopy's own drag, 20,622 x 0.9, slows the climb: 0.18).
   EXPECT_GT(r.house_y, s.ground.height + 0.1) << "off the lawn within a second";
 }
 

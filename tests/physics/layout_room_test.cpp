@@ -64,8 +64,11 @@ SceneSpec with_count(const SceneSpec& base, int n) {
 }
 
 TEST(LayoutRoom, AnyCountStartsWithoutOverlapsOnBothProfiles) {
-  // up and seed: uniform lengths; film: the ball.
-  for (const SceneSpec& base : {up_scene(), seed_scene(), film_scene()}) {
+  // up and seed: uniform lengths; film without its cloud: the strings' ball (as stress has it;
+  // a canopy shape refuses more balloons than it holds: canopy_layout_test).
+  SceneSpec film_ball = film_scene();
+  film_ball.canopy = CanopySpec{};
+  for (const SceneSpec& base : {up_scene(), seed_scene(), film_ball}) {
     for (int n : {1, 10, 100, 1000, 10000, 100000}) {
       if (n == 100000 && base.name != "film") continue;  // one large case keeps CI time modest
       SCOPED_TRACE(base.name + " with " + std::to_string(n) + " balloons");

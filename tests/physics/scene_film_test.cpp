@@ -1,12 +1,15 @@
 // The film-scale scenes: film.toml and liftoff.toml are exactly their registered builders, their
 // numbers fly the house as the files say, and the shared layout (BalloonFactory) starts a
-// film-sized canopy overlap-free, within every string's reach, the same on every run.
+// film-sized canopy overlap-free, within every string's reach, the same on every run: in the
+// registered scenes the built-in cloud (canopy.shape = "cloud"), and without a shape the ball
+// the strings' "ball" length profile makes (as `stress` flies it).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "balloon_factory.hpp"
@@ -22,6 +25,13 @@ namespace lahaut {
 namespace {
 
 using test::scene_asset;
+
+// The same scene without its canopy shape: the canopy is then where the strings' length profile
+// puts it (film's "ball", as `stress` has it).
+SceneSpec without_shape(SceneSpec s) {
+  s.canopy = CanopySpec{};
+  return s;
+}
 
 ::testing::AssertionResult same_scene(const SceneSpec& a, const SceneSpec& b) {
   std::string diff;
@@ -46,20 +56,31 @@ TEST(FilmScenes, TheFilmsCountsAndTheirLift) {
   EXPECT_EQ(liftoff.balloons.count, 20622);
   EXPECT_EQ(film.birds.count, 200);
   EXPECT_EQ(film.curtains.count, 2);
-  // 10,297 balloons hold the house where it starts, through their tethers: the closed form of
-  // the tethers model over the heights they are laid out at is within 2% of its start (they
-  // settle a little lower, and the house with them: docs/physics.md).
+  // 10,297 balloons in the cloud hold the house where it starts, through their tethers: the
+  // closed form of the tethers model over their heights once the canopy has settled (after 2 s;
+  // over the layout's own heights, before the canopy settles in its first second, it is 10.26)
+  // is within 2% of its start, and so is the house itself (house.mass was chosen from the
+  // heights after 20 s: docs/canopy.md).
   EXPECT_EQ(film.house.lift_model, "tethers");
-  const auto hover = [](const SceneSpec& s) {
+  EXPECT_EQ(film.canopy.shape, "cloud");
+  EXPECT_EQ(liftoff.canopy.shape, "cloud");
+  const auto hover = [](const SceneSpec& s, int steps, double* house_y) {
     CustomBackend b;
     b.build(s);
+    for (int i = 0; i < steps; ++i) b.step(s.dt, {});
     WorldSnapshot snap;
     b.snapshot(snap);
     std::vector<double> heights;
     for (const BalloonView& v : snap.balloons) heights.push_back(v.position.y - snap.house_position.y);
-    return forces::tethers_equilibrium_altitude(s, heights);
+    const double y = forces::tethers_equilibrium_altitude(s, heights);
+    std::printf("%s after %d steps: house at %.3f, the tethers' closed form y* = %.3f\n", s.name.c_str(),
+                steps, snap.house_position.y, y);
+    if (house_y) *house_y = snap.house_position.y;
+    return y;
   };
-  EXPECT_NEAR(hover(film), film.house.position.y, 0.02 * film.house.position.y);
+  double film_y = 0.0;
+  EXPECT_NEAR(hover(film, 120, &film_y), film.house.position.y, 0.02 * film.house.position.y);
+  EXPECT_NEAR(film_y, film.house.position.y, 0.02 * film.house.position.y);
   EXPECT_GT(film.house.position.y, film.ground.height);
   // The lift-off's 20,622 lift it off the ground (at the ground each pulls its net lift, twice
   // the film's count more than three times the house's weight) and carry it above the film's
@@ -67,7 +88,7 @@ TEST(FilmScenes, TheFilmsCountsAndTheirLift) {
   EXPECT_DOUBLE_EQ(liftoff.house.position.y, liftoff.ground.height);
   EXPECT_GT(liftoff.balloons.count * forces::tether_lift(liftoff, liftoff.ground.height),
             liftoff.house.mass * 0.4 * 3.0);
-  EXPECT_GT(hover(liftoff), film.house.position.y);
+  EXPECT_GT(hover(liftoff, 0, nullptr), film.house.position.y);
   // Every balloon stays buoyant up to well above the lift-off's canopy (house 24 + 24).
   EXPECT_GT(forces::balloon_buoyancy(film, 48.0).y, film.balloons.mass * 0.4);
 }
@@ -121,14 +142,37 @@ TEST(FilmLayout, TheCanopyStartsOverlapFreeWithinReachAboveTheHouse) {
     EXPECT_LE(f.worst_overlap, 0.0) << "no two balloons overlap";
     EXPECT_LE(f.worst_excess, 1e-9) << "every string reaches its balloon";
     EXPECT_GT(f.lowest_above_house, 0.0) << "the canopy clears the house";
-    // The film's canopy: a rounded mass well above the roof, a few house widths across.
+    // The film's canopy: a rounded mass well above the roof, a few house widths across, in the
+    // cloud: at least 90% of the centres inside it (the layout puts them all there), within its
+    // bounds' heights.
+    const CanopyShape* cloud = factory.canopy();
+    ASSERT_NE(cloud, nullptr);
+    int inside = 0;
+    for (const BalloonInit& x : b) inside += cloud->contains(x.position - s.house.position);
+    const double share = static_cast<double>(inside) / b.size();
+    EXPECT_GE(share, 0.90) << "balloon centres inside the cloud";
     EXPECT_GT(f.min_y, 6.0);
-    EXPECT_LT(f.max_y, s.house.chimney.y + s.strings.length + s.strings.length_jitter + 1.0);
+    EXPECT_GE(f.min_y, cloud->lo().y);
+    EXPECT_LE(f.max_y, cloud->hi().y);
     EXPECT_GT(f.width, 3.0 * s.house.size.x);
     EXPECT_LT(f.width, 8.0 * s.house.size.x);
-    std::printf("%s layout: %.1f units wide, %.1f to %.1f above the house\n", s.name.c_str(),
-                f.width, f.min_y, f.max_y);
+    std::printf("%s layout: %.1f units wide, %.1f to %.1f above the house, %.1f%% inside the cloud\n",
+                s.name.c_str(), f.width, f.min_y, f.max_y, 100.0 * share);
   }
+}
+
+// The cloud reads as the film's canopy, not a ball: wider than it is tall, and deeper than tall
+// too, its widest part above its middle (flatter underneath). Measured on the balloons as laid
+// out: the spread of their centres along each axis.
+TEST(FilmLayout, TheCloudIsWiderThanItIsTall) {
+  const SceneSpec s = film_scene();
+  const std::vector<BalloonInit> b = BalloonFactory(s).initial();
+  Vec3 lo(1e9), hi(-1e9);
+  for (const BalloonInit& x : b) lo = glm::min(lo, x.position), hi = glm::max(hi, x.position);
+  const Vec3 extent = hi - lo;
+  std::printf("film's cloud: %.1f wide, %.1f tall, %.1f deep\n", extent.x, extent.y, extent.z);
+  EXPECT_GT(extent.x, 1.4 * extent.y) << "wider than it is tall";
+  EXPECT_GT(extent.z, 1.1 * extent.y) << "deeper than it is tall";
 }
 
 // The canopy's outline: at heights y (above the centre of the strings' ball, in its radii R)
@@ -164,7 +208,7 @@ Outline outline(const SceneSpec& s, const std::vector<BalloonInit>& b, const std
 // sqrt(1 - y^2) wide at height y (balloons of a tenth of R blur it by a few hundredths).
 TEST(FilmLayout, TheCanopyIsTheBallItsStringsDescribe) {
   const std::vector<double> ys{-0.7, -0.4, 0.0, 0.4, 0.7};
-  for (const SceneSpec& s : {film_scene(), liftoff_scene()}) {
+  for (const SceneSpec& s : {without_shape(film_scene()), without_shape(liftoff_scene())}) {
     SCOPED_TRACE(s.name);
     ASSERT_EQ(s.strings.length_profile, "ball");
     const Outline o = outline(s, BalloonFactory(s).initial(), ys);
@@ -184,9 +228,10 @@ TEST(FilmLayout, TheCanopyIsTheBallItsStringsDescribe) {
 
 // With lengths uniform in [L0, L0 + J] each shell holds the same number of balloons, so its cap
 // has 1 - cos t ~ 1 / L^2 and a radius L sin t that is nearly the same at every height: an
-// upright cylinder, flat on top (the old `film`'s boxy canopy, and why it now has a ball).
+// upright cylinder, flat on top (the old `film`'s boxy canopy, and why it had a ball before
+// its cloud).
 TEST(FilmLayout, UniformLengthsGiveAnUprightCylinder) {
-  SceneSpec s = film_scene();
+  SceneSpec s = without_shape(film_scene());
   s.strings.length_profile = "uniform";
   const std::vector<double> ys{-0.5, 0.0, 0.5};
   const Outline o = outline(s, BalloonFactory(s).initial(), ys);
