@@ -16,7 +16,7 @@ namespace lahaut::forces {
 // The shaper's spring is damped, relative to the house, at this multiple of critical (2 sqrt(hold
 // m)). Undamped, it rang: a balloon's own drag (0.9) is 3% of critical at hold 300, so the skin
 // balloons it pulled swung in and out of the core, and the custom solver splits a step for its
-// fastest balloon (the crossing split). Measured on film_cloud.toml over 10 s (600 steps), the
+// fastest balloon (the crossing split). Measured on film_cloud.toml (now `film`) over 10 s, the
 // substeps: 1,195 at 0.5, 931 at 1, 628 at 2, 600 at 4 (the ball's film: 600). Overdamped, a
 // pulled balloon creeps back instead of swinging; the custom solver takes the damper implicitly
 // (stable at any hold), Bullet explicitly with it capped at half a tick's stop.

@@ -10,8 +10,9 @@ SceneSpec film_flight_scene() {
   SceneSpec s = film_scene();
   s.name = "film_flight";
   s.description = "The film's flying house carried forward by a steady wind: every string awake";
-  // 3 units/s along +x, about the seed motor's top speed: the canopy trails and swings behind the
-  // house, and after 40 s 10,267 of its 10,297 strings are still awake.
+  // 3 units/s along +x, about the seed motor's top speed: the canopy (film's cloud) trails and
+  // swings behind the house, and after 10 s all 10,297 strings are awake (film's: 9,404; under
+  // the ball, after 40 s 10,267 were).
   s.air.wind = {3.0, 0.0, 0.0};
   return s;
 }

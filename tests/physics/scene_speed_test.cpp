@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -71,11 +72,14 @@ TEST(SpeedScenes, TheFlightDriftsDownwindWithItsStringsAwake) {
   const auto [fs, fsnap] = run(flight, 10.0);
   const auto [hs, hsnap] = run(film, 10.0);
   // Carried at about the wind's speed: the canopy (drag 0.9 a balloon of mass 1) takes the
-  // wind's speed within a second and tows the house (17,000, drag 0.3 a unit of mass); the pair
-  // swings as a damped pendulum, so the house overshoots the wind's speed a little before it
-  // settles at it (3.29 against 3 at 10 s), but it cannot have gone farther than the air has.
+  // wind's speed within a second and tows the house (19,150, drag 5,100); the pair swings as a
+  // damped pendulum, so the house overshoots the wind's speed a little before it settles at it
+  // (in film's cloud 3.25 against 3 at 10 s, 24.6 drifted; under the ball it was 3.29), but it
+  // cannot have gone farther than the air has.
   const double wind = flight.air.wind.x, t = 10.0;
   const double drift = fsnap.house_position.x - flight.house.position.x;
+  std::printf("film_flight after %.0f s: drifted %.2f, house at %.2f units/s, %d strings awake (film's: %d)\n", t,
+              drift, fsnap.house_velocity.x, fs.strings_awake, hs.strings_awake);
   EXPECT_GT(drift, 0.5 * wind * t);
   EXPECT_LT(drift, wind * t);
   EXPECT_NEAR(fsnap.house_velocity.x, wind, 0.2 * wind);
