@@ -10,7 +10,8 @@ namespace lahaut {
 SceneSpec film_scene() {
   SceneSpec s = seed_scene();
   s.name = "film";
-  s.description = "The film's flying house: 10,297 balloons in a cloud above the chimney, flying at a stable height";
+  s.description =
+      "The film's flying house: 10,297 balloons in a cloud above the chimney, flying at a stable height";
   s.house.chimney = {-0.4, 3.35, 0.8};  // top of the brick chimney of the generated house mesh
   s.house.position = {0.0, 10.0, 0.0};  // at its equilibrium altitude y* = 10, at rest
   s.house.lift_model = "tethers";
