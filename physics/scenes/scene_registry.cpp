@@ -11,7 +11,7 @@ const std::vector<SceneEntry>& scene_registry() {
       {"flock", "20 birds following a weightless house that drifts in the wind, no balloons", &flock_scene},
       {"balloon", "one balloon tethered to a fixed house", &balloon_scene},
       {"curtain", "one curtain on a fixed rod in a steady wind", &curtain_scene},
-      {"film", "the film's flying house: 10,297 balloons, flying at a stable height", &film_scene},
+      {"film", "the film's flying house: 10,297 balloons in a cloud, flying at a stable height", &film_scene},
       {"liftoff", "the film's lift-off: 20,622 balloons lift the house off its lawn", &liftoff_scene},
       {"film_flight", "the film's flying house carried forward by a steady wind: every string awake",
        &film_flight_scene},
