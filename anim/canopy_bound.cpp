@@ -1,11 +1,35 @@
 #include "anim/canopy_bound.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <glm/common.hpp>
 #include <utility>
 
 namespace lahaut::anim {
+namespace {
+
+// Sorts keys whose low `skip` bits are an index already in increasing order: a stable LSD radix
+// sort on the bits above it, 11 at a time, skipping a digit that every key shares (a canopy
+// spans a few group cells, so most digits are). The result is std::sort's, at a fraction of its
+// cost (the bound is rebuilt every step for 10,000 balloons and more).
+void sort_keys(std::vector<uint64_t>& keys, std::vector<uint64_t>& tmp, int skip) {
+  constexpr int kBits = 11;
+  constexpr size_t kBuckets = size_t{1} << kBits;
+  tmp.resize(keys.size());
+  std::array<uint32_t, kBuckets> count;
+  for (int shift = skip; shift < 64; shift += kBits) {
+    std::fill(count.begin(), count.end(), 0u);
+    for (uint64_t k : keys) ++count[(k >> shift) & (kBuckets - 1)];
+    if (*std::max_element(count.begin(), count.end()) == keys.size()) continue;
+    uint32_t sum = 0;
+    for (uint32_t& c : count) sum += std::exchange(c, sum);
+    for (uint64_t k : keys) tmp[count[(k >> shift) & (kBuckets - 1)]++] = k;
+    keys.swap(tmp);
+  }
+}
+
+}  // namespace
 
 Sphere CanopyBound::enclose(std::span<const Sphere> spheres) {
   Sphere out;
@@ -47,7 +71,7 @@ void CanopyBound::build(std::span<const Sphere> balloons, float cell, int group)
     const uint64_t lkey = (l[2] << 6) | (l[1] << 3) | l[0];
     keys_[i] = (gkey << 29) | (lkey << 20) | i;
   }
-  std::sort(keys_.begin(), keys_.end());
+  sort_keys(keys_, sorted_, 20);
 
   members_.resize(n);
   for (uint32_t k = 0; k < n; ++k) members_[k] = balloons[keys_[k] & ((1u << 20) - 1)];

@@ -37,6 +37,7 @@ class CanopyBound {
   std::vector<Sphere> leaves_;
   // scratch, kept between builds
   std::vector<uint64_t> keys_;  // (group key, leaf key, balloon index) packed for sorting
+  std::vector<uint64_t> sorted_;  // the sort's other buffer
   std::vector<Sphere> members_;
 };
 

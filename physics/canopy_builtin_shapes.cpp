@@ -151,6 +151,12 @@ const std::vector<std::string>& names() {
   return kNames;
 }
 
+std::string names_text() {
+  std::string out;
+  for (const std::string& n : names()) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 bool is_builtin(const std::string& shape) {
   return std::find(names().begin(), names().end(), shape) != names().end();
 }
@@ -160,9 +166,7 @@ ShapeMesh mesh(const std::string& name) {
   if (name == "box") return box();
   if (name == "heart") return radial("a heart, point down", heart_radius);
   if (name == "cloud") return radial("the film's canopy: a rounded, slightly irregular cloud", cloud_radius);
-  std::string known;
-  for (const std::string& n : names()) known += (known.empty() ? "" : ", ") + n;
-  throw SceneError("canopy.shape " + name + ": not a built-in shape (" + known +
+  throw SceneError("canopy.shape " + name + ": not a built-in shape (" + names_text() +
                    ") and, without a file extension, not a mesh file");
 }
 

@@ -31,6 +31,8 @@ struct ShapeMesh {
 
 // The names, sorted: what `canopy.shape` may name without a file.
 const std::vector<std::string>& names();
+// The same joined for a message: "box, cloud, ellipsoid, heart".
+std::string names_text();
 // A built-in name: one of names() (so no file extension, no folder).
 bool is_builtin(const std::string& shape);
 // Throws SceneError for a name that is not built in ("canopy.shape NAME: ...").

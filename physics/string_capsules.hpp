@@ -28,36 +28,43 @@ Collide collide_of(const StringSpec& spec);
 
 // The measure over a run's steps. Under "none" nothing else needs the capsules, and on `film`
 // (10,297 strings through a packed canopy) measuring them all costs about 15 times the step, so
-// each step measures the strings s with s % kPhases equal to the step's phase and reports the
-// deepest of the last kPhases steps' (every string within the last kPhases steps, 2 s at 60 Hz,
-// at a 120th of the cost a step, no step paying for all: on `film` 0.7 ms instead of 85). That
-// holds from the first step on: a run shorter than kPhases steps has measured that share of the
-// strings (measuring them all at the first step cost `stress`, 125,000 strings, 4 s of its
-// build). A scene of at most kPhases strings measures them all every step. Under "balloons" and
-// "all" the push reads the same grid anyway: every string, every step.
+// the measure rolls: every kEvery-th step indexes the spheres and measures the strings s with
+// s % kSlots equal to that step's slot, and the figure is the deepest of the last kSlots such
+// steps' (every string within the last kWindow steps, 2 s at 60 Hz, at a 120th of the cost a
+// step, no step paying for all: on `film` about 0.3 ms a step instead of 85). Indexing the
+// spheres costs about what measuring a 120th of the strings does, so it is done a kEvery-th as
+// often. That holds from the first step on: a run shorter than kWindow steps has measured that
+// share of the strings (measuring them all at the first step cost `stress`, 125,000 strings, 4 s
+// of its build). A scene of at most kWindow strings measures them all every step. Under
+// "balloons" and "all" the push reads the same grid anyway: every string, every step.
 class RollingMeasure {
  public:
-  static constexpr int kPhases = 120;
+  static constexpr int kWindow = 120;
+  static constexpr int kEvery = 4;
+  static constexpr int kSlots = kWindow / kEvery;
   void reset() { std::fill(std::begin(slots_), std::end(slots_), 0.0); }
-  void begin(Collide mode, int64_t step, int strings) {
-    all_ = mode != Collide::kNone || strings <= kPhases;
-    phase_ = static_cast<int>(step % kPhases);
+  // Whether this step measures (then due() and add(), and end() in any case).
+  bool begin(Collide mode, int64_t step, int strings) {
+    all_ = mode != Collide::kNone || strings <= kWindow;
+    measuring_ = all_ || step % kEvery == 0;
+    slot_ = static_cast<int>(step / kEvery % kSlots);
     deepest_ = 0.0;
+    return measuring_;
   }
-  bool due(int s) const { return all_ || s % kPhases == phase_; }
+  bool due(int s) const { return all_ || s % kSlots == slot_; }
   void add(double depth) { deepest_ = std::max(deepest_, depth); }
   // The deepest over the window.
   double end() {
     if (all_) std::fill(std::begin(slots_), std::end(slots_), deepest_);
-    else slots_[phase_] = deepest_;
+    else if (measuring_) slots_[slot_] = deepest_;
     return *std::max_element(std::begin(slots_), std::end(slots_));
   }
 
  private:
-  double slots_[kPhases] = {};
+  double slots_[kSlots] = {};
   double deepest_ = 0.0;
-  int phase_ = 0;
-  bool all_ = true;
+  int slot_ = 0;
+  bool all_ = true, measuring_ = true;
 };
 
 struct Sphere {

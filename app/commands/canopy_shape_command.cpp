@@ -13,28 +13,18 @@
 
 namespace lahaut::cli {
 
-namespace {
-
-std::string known_shapes() {
-  std::string out;
-  for (const std::string& n : canopy_shapes::names()) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
-}  // namespace
-
 void add_canopy_shape_command(CLI::App& app, int& exit_code) {
   struct Options {
     std::string name, out;
   };
   auto opts = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "canopy-shape", "write a built-in canopy shape (" + known_shapes() + ") as an OBJ to start your own from");
-  cmd->add_option("name", opts->name, "the built-in shape: " + known_shapes())->required();
+      "canopy-shape", "write a built-in canopy shape (" + canopy_shapes::names_text() + ") as an OBJ to start your own from");
+  cmd->add_option("name", opts->name, "the built-in shape: " + canopy_shapes::names_text())->required();
   cmd->add_option("--out", opts->out, "the OBJ file to write (FILE.obj)")->required();
   cmd->callback([opts, &exit_code] {
     if (!canopy_shapes::is_builtin(opts->name))
-      throw SceneError("canopy-shape " + opts->name + ": not a built-in shape (" + known_shapes() + ")");
+      throw SceneError("canopy-shape " + opts->name + ": not a built-in shape (" + canopy_shapes::names_text() + ")");
     const std::filesystem::path out{opts->out};
     if (out.extension() != ".obj")
       throw SceneError("canopy-shape --out " + opts->out + ": an OBJ file's name ends in .obj");

@@ -14,14 +14,6 @@ namespace lahaut {
 
 namespace fs = std::filesystem;
 
-namespace {
-std::string builtin_list() {
-  std::string out;
-  for (const std::string& n : canopy_shapes::names()) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-}  // namespace
-
 void load_canopy_mesh(SceneSpec& spec) {
   CanopySpec& c = spec.canopy;
   c.triangles.clear();
@@ -36,7 +28,7 @@ void load_canopy_mesh(SceneSpec& spec) {
     else
       throw SceneError("canopy.shape " + c.shape + ": no such file (nor in " +
                        assets::asset_path("meshes/canopy").string() + "), nor a built-in shape (" +
-                       builtin_list() + ")");
+                       canopy_shapes::names_text() + ")");
   }
   assets::MeshData mesh;
   try {

@@ -51,7 +51,8 @@ void read_nodes(const btSoftBody& rope, std::vector<Vec3>& x, std::vector<Vec3>&
 
 double rope_penetration(Scene& s) {
   string_capsules::RollingMeasure& m = s.string_measure;
-  m.begin(string_capsules::collide_of(s.spec.strings), s.stats_steps++, static_cast<int>(s.balloons.size()));
+  if (!m.begin(string_capsules::collide_of(s.spec.strings), s.stats_steps++, static_cast<int>(s.balloons.size())))
+    return m.end();
   string_capsules::SphereIndex index;
   index_balloons(s, index);
   std::vector<Vec3> x, v;

@@ -134,7 +134,7 @@ void BalloonSolver::rebuild(double margin) {
     radii_[2 * s] = big_[s];
     radii_[2 * s + 1] = small_[s];
   }
-  grid_.find_pairs(centres_, radii_, margin, found_);
+  grid_.find_pairs(centres_, radii_, margin, found_, worker_);
   order_.clear();
   for (uint32_t k : grid_.cell_order())
     if (!(k & 1)) order_.push_back(static_cast<int32_t>(k >> 1));

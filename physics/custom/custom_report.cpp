@@ -160,32 +160,42 @@ void CustomBackend::snapshot(WorldSnapshot& o) const {
   o.house_size = out(spec_.house.size);
   o.thrust = out(thrust_);
 
+  // Sized first, then written in place: the balloons in two halves, the strings from their
+  // offsets (an awake string's points, a sleeping one's two ends), on two threads when the
+  // solver has them.
   const int nb = balloons_.size();
-  o.balloons.reserve(nb);
-  for (int i = 0; i < nb; ++i) {
-    BalloonView b;
-    b.position = out(balloons_.p[i]);
-    b.orientation = up_to(balloons_.u[i]);
-    b.radius = static_cast<float>(balloons_.radius[i]);
-    b.small_radius = static_cast<float>(balloons_.small_radius[i]);
-    b.offset = static_cast<float>(balloons_.offset[i]);
-    b.color = out(balloons_.color[i]);
-    b.attached = balloons_.attached[i] != 0;
-    b.velocity = out(balloons_.v[i]);
-    o.balloons.push_back(b);
-  }
-
-  const int n = strings_.particles();
-  for (int s = 0; s < strings_.size(); ++s) {
-    const Vec3* p = strings_.points(s);
-    if (strings_.awake[s]) {
-      for (int k = 0; k < n; ++k) o.string_points.push_back(out(p[k]));
-    } else {
-      o.string_points.push_back(out(p[0]));
-      o.string_points.push_back(out(p[n - 1]));
+  o.balloons.resize(nb);
+  const int n = strings_.particles(), ns = strings_.size();
+  o.string_offsets.resize(static_cast<size_t>(ns) + 1);
+  uint32_t total = 0;
+  for (int s = 0; s < ns; ++s) o.string_offsets[s + 1] = total += strings_.awake[s] ? n : 2;
+  o.string_points.resize(total);
+  auto fill = [&](int half) {
+    for (int i = half ? nb / 2 : 0, end = half ? nb : nb / 2; i < end; ++i) {
+      BalloonView& b = o.balloons[i];
+      b.position = out(balloons_.p[i]);
+      b.orientation = up_to(balloons_.u[i]);
+      b.radius = static_cast<float>(balloons_.radius[i]);
+      b.small_radius = static_cast<float>(balloons_.small_radius[i]);
+      b.offset = static_cast<float>(balloons_.offset[i]);
+      b.color = out(balloons_.color[i]);
+      b.attached = balloons_.attached[i] != 0;
+      b.velocity = out(balloons_.v[i]);
     }
-    o.string_offsets.push_back(static_cast<uint32_t>(o.string_points.size()));
-  }
+    for (int s = half ? ns / 2 : 0, end = half ? ns : ns / 2; s < end; ++s) {
+      const Vec3* p = strings_.points(s);
+      glm::vec3* w = o.string_points.data() + o.string_offsets[s];
+      if (strings_.awake[s]) {
+        for (int k = 0; k < n; ++k) w[k] = out(p[k]);
+      } else {
+        w[0] = out(p[0]), w[1] = out(p[n - 1]);
+      }
+    }
+  };
+  if (parallel_)
+    worker_->both([&] { fill(0); }, [&] { fill(1); });
+  else
+    fill(0), fill(1);
 
   o.curtains.resize(curtains_.count());
   for (int c = 0; c < curtains_.count(); ++c) {

@@ -1,6 +1,8 @@
 // Broad phase: dense clamped grid, counting sort, half-shell neighbour walk (see the header).
 #include "custom/spatial_hash.hpp"
 
+#include "custom/worker.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,7 +16,7 @@ constexpr int kMaxDim = 1024;
 }  // namespace
 
 void SpatialHash::find_pairs(std::span<const Vec3> centres, std::span<const double> radii,
-                             double margin, std::vector<SpherePair>& out) {
+                             double margin, std::vector<SpherePair>& out, Worker* worker) {
   out.clear();
   const size_t n = centres.size();
   if (n < 2) return;
@@ -83,51 +85,64 @@ void SpatialHash::find_pairs(std::span<const Vec3> centres, std::span<const doub
     s_radius_[k] = radii[i] + margin;  // the margin is added once per pair, on the first sphere
   }
 
-  auto emit = [&](uint32_t k, uint32_t m) {
-    const uint32_t ik = sorted_[k], im = sorted_[m];
-    out.push_back(ik < im ? SpherePair{static_cast<int32_t>(ik), static_cast<int32_t>(im)}
-                          : SpherePair{static_cast<int32_t>(im), static_cast<int32_t>(ik)});
-  };
   // Cells are numbered z fastest, so the three cells z-1, z, z+1 of a row are one range in cell
   // order: the half shell is five ranges, (x, y, z+1) and the rest of the own cell first.
   const uint32_t nx = dim_[0];
   auto first = [&](uint32_t x, uint32_t y, uint32_t z) { return start_[(x * ny + y) * nz + z]; };
-  for (uint32_t x = 0; x < nx; ++x)
-    for (uint32_t y = 0; y < ny; ++y)
-      for (uint32_t z = 0; z < nz; ++z) {
-        const uint32_t c = (x * ny + y) * nz + z;
-        const uint32_t b0 = start_[c], b1 = start_[c + 1];
-        if (b0 == b1) continue;
-        const uint32_t z0 = z > 0 ? z - 1 : 0, z2 = std::min(z + 2, nz);  // [z0, z2): z-1 .. z+1
-        std::array<uint32_t, 5> lo_k{}, hi_k{};
-        int nb = 0;
-        auto row = [&](uint32_t xx, uint32_t yy) {
-          const uint32_t l = first(xx, yy, z0), h = z2 < nz ? first(xx, yy, z2) : start_[(xx * ny + yy) * nz + nz];
-          if (l < h) lo_k[nb] = l, hi_k[nb] = h, ++nb;
-        };
-        if (y + 1 < ny) row(x, y + 1);
-        if (x + 1 < nx)
-          for (uint32_t yy = y > 0 ? y - 1 : 0; yy <= y + 1 && yy < ny; ++yy) row(x + 1, yy);
-        const uint32_t own_end = z + 2 <= nz ? start_[c + 2 <= n_cells ? c + 2 : n_cells] : b1;
-        // (x, y, z+1) follows the own cell in cell order, unless z is the row's last cell.
-        const uint32_t tail = z + 1 < nz ? own_end : b1;
-        for (uint32_t k = b0; k < b1; ++k) {
-          const Vec3 pk = s_centre_[k];
-          const double rk = s_radius_[k] - margin;
-          // The own cell after this sphere (each pair once), then the next cell of the row.
-          for (uint32_t m = k + 1; m < tail; ++m) {
-            const Vec3 d = s_centre_[m] - pk;
-            const double reach = rk + s_radius_[m];
-            if (d.x * d.x + d.y * d.y + d.z * d.z < reach * reach) emit(k, m);
-          }
-          for (int j = 0; j < nb; ++j)
-            for (uint32_t m = lo_k[j]; m < hi_k[j]; ++m) {
+  // The pairs of the cells in slabs [x_lo, x_hi) into `pairs` (they read slab x_hi too).
+  auto walk = [&](uint32_t x_lo, uint32_t x_hi, std::vector<SpherePair>& pairs) {
+    auto emit = [&](uint32_t k, uint32_t m) {
+      const uint32_t ik = sorted_[k], im = sorted_[m];
+      pairs.push_back(ik < im ? SpherePair{static_cast<int32_t>(ik), static_cast<int32_t>(im)}
+                              : SpherePair{static_cast<int32_t>(im), static_cast<int32_t>(ik)});
+    };
+    for (uint32_t x = x_lo; x < x_hi; ++x)
+      for (uint32_t y = 0; y < ny; ++y)
+        for (uint32_t z = 0; z < nz; ++z) {
+          const uint32_t c = (x * ny + y) * nz + z;
+          const uint32_t b0 = start_[c], b1 = start_[c + 1];
+          if (b0 == b1) continue;
+          const uint32_t z0 = z > 0 ? z - 1 : 0, z2 = std::min(z + 2, nz);  // [z0, z2): z-1 .. z+1
+          std::array<uint32_t, 5> lo_k{}, hi_k{};
+          int nb = 0;
+          auto row = [&](uint32_t xx, uint32_t yy) {
+            const uint32_t l = first(xx, yy, z0), h = z2 < nz ? first(xx, yy, z2) : start_[(xx * ny + yy) * nz + nz];
+            if (l < h) lo_k[nb] = l, hi_k[nb] = h, ++nb;
+          };
+          if (y + 1 < ny) row(x, y + 1);
+          if (x + 1 < nx)
+            for (uint32_t yy = y > 0 ? y - 1 : 0; yy <= y + 1 && yy < ny; ++yy) row(x + 1, yy);
+          const uint32_t own_end = z + 2 <= nz ? start_[c + 2 <= n_cells ? c + 2 : n_cells] : b1;
+          // (x, y, z+1) follows the own cell in cell order, unless z is the row's last cell.
+          const uint32_t tail = z + 1 < nz ? own_end : b1;
+          for (uint32_t k = b0; k < b1; ++k) {
+            const Vec3 pk = s_centre_[k];
+            const double rk = s_radius_[k] - margin;
+            // The own cell after this sphere (each pair once), then the next cell of the row.
+            for (uint32_t m = k + 1; m < tail; ++m) {
               const Vec3 d = s_centre_[m] - pk;
               const double reach = rk + s_radius_[m];
               if (d.x * d.x + d.y * d.y + d.z * d.z < reach * reach) emit(k, m);
             }
+            for (int j = 0; j < nb; ++j)
+              for (uint32_t m = lo_k[j]; m < hi_k[j]; ++m) {
+                const Vec3 d = s_centre_[m] - pk;
+                const double reach = rk + s_radius_[m];
+                if (d.x * d.x + d.y * d.y + d.z * d.z < reach * reach) emit(k, m);
+              }
+          }
         }
-      }
+  };
+  if (!worker || worker->threads() < 2 || nx < 2) {
+    walk(0, nx, out);
+    return;
+  }
+  // Two slabs of about as many spheres each.
+  uint32_t split = 1;
+  while (split + 1 < nx && first(split, 0, 0) < n / 2) ++split;
+  second_.clear();
+  worker->both([&] { walk(0, split, out); }, [&] { walk(split, nx, second_); });
+  out.insert(out.end(), second_.begin(), second_.end());
 }
 
 }  // namespace lahaut::custom

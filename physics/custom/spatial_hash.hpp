@@ -17,6 +17,8 @@
 
 namespace lahaut::custom {
 
+class Worker;
+
 struct SpherePair {
   int32_t a;  // a < b
   int32_t b;
@@ -25,9 +27,11 @@ struct SpherePair {
 class SpatialHash {
  public:
   // Every pair i < j with |c_i - c_j| < r_i + r_j + margin, into `out` (cleared first). The order
-  // is deterministic (it depends only on the input), not sorted.
+  // is deterministic (it depends only on the input), not sorted. With a worker, the neighbour
+  // walk runs in two slabs of the grid on two threads, the second's pairs appended after the
+  // first's: the same pairs in the same order as with one.
   void find_pairs(std::span<const Vec3> centres, std::span<const double> radii, double margin,
-                  std::vector<SpherePair>& out);
+                  std::vector<SpherePair>& out, Worker* worker = nullptr);
 
   // Cells along each axis of the last call's grid (for tests and benchmarks).
   const int* dims() const { return dim_; }
@@ -42,6 +46,7 @@ class SpatialHash {
   std::vector<uint32_t> sorted_;  // position in cell order -> sphere index
   std::vector<Vec3> s_centre_;    // the same in cell order
   std::vector<double> s_radius_;
+  std::vector<SpherePair> second_;  // the second slab's pairs (two threads)
 };
 
 }  // namespace lahaut::custom

@@ -42,20 +42,30 @@ void CustomBackend::index_spheres() {
 }
 
 double CustomBackend::string_penetration() {
+  if (!string_measure_.begin(string_capsules::collide_of(spec_.strings), steps_, strings_.size()))
+    return string_measure_.end();
   index_spheres();
   const double r = spec_.strings.radius;
   const int n = strings_.particles();
-  string_measure_.begin(string_capsules::collide_of(spec_.strings), steps_, strings_.size());
-  for (int s = 0; s < strings_.size(); ++s) {
-    if (!string_measure_.due(s)) continue;
-    const Vec3* px = strings_.points(s);
-    if (strings_.awake[s]) {
-      string_measure_.add(string_capsules::polyline_penetration(capsules_, px, n, s, r));
-    } else {
+  // Two halves of the strings, on two threads when the solver has them (a maximum: the same
+  // figure either way).
+  double deepest[2] = {0.0, 0.0};
+  auto run = [&](int half, int lo, int hi) {
+    for (int s = lo; s < hi; ++s) {
+      if (!string_measure_.due(s)) continue;
+      const Vec3* px = strings_.points(s);
       const Vec3 chord[2] = {px[0], px[n - 1]};
-      string_measure_.add(string_capsules::polyline_penetration(capsules_, chord, 2, s, r));
+      const double d = strings_.awake[s] ? string_capsules::polyline_penetration(capsules_, px, n, s, r)
+                                         : string_capsules::polyline_penetration(capsules_, chord, 2, s, r);
+      deepest[half] = std::max(deepest[half], d);
     }
-  }
+  };
+  const int ns = strings_.size(), mid = ns / 2;
+  if (parallel_)
+    worker_->both([&] { run(0, 0, mid); }, [&] { run(1, mid, ns); });
+  else
+    run(0, 0, mid), run(1, mid, ns);
+  string_measure_.add(std::max(deepest[0], deepest[1]));
   return string_measure_.end();
 }
 

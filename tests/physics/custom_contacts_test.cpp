@@ -10,6 +10,7 @@
 
 #include "custom/custom_backend.hpp"
 #include "custom/spatial_hash.hpp"
+#include "custom/worker.hpp"
 #include "physics/test_util.hpp"
 #include "rng.hpp"
 #include "scenes/scenes.hpp"
@@ -59,6 +60,35 @@ TEST(CustomBroadPhase, FindsExactlyTheBruteForcePairsOnRandomSpheres) {
     total += static_cast<int>(expected.size());
   }
   EXPECT_GT(total, 1000);  // the comparison covered many real pairs
+}
+
+TEST(CustomBroadPhase, TwoThreadsFindThePairsOfOneInTheSameOrder) {
+  // The neighbour walk in two slabs on two threads: exactly the brute-force pairs, and the very
+  // list (order included) that one thread gives, so that the contact solve is the same.
+  Rng rng(7);
+  custom::Worker two;
+  two.set_threads(2);
+  ASSERT_EQ(two.threads(), 2);
+  custom::SpatialHash grid;
+  for (int trial = 0; trial < 3; ++trial) {
+    const int n = 2000 + 3000 * trial;
+    const double box = 3.0 + 2.0 * trial;
+    std::vector<Vec3> c(n);
+    std::vector<double> r(n);
+    for (int i = 0; i < n; ++i) {
+      c[i] = {rng.uniform(-box, box), rng.uniform(-box, box), rng.uniform(-box, box)};
+      r[i] = rng.uniform(0.05, 0.3);
+    }
+    std::vector<SpherePair> one, both;
+    grid.find_pairs(c, r, 0.02, one);
+    grid.find_pairs(c, r, 0.02, both, &two);
+    EXPECT_GT(grid.dims()[0], 2) << "trial " << trial;  // there were slabs to split
+    ASSERT_EQ(one.size(), both.size()) << "trial " << trial;
+    for (size_t k = 0; k < one.size(); ++k)
+      ASSERT_TRUE(one[k].a == both[k].a && one[k].b == both[k].b) << "trial " << trial << " pair " << k;
+    EXPECT_EQ(sorted_pairs(both), brute_force(c, r, 0.02)) << "trial " << trial;
+    EXPECT_GT(one.size(), 1000u);
+  }
 }
 
 TEST(CustomBroadPhase, IsDeterministicAndHandlesTinyInputs) {
