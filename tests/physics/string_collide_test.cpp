@@ -177,6 +177,34 @@ TEST_P(StringCollide, InACanopyItSavesAndRestoresBitForBitAndGoesShallower) {
 INSTANTIATE_TEST_SUITE_P(Backends, StringCollide, ::testing::Values("custom", "bullet"),
                          [](const auto& info) { return info.param; });
 
+TEST(RollingStringMeasure, EveryStringOnceInAWindowAndADepthKeptForAWindow) {
+  // Under "none", a 4th of the steps measure, and over any kWindow consecutive steps every string
+  // is due exactly once; a depth found at a step is reported until a window later, then gone.
+  using string_capsules::Collide;
+  using string_capsules::RollingMeasure;
+  constexpr int kStrings = 1000;
+  RollingMeasure m;
+  std::vector<int> seen(kStrings, 0);
+  int measuring = 0;
+  for (int64_t step = 0; step < 3 * RollingMeasure::kWindow; ++step) {
+    const bool on = m.begin(Collide::kNone, step, kStrings);
+    EXPECT_EQ(on, step % RollingMeasure::kEvery == 0) << "step " << step;
+    measuring += on;
+    if (on && step >= RollingMeasure::kWindow && step < 2 * RollingMeasure::kWindow)
+      for (int s = 0; s < kStrings; ++s) seen[s] += m.due(s);
+    if (on && step == 132) m.add(7.0);  // one deep string, measured at step 132
+    const double deepest = m.end();
+    EXPECT_EQ(deepest, step >= 132 && step < 132 + RollingMeasure::kWindow ? 7.0 : 0.0) << "step " << step;
+  }
+  EXPECT_EQ(measuring, 3 * RollingMeasure::kWindow / RollingMeasure::kEvery);
+  for (int s = 0; s < kStrings; ++s) ASSERT_EQ(seen[s], 1) << "string " << s;
+  // A small scene, or a pushing mode, measures every string at every step.
+  EXPECT_TRUE(m.begin(Collide::kNone, 3, RollingMeasure::kWindow));
+  EXPECT_TRUE(m.due(17));
+  EXPECT_TRUE(m.begin(Collide::kBalloons, 3, kStrings));
+  EXPECT_TRUE(m.due(17) && m.due(18));
+}
+
 TEST(StringCapsules, MeasureIsTheCapsuleDepthAndSkipsTheOwnBalloon) {
   const string_capsules::Sphere spheres[] = {{Vec3{0.0, 0.0, 0.0}, 0.3, 7, Vec3{0.0}},
                                              {Vec3{5.0, 0.0, 0.0}, 0.3, 1, Vec3{0.0}}};
