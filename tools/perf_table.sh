@@ -48,6 +48,10 @@ description = "film with $n balloons, lift 4 e^0.5 / $n: the house held at y = 1
 count = $n
 lift = $lift
 TOML
+  if [ "$n" -gt 10297 ]; then
+    # The film's cloud holds about 11,000: twice the balloons fly the lift-off's larger cloud.
+    printf '[canopy]\nsize = 29.6\noffset = [0.0, 14.9, 0.0]\n' >> "$tmp/film_$n.toml"
+  fi
   if [ "$n" -le 1000 ]; then
     # Both backends in one run (their ratio from the same run), and plain Bullet beside them.
     run "film_$n" "$tmp/film_$n.toml" both "$STEPS"
@@ -90,7 +94,7 @@ for name in runs:
             rows.append({
                 "scene": name if name in named else "film",
                 "balloons": r["balloons"], "backend": backend, "steps": r["measured_steps"],
-                "median_ms": r["median_ms"], "p95_ms": r["p95_ms"], "cpu_median_ms": r["cpu_median_ms"],
+                "median_ms": r["median_ms"], "mean_ms": r.get("mean_ms"), "p95_ms": r["p95_ms"], "cpu_median_ms": r["cpu_median_ms"],
                 "steps_per_second": r["steps_per_second"],
                 "peak_resident_mb": r["peak_resident_mb"], "world_mb": r["world_mb"],
                 "max_string_stretch": r["max_string_stretch"],
@@ -117,10 +121,10 @@ def pct(x):
 def ratio(a, b):
     return num(a / b) if (a is not None and b) else "-"
 
-lines = ["| scene | balloons | custom ms (cpu) | custom p95 | bullet ms (cpu) | bullet / custom "
+lines = ["| scene | balloons | custom ms (cpu) | custom mean | custom p95 | bullet ms (cpu) | bullet / custom "
          "| plain Bullet ms | plain / bullet | stretch custom, bullet | penetration custom, bullet "
          "| memory custom, bullet MB |",
-         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
 for scene, n in [("film", 10), ("film", 100), ("film", 1000), ("film", 10297), ("film", 20622),
                  ("liftoff", 20622), ("film_flight", 10297), ("stress", 125000)]:
     c, b, p = (cell(scene, n, k, "median_ms") for k in ("custom", "bullet", "bullet-plain"))
@@ -129,7 +133,7 @@ for scene, n in [("film", 10), ("film", 100), ("film", 1000), ("film", 10297), (
     bd = " (diverged)" if cell(scene, n, "bullet", "diverged") else ""
     lines.append(
         f"| {scene} | {n:,} | {num(c)} ({num(cell(scene, n, 'custom', 'cpu_median_ms'))}) "
-        f"| {num(cell(scene, n, 'custom', 'p95_ms'))} "
+        f"| {num(cell(scene, n, 'custom', 'mean_ms'))} | {num(cell(scene, n, 'custom', 'p95_ms'))} "
         f"| {num(b)} ({num(cell(scene, n, 'bullet', 'cpu_median_ms'))}){bd} | {ratio(b, c)} "
         f"| {num(p)} | {ratio(p, b)} "
         f"| {pct(cell(scene, n, 'custom', 'max_string_stretch'))}, {pct(cell(scene, n, 'bullet', 'max_string_stretch'))} "
@@ -140,7 +144,9 @@ lines.append("")
 steps_of = lambda backend, big: next((r["steps"] for r in rows if r["backend"] == backend
                                      and (r["balloons"] > 1000) == big), "-")
 lines.append(f"Medians of `lahaut bench`, wall time (in brackets: CPU time of the stepping thread, "
-             f"which a loaded machine inflates less), after {warmup} steps of warm-up; dt = 1/60, "
+             f"which a loaded machine inflates less; custom mean: the mean of the same steps, which counts "
+             f"what falls on a few of them, as the rolling string measure does on one in four), "
+             f"after {warmup} steps of warm-up; dt = 1/60, "
              f"{threads} thread(s). Measured steps: custom {steps}; Bullet {steps_of('bullet', False)} "
              f"up to 1,000 balloons (in the same run as custom), {steps_of('bullet', True)} above; "
              f"plain Bullet {steps_of('bullet-plain', False)}. Penetration is of the smaller radius; "

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <fstream>
 #include <iomanip>
+#include <numeric>
 #include <iostream>
 #include <optional>
 
@@ -65,7 +66,12 @@ nlohmann::json bench_one(const SceneSpec& spec, const std::string& backend, cons
   j["p95_ms"] = percentile(ms, 0.95);
   // The backend's step in CPU time of the stepping thread (a loaded machine inflates it less).
   j["cpu_median_ms"] = median(cpu);
-  j["steps_per_second"] = med > 0.0 ? 1000.0 / med : 0.0;
+  // The means: what the steps cost together (the median leaves out a cost that falls on a few
+  // steps, as the rolling string measure's on one step in four); steps per second from the mean.
+  const double mean = ms.empty() ? 0.0 : std::accumulate(ms.begin(), ms.end(), 0.0) / ms.size();
+  j["mean_ms"] = mean;
+  j["cpu_mean_ms"] = cpu.empty() ? 0.0 : std::accumulate(cpu.begin(), cpu.end(), 0.0) / cpu.size();
+  j["steps_per_second"] = mean > 0.0 ? 1000.0 / mean : 0.0;
   // The whole Simulation::step: the backend's step, its snapshot, the flock and the exhaust (what
   // one step costs a caller such as the Python module; median_ms is the backend's step alone).
   j["sim_step_median_ms"] = median(whole);
@@ -80,7 +86,8 @@ nlohmann::json bench_one(const SceneSpec& spec, const std::string& backend, cons
 
 void print_row(const nlohmann::json& j) {
   std::cout << std::fixed << std::setprecision(3) << std::setw(7) << j["backend"].get<std::string>() << "  median "
-            << j["median_ms"].get<double>() << " ms (cpu " << j["cpu_median_ms"].get<double>() << ")  p95 " << j["p95_ms"].get<double>() << " ms  "
+            << j["median_ms"].get<double>() << " ms (cpu " << j["cpu_median_ms"].get<double>() << ")  mean "
+            << j["mean_ms"].get<double>() << " ms  p95 " << j["p95_ms"].get<double>() << " ms  "
             << std::setprecision(1) << j["steps_per_second"].get<double>() << " steps/s  rss "
             << j["resident_mb"].get<double>() << " MB  stretch " << std::setprecision(3)
             << 100.0 * j["max_string_stretch"].get<double>() << " %  penetration "

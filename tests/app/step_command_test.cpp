@@ -2,6 +2,7 @@
 // and bad input answered with one line and exit code 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <regex>
@@ -108,6 +109,35 @@ TEST(StepCommand, BenchJsonHasTheStringPenetration) {
     EXPECT_GE(run["max_string_penetration"].get<double>(), 0.0) << b;
     EXPECT_EQ(run["strings_collide"], "none") << b;
   }
+}
+
+// bench's mean is its steps' mean: the mean of the per-step ms its --csv writes (to the CSV's six
+// digits), between their least and greatest, and steps per second is 1000 over it.
+TEST(StepCommand, BenchMeanIsTheMeanOfItsSteps) {
+  const std::string csv = (std::filesystem::temp_directory_path() / "lahaut_bench_mean_test.csv").string();
+  const CliResult r = run_lahaut("bench --scene up --steps 40 --warmup 5 --json --csv " + csv);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto run = nlohmann::json::parse(r.out)["backends"]["custom"];
+  std::istringstream rows(slurp(csv));
+  std::filesystem::remove(csv);
+  std::string line;
+  std::getline(rows, line);  // backend,step,ms,...
+  double sum = 0.0, lo = 1e300, hi = 0.0;
+  int n = 0;
+  while (std::getline(rows, line)) {
+    std::istringstream cells(line);
+    std::string backend, step, ms;
+    std::getline(cells, backend, ','), std::getline(cells, step, ','), std::getline(cells, ms, ',');
+    const double v = std::stod(ms);
+    sum += v, lo = std::min(lo, v), hi = std::max(hi, v), ++n;
+  }
+  ASSERT_EQ(n, 40);
+  const double mean = run["mean_ms"].get<double>();
+  EXPECT_NEAR(mean, sum / n, 1e-5 * mean + 1e-6);
+  EXPECT_GE(mean, lo - 1e-6);
+  EXPECT_LE(mean, hi + 1e-6);
+  EXPECT_NEAR(run["steps_per_second"].get<double>() * mean, 1000.0, 1e-6);
+  EXPECT_GT(run["cpu_mean_ms"].get<double>(), 0.0);
 }
 
 // Sound or said: a run that stays finite but leaves the accuracy bounds (overlap 5% of a
