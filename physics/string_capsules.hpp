@@ -29,39 +29,45 @@ Collide collide_of(const StringSpec& spec);
 // The measure over a run's steps. Under "none" nothing else needs the capsules, and on `film`
 // (10,297 strings through a packed canopy) measuring them all costs about 15 times the step, so
 // the measure rolls: every kEvery-th step indexes the spheres and measures the strings s with
-// s % kSlots equal to that step's slot, and the figure is the deepest of the last kSlots such
-// steps' (every string within the last kWindow steps, 2 s at 60 Hz, at a 120th of the cost a
-// step, no step paying for all: on `film` about 0.3 ms a step instead of 85). Indexing the
-// spheres costs about what measuring a 120th of the strings does, so it is done a kEvery-th as
-// often. That holds from the first step on: a run shorter than kWindow steps has measured that
-// share of the strings (measuring them all at the first step cost `stress`, 125,000 strings, 4 s
-// of its build). A scene of at most kWindow strings measures them all every step. Under
-// "balloons" and "all" the push reads the same grid anyway: every string, every step.
+// s % slots() equal to that step's slot, and the figure is the deepest of the last slots() such
+// steps'. slots() is kWindow / kEvery (every string within kWindow steps, 2 s at 60 Hz) until a
+// slot would hold more than kBudget strings; beyond, the window grows with the count so that a
+// measuring step reads at most kBudget strings (`stress`'s 125,000 strings: every string
+// within about 21 s, at what `film` pays). Indexing the spheres costs about what measuring a
+// 120th of `film`'s strings does, so it is done a kEvery-th as often. That holds from the first
+// step on: a run shorter than the window has measured that share of the strings. A scene of at
+// most kWindow strings measures them all every step. Under "balloons" and "all" the push reads
+// the same grid anyway: every string, every step.
 class RollingMeasure {
  public:
   static constexpr int kWindow = 120;
   static constexpr int kEvery = 4;
-  static constexpr int kSlots = kWindow / kEvery;
-  void reset() { std::fill(std::begin(slots_), std::end(slots_), 0.0); }
+  static constexpr int kBudget = 400;
+  // Slots for a scene of `strings` strings (the window is slots * kEvery steps).
+  static int slots_for(int strings) { return std::max(kWindow / kEvery, (strings + kBudget - 1) / kBudget); }
+  void reset() { std::fill(slots_.begin(), slots_.end(), 0.0); }
   // Whether this step measures (then due() and add(), and end() in any case).
   bool begin(Collide mode, int64_t step, int strings) {
+    const size_t want = static_cast<size_t>(slots_for(strings));
+    if (slots_.size() != want) slots_.resize(want, 0.0);  // what was found stays till overwritten
     all_ = mode != Collide::kNone || strings <= kWindow;
     measuring_ = all_ || step % kEvery == 0;
-    slot_ = static_cast<int>(step / kEvery % kSlots);
+    slot_ = static_cast<int>(step / kEvery % static_cast<int64_t>(want));
     deepest_ = 0.0;
     return measuring_;
   }
-  bool due(int s) const { return all_ || s % kSlots == slot_; }
+  int slots() const { return static_cast<int>(slots_.size()); }
+  bool due(int s) const { return all_ || s % slots() == slot_; }
   void add(double depth) { deepest_ = std::max(deepest_, depth); }
   // The deepest over the window.
   double end() {
-    if (all_) std::fill(std::begin(slots_), std::end(slots_), deepest_);
+    if (all_) std::fill(slots_.begin(), slots_.end(), deepest_);
     else if (measuring_) slots_[slot_] = deepest_;
-    return *std::max_element(std::begin(slots_), std::end(slots_));
+    return *std::max_element(slots_.begin(), slots_.end());
   }
 
  private:
-  double slots_[kSlots] = {};
+  std::vector<double> slots_ = std::vector<double>(kWindow / kEvery, 0.0);
   double deepest_ = 0.0;
   int slot_ = 0;
   bool all_ = true, measuring_ = true;

@@ -198,6 +198,22 @@ TEST(RollingStringMeasure, EveryStringOnceInAWindowAndADepthKeptForAWindow) {
   }
   EXPECT_EQ(measuring, 3 * RollingMeasure::kWindow / RollingMeasure::kEvery);
   for (int s = 0; s < kStrings; ++s) ASSERT_EQ(seen[s], 1) << "string " << s;
+  // A crowd: no measuring step reads more than kBudget strings, and the window grows to cover
+  // every string once.
+  constexpr int kCrowd = 125000;
+  const int slots = RollingMeasure::slots_for(kCrowd);
+  EXPECT_EQ(slots, (kCrowd + RollingMeasure::kBudget - 1) / RollingMeasure::kBudget);
+  EXPECT_EQ(RollingMeasure::slots_for(kStrings), RollingMeasure::kWindow / RollingMeasure::kEvery);
+  std::vector<int> crowd_seen(kCrowd, 0);
+  for (int64_t step = 0; step < int64_t{slots} * RollingMeasure::kEvery; ++step) {
+    if (!m.begin(Collide::kNone, step, kCrowd)) continue;
+    int due = 0;
+    for (int s = 0; s < kCrowd; ++s)
+      if (m.due(s)) ++crowd_seen[s], ++due;
+    ASSERT_LE(due, RollingMeasure::kBudget) << "step " << step;
+    m.end();
+  }
+  for (int s = 0; s < kCrowd; ++s) ASSERT_EQ(crowd_seen[s], 1) << "string " << s;
   // A small scene, or a pushing mode, measures every string at every step.
   EXPECT_TRUE(m.begin(Collide::kNone, 3, RollingMeasure::kWindow));
   EXPECT_TRUE(m.due(17));
